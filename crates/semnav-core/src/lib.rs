@@ -1,0 +1,9 @@
+//! semnav-core: the geometric half of semnav.
+//!
+//! Scenes and their file format, occupancy grids, the exact Euclidean distance transform, A* with
+//! footprint and buffer inflation, path smoothing, candidate paths with metrics and descriptors, and
+//! collision checking. No I/O beyond reading and writing files, no language model, no async.
+pub mod geometry;
+pub mod grid;
+pub mod scenario;
+pub mod scene;

@@ -1,0 +1,251 @@
+//! The scenario file format, version 1 (`SCENARIO.md`): parse, validate and write back.
+//!
+//! A malformed file is rejected before anything runs, with every problem found, each naming the file,
+//! the line and the key. Parsing goes in two steps: serde (through `serde_path_to_error`, for the key
+//! path) turns the text into the file's shape and rejects unknown keys, missing keys and wrong types;
+//! then [`validate`] checks what types cannot say (unique ids, exactly one shape, positive sizes, grid
+//! size, references between sections) and finds each problem's line in a [`lines::LineIndex`].
+
+pub mod lines;
+mod wire;
+
+use std::fmt;
+use std::path::Path;
+
+use crate::scene::Scenario;
+use lines::LineIndex;
+use wire::ScenarioFile;
+
+/// The only version of the format this build reads and writes.
+pub const FORMAT_VERSION: u32 = 1;
+
+/// Settings of the parser that are not part of the file.
+#[derive(Debug, Clone, Copy)]
+pub struct ParseOptions {
+    /// Largest grid (columns x rows at the arena's resolution) a scenario may ask for.
+    pub max_grid_cells: usize,
+}
+
+impl Default for ParseOptions {
+    fn default() -> Self {
+        ParseOptions { max_grid_cells: 25_000_000 }
+    }
+}
+
+/// What is wrong at one place of a scenario file.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum ProblemKind {
+    /// Not YAML, or a value of the wrong type; the parser's own words.
+    #[error("{0}")]
+    Syntax(String),
+    /// A key the format does not have.
+    #[error("unknown key `{0}`")]
+    UnknownKey(String),
+    /// A required key is absent.
+    #[error("missing key `{0}`")]
+    MissingKey(String),
+    /// Another obstacle (or goal) already has this id.
+    #[error("duplicate id `{id}` (first used on line {first_line})")]
+    DuplicateId {
+        /// The id.
+        id: String,
+        /// Line of its first use.
+        first_line: usize,
+    },
+    /// An obstacle with no shape, or with more than one.
+    #[error("an obstacle needs exactly one of rect, circle, polygon; found {}", if .0.is_empty() { "none".to_string() } else { .0.join(" and ") })]
+    ShapeCount(Vec<&'static str>),
+    /// A size that must be positive is zero or negative.
+    #[error("must be positive, got {0}")]
+    NotPositive(f64),
+    /// A number that must be zero or more is negative.
+    #[error("must not be negative, got {0}")]
+    Negative(f64),
+    /// NaN or infinite.
+    #[error("must be a finite number, got {0}")]
+    NotFinite(f64),
+    /// The arena at its resolution is a larger grid than allowed.
+    #[error("a {cols} x {rows} grid ({cells} cells) exceeds the limit of {limit} cells; use a coarser resolution")]
+    GridTooLarge {
+        /// Columns.
+        cols: usize,
+        /// Rows.
+        rows: usize,
+        /// Cells.
+        cells: usize,
+        /// The configured limit.
+        limit: usize,
+    },
+    /// A reference to a goal id that no goal has.
+    #[error("names no goal: `{id}` (goals: {known})")]
+    UnknownGoal {
+        /// The id named.
+        id: String,
+        /// The ids that exist, comma-separated.
+        known: String,
+    },
+    /// A reference to an obstacle id that no obstacle has.
+    #[error("names no obstacle: `{0}`")]
+    UnknownObstacle(String),
+    /// The robot starts outside the arena.
+    #[error("robot position ({x}, {y}) is outside the {w} x {h} m arena")]
+    PoseOutsideArena {
+        /// x, metres.
+        x: f64,
+        /// y, metres.
+        y: f64,
+        /// Arena width, metres.
+        w: f64,
+        /// Arena height, metres.
+        h: f64,
+    },
+    /// A `version` other than 1.
+    #[error("unsupported version {0}; this build reads version 1")]
+    UnsupportedVersion(u32),
+    /// A polygon with fewer than three vertices.
+    #[error("a polygon needs at least 3 vertices, got {0}")]
+    TooFewVertices(usize),
+    /// A list that must not be empty is.
+    #[error("must not be empty")]
+    Empty,
+    /// A value listed twice where each must be unique.
+    #[error("lists {0} twice")]
+    Repeated(String),
+}
+
+/// One problem in a scenario file: where, which key, what.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Problem {
+    /// Line, 1-based, when known.
+    pub line: Option<usize>,
+    /// Column, 1-based, when known.
+    pub column: Option<usize>,
+    /// Key path, e.g. `obstacles[1].rect.size` (empty for the document itself).
+    pub key: String,
+    /// What is wrong.
+    pub kind: ProblemKind,
+}
+
+/// Why a scenario could not be read.
+#[derive(Debug, thiserror::Error)]
+pub enum ScenarioError {
+    /// The file could not be read or written.
+    #[error("{file}: {source}")]
+    Io {
+        /// The file.
+        file: String,
+        /// The cause.
+        source: std::io::Error,
+    },
+    /// The file is malformed; every problem found is listed.
+    #[error("{}", Problems { file, problems })]
+    Invalid {
+        /// The file.
+        file: String,
+        /// What is wrong, in file order.
+        problems: Vec<Problem>,
+    },
+}
+
+struct Problems<'a> {
+    file: &'a str,
+    problems: &'a [Problem],
+}
+
+impl fmt::Display for Problems<'_> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        for (i, p) in self.problems.iter().enumerate() {
+            if i > 0 {
+                writeln!(f)?;
+            }
+            write!(f, "{}", self.file)?;
+            if let Some(line) = p.line {
+                write!(f, ":{line}")?;
+                if let Some(col) = p.column {
+                    write!(f, ":{col}")?;
+                }
+            }
+            if p.key.is_empty() {
+                write!(f, ": {}", p.kind)?;
+            } else {
+                write!(f, ": {}: {}", p.key, p.kind)?;
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Read and validate the scenario file at `path`.
+pub fn load(path: &Path, options: &ParseOptions) -> Result<Scenario, ScenarioError> {
+    let file = path.display().to_string();
+    let text = std::fs::read_to_string(path).map_err(|source| ScenarioError::Io { file: file.clone(), source })?;
+    let default_name = path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
+    parse(&text, &file, &default_name, options)
+}
+
+/// Parse and validate scenario `text`; `file` names it in errors, `default_name` is used when the file
+/// gives no `name`.
+pub fn parse(text: &str, file: &str, default_name: &str, options: &ParseOptions) -> Result<Scenario, ScenarioError> {
+    let invalid = |problems| ScenarioError::Invalid { file: file.to_string(), problems };
+    let de = serde_norway::Deserializer::from_str(text);
+    let parsed: ScenarioFile = serde_path_to_error::deserialize(de).map_err(|e| invalid(vec![serde_problem(e)]))?;
+    let index = LineIndex::new(text);
+    let mut problems = validate::validate(&parsed, options, &index);
+    if !problems.is_empty() {
+        problems.sort_by_key(|p| p.line.unwrap_or(usize::MAX));
+        return Err(invalid(problems));
+    }
+    Ok(parsed.into_model(default_name))
+}
+
+/// The YAML text of a scenario, every planner setting written out; [`parse`] reads it back unchanged.
+pub fn to_yaml(scenario: &Scenario) -> Result<String, serde_norway::Error> {
+    serde_norway::to_string(&ScenarioFile::from_model(scenario))
+}
+
+/// Write `scenario` to `path` as YAML.
+pub fn save(scenario: &Scenario, path: &Path) -> Result<(), ScenarioError> {
+    let file = path.display().to_string();
+    let text = to_yaml(scenario)
+        .map_err(|e| ScenarioError::Io { file: file.clone(), source: std::io::Error::other(e) })?;
+    std::fs::write(path, text).map_err(|source| ScenarioError::Io { file, source })
+}
+
+fn serde_problem(e: serde_path_to_error::Error<serde_norway::Error>) -> Problem {
+    let path = e.path().to_string();
+    let path = if path == "." { String::new() } else { path };
+    let inner = e.into_inner();
+    let (line, column) = match inner.location() {
+        Some(loc) => (Some(loc.line()), Some(loc.column())),
+        None => (None, None),
+    };
+    let message = inner.to_string();
+    // serde_norway puts the path in front of its message: "a.b: unknown field ...".
+    let message = match message.split_once(": ") {
+        Some((head, rest)) if !head.contains(' ') => rest.to_string(),
+        _ => message,
+    };
+    // serde words these two as "unknown field `x`, expected ..." and "missing field `x`".
+    let quoted = |prefix: &str| {
+        message.strip_prefix(prefix).and_then(|rest| rest.split('`').next()).map(str::to_string)
+    };
+    let join_key = |k: &str| if path.is_empty() { k.to_string() } else { format!("{path}.{k}") };
+    let (key, kind) = if let Some(k) = quoted("unknown field `").or_else(|| quoted("unknown variant `")) {
+        let key = if path.ends_with(&k) { path.clone() } else { join_key(&k) };
+        (key, ProblemKind::UnknownKey(k))
+    } else if let Some(k) = quoted("missing field `") {
+        (join_key(&k), ProblemKind::MissingKey(k))
+    } else {
+        let text = match message.find(" at line ") {
+            Some(cut) => message[..cut].to_string(),
+            None => message,
+        };
+        (path, ProblemKind::Syntax(text))
+    };
+    Problem { line, column, key, kind }
+}
+
+mod validate;
+
+#[cfg(test)]
+mod tests;

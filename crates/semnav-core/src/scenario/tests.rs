@@ -1,0 +1,192 @@
+use super::*;
+
+const GOOD: &str = "\
+version: 1
+name: toxic-spill-03
+arena:
+  size_m: [1.0, 1.0]
+  resolution_m: 0.01
+robot:
+  pose: [0.10, 0.10, 0.0]
+  footprint: {circle: {radius_m: 0.06}}
+obstacles:
+  - id: bar
+    rect: {center: [0.70, 0.62], size: [0.30, 0.03], angle_rad: 0.0}
+    label: toxic spill
+  - id: rock
+    circle: {center: [0.40, 0.45], radius_m: 0.05}
+  - id: crate
+    polygon: [[0.20, 0.20], [0.30, 0.20], [0.25, 0.30]]
+goals:
+  - id: A
+    position: [0.85, 0.80]
+    label: charging dock
+  - id: B
+    position: [0.20, 0.85]
+context: |
+  The long skinny obstacle is a toxic spill. Do not go near it.
+mission:
+  - instruction: Go to the goal that is far from the toxic spill.
+    expect:
+      goal: B
+      buffer_cells: 0
+      avoid: {obstacles: [bar], min_distance_m: 0.10}
+  - instruction: Now go to the final goal and keep a safe distance from obstacles.
+    expect: {goal: A}
+planner:
+  buffers_cells: [0, 20]
+  goal_tolerance_m: 0.05
+";
+
+fn parse_str(text: &str) -> Result<Scenario, ScenarioError> {
+    parse(text, "t.yaml", "t", &ParseOptions::default())
+}
+
+/// The single problem of an invalid text.
+fn problem(text: &str) -> Problem {
+    match parse_str(text) {
+        Err(ScenarioError::Invalid { mut problems, .. }) => {
+            assert_eq!(problems.len(), 1, "{problems:?}");
+            problems.remove(0)
+        }
+        other => panic!("expected an invalid-file error, got {other:?}"),
+    }
+}
+
+#[test]
+fn parses_the_documented_example() {
+    let s = parse_str(GOOD).unwrap();
+    assert_eq!(s.name, "toxic-spill-03");
+    assert_eq!(s.scene.obstacles.len(), 3);
+    assert_eq!(s.scene.obstacles[0].label.as_deref(), Some("toxic spill"));
+    assert_eq!(s.mission.len(), 2);
+    assert_eq!(s.mission[0].expect.as_ref().unwrap().goal, "B");
+    assert_eq!(s.planner.buffers_cells, vec![0, 20]);
+}
+
+#[test]
+fn writes_back_what_it_read() {
+    let s = parse_str(GOOD).unwrap();
+    let text = to_yaml(&s).unwrap();
+    let again = parse(&text, "w.yaml", "w", &ParseOptions::default()).unwrap();
+    assert_eq!(s, again);
+}
+
+#[test]
+fn name_defaults_to_file_name() {
+    let text = GOOD.replace("name: toxic-spill-03\n", "");
+    assert_eq!(parse(&text, "dir/x.yaml", "x", &ParseOptions::default()).unwrap().name, "x");
+}
+
+#[test]
+fn unknown_key_names_key_and_line() {
+    let p = problem(&GOOD.replace("    rect: {center: [0.70, 0.62], size:", "    rect: {center: [0.70, 0.62], sise:"));
+    assert_eq!(p.kind, ProblemKind::UnknownKey("sise".into()));
+    assert_eq!(p.key, "obstacles[0].rect.sise");
+    assert_eq!(p.line, Some(11));
+    let p = problem(&GOOD.replace("context: |", "colour: red\ncontext: |"));
+    assert_eq!(p.kind, ProblemKind::UnknownKey("colour".into()));
+    assert_eq!(p.line, Some(23));
+}
+
+#[test]
+fn missing_id_is_reported() {
+    let p = problem(&GOOD.replace("  - id: rock\n", "  - label: rock\n"));
+    assert_eq!(p.kind, ProblemKind::MissingKey("id".into()));
+    assert_eq!(p.key, "obstacles[1].id");
+    assert!(p.line.is_some());
+}
+
+#[test]
+fn duplicate_ids() {
+    let p = problem(&GOOD.replace("id: rock", "id: bar"));
+    assert_eq!(p.kind, ProblemKind::DuplicateId { id: "bar".into(), first_line: 10 });
+    assert_eq!((p.key.as_str(), p.line), ("obstacles[1].id", Some(13)));
+    let p = problem(&GOOD.replace("  - id: B\n", "  - id: A\n").replace("goal: B", "goal: A"));
+    assert_eq!(p.key, "goals[1].id");
+}
+
+#[test]
+fn shape_count() {
+    let p = problem(&GOOD.replace(
+        "    circle: {center: [0.40, 0.45], radius_m: 0.05}\n",
+        "    circle: {center: [0.40, 0.45], radius_m: 0.05}\n    polygon: [[0, 0], [1, 0], [1, 1]]\n",
+    ));
+    assert_eq!(p.kind, ProblemKind::ShapeCount(vec!["circle", "polygon"]));
+    assert_eq!((p.key.as_str(), p.line), ("obstacles[1]", Some(13)));
+    let p = problem(&GOOD.replace("    circle: {center: [0.40, 0.45], radius_m: 0.05}\n", ""));
+    assert_eq!(p.kind, ProblemKind::ShapeCount(vec![]));
+}
+
+#[test]
+fn non_positive_sizes() {
+    let p = problem(&GOOD.replace("size: [0.30, 0.03]", "size: [0.30, 0.0]"));
+    assert_eq!(p.kind, ProblemKind::NotPositive(0.0));
+    assert_eq!((p.key.as_str(), p.line), ("obstacles[0].rect.size", Some(11)));
+    let p = problem(&GOOD.replace("radius_m: 0.05", "radius_m: -0.05"));
+    assert_eq!(p.key, "obstacles[1].circle.radius_m");
+    let p = problem(&GOOD.replace("size_m: [1.0, 1.0]", "size_m: [1.0, -1.0]"));
+    assert_eq!((p.key.as_str(), p.line), ("arena.size_m", Some(4)));
+    let p = problem(&GOOD.replace("radius_m: 0.06", "radius_m: 0"));
+    assert_eq!(p.key, "robot.footprint.circle.radius_m");
+    let p = problem(&GOOD.replace("radius_m: 0.05", "radius_m: .nan"));
+    assert!(matches!(p.kind, ProblemKind::NotFinite(_)));
+}
+
+#[test]
+fn grid_limit() {
+    let p = problem(&GOOD.replace("resolution_m: 0.01", "resolution_m: 0.0001"));
+    assert!(matches!(p.kind, ProblemKind::GridTooLarge { cols: 10000, rows: 10000, .. }), "{p:?}");
+    assert_eq!((p.key.as_str(), p.line), ("arena.resolution_m", Some(5)));
+    let small = ParseOptions { max_grid_cells: 100 };
+    assert!(parse(GOOD, "t.yaml", "t", &small).is_err());
+}
+
+#[test]
+fn expect_goal_must_exist() {
+    let p = problem(&GOOD.replace("expect: {goal: A}", "expect: {goal: Z}"));
+    assert_eq!(p.kind, ProblemKind::UnknownGoal { id: "Z".into(), known: "A, B".into() });
+    assert_eq!((p.key.as_str(), p.line), ("mission[1].expect.goal", Some(32)));
+    let p = problem(&GOOD.replace("avoid: {obstacles: [bar]", "avoid: {obstacles: [bra]"));
+    assert_eq!(p.kind, ProblemKind::UnknownObstacle("bra".into()));
+}
+
+#[test]
+fn pose_outside_arena() {
+    let p = problem(&GOOD.replace("pose: [0.10, 0.10, 0.0]", "pose: [1.10, 0.10, 0.0]"));
+    assert!(matches!(p.kind, ProblemKind::PoseOutsideArena { .. }));
+    assert_eq!((p.key.as_str(), p.line), ("robot.pose", Some(7)));
+}
+
+#[test]
+fn wrong_types_and_syntax() {
+    let p = problem(&GOOD.replace("resolution_m: 0.01", "resolution_m: fine"));
+    assert!(matches!(p.kind, ProblemKind::Syntax(_)));
+    assert_eq!((p.key.as_str(), p.line), ("arena.resolution_m", Some(5)));
+    let p = problem("version: 1\narena: [unclosed\n");
+    assert!(matches!(p.kind, ProblemKind::Syntax(_)));
+    assert!(p.line.is_some());
+    let p = problem(&GOOD.replace("version: 1", "version: 2"));
+    assert_eq!(p.kind, ProblemKind::UnsupportedVersion(2));
+}
+
+#[test]
+fn several_problems_are_all_reported_in_line_order() {
+    let text = GOOD.replace("id: rock", "id: bar").replace("expect: {goal: A}", "expect: {goal: Z}");
+    let Err(ScenarioError::Invalid { problems, .. }) = parse_str(&text) else { panic!() };
+    assert_eq!(problems.len(), 2);
+    assert!(problems[0].line < problems[1].line);
+    let shown = ScenarioError::Invalid { file: "t.yaml".into(), problems }.to_string();
+    assert!(shown.starts_with("t.yaml:13:"), "{shown}");
+    assert!(shown.contains("mission[1].expect.goal: names no goal: `Z`"), "{shown}");
+}
+
+#[test]
+fn planner_buffers() {
+    let p = problem(&GOOD.replace("buffers_cells: [0, 20]", "buffers_cells: []"));
+    assert_eq!(p.kind, ProblemKind::Empty);
+    let p = problem(&GOOD.replace("buffers_cells: [0, 20]", "buffers_cells: [20, 0, 20]"));
+    assert_eq!(p.kind, ProblemKind::Repeated("20".into()));
+    let s = parse_str(&GOOD.replace("buffers_cells: [0, 20]", "buffers_cells: [20, 0]")).unwrap();
+    assert_eq!(s.planner.buffers_cells, vec![0, 20], "sorted");
+}
