@@ -86,7 +86,8 @@ pub fn segments_intersect(a: Point2, b: Point2, c: Point2, d: Point2) -> bool {
     let o2 = b.sub(a).cross(d.sub(a));
     let o3 = d.sub(c).cross(a.sub(c));
     let o4 = d.sub(c).cross(b.sub(c));
-    if ((o1 > 0.0 && o2 < 0.0) || (o1 < 0.0 && o2 > 0.0)) && ((o3 > 0.0 && o4 < 0.0) || (o3 < 0.0 && o4 > 0.0))
+    if ((o1 > 0.0 && o2 < 0.0) || (o1 < 0.0 && o2 > 0.0))
+        && ((o3 > 0.0 && o4 < 0.0) || (o3 < 0.0 && o4 > 0.0))
     {
         return true;
     }
@@ -190,7 +191,11 @@ impl Shape {
     /// The rectangle's four corners, counter-clockwise; the polygon's own vertices; empty for a circle.
     pub fn vertices(&self) -> Vec<Point2> {
         match self {
-            Shape::Rect { center, size, angle_rad } => {
+            Shape::Rect {
+                center,
+                size,
+                angle_rad,
+            } => {
                 let (hx, hy) = (size[0] / 2.0, size[1] / 2.0);
                 [(-hx, -hy), (hx, -hy), (hx, hy), (-hx, hy)]
                     .iter()
@@ -315,14 +320,21 @@ mod tests {
     fn segment_distances() {
         assert!((point_segment_distance(p(0.5, 1.0), p(0.0, 0.0), p(1.0, 0.0)) - 1.0).abs() < 1e-12);
         assert!((point_segment_distance(p(2.0, 0.0), p(0.0, 0.0), p(1.0, 0.0)) - 1.0).abs() < 1e-12);
-        assert_eq!(segment_segment_distance(p(0.0, 0.0), p(1.0, 1.0), p(0.0, 1.0), p(1.0, 0.0)), 0.0);
+        assert_eq!(
+            segment_segment_distance(p(0.0, 0.0), p(1.0, 1.0), p(0.0, 1.0), p(1.0, 0.0)),
+            0.0
+        );
         let d = segment_segment_distance(p(0.0, 0.0), p(1.0, 0.0), p(0.0, 0.5), p(1.0, 0.5));
         assert!((d - 0.5).abs() < 1e-12);
     }
 
     #[test]
     fn rect_distance_and_extent() {
-        let r = Shape::Rect { center: p(0.0, 0.0), size: [0.30, 0.03], angle_rad: std::f64::consts::FRAC_PI_2 };
+        let r = Shape::Rect {
+            center: p(0.0, 0.0),
+            size: [0.30, 0.03],
+            angle_rad: std::f64::consts::FRAC_PI_2,
+        };
         // Rotated by 90 degrees: long along y.
         assert!((r.distance_to_point(p(0.1, 0.0)) - 0.085).abs() < 1e-9);
         assert_eq!(r.distance_to_point(p(0.0, 0.1)), 0.0);
@@ -337,8 +349,14 @@ mod tests {
     fn box_clipping() {
         let (min, max) = (p(0.0, 0.0), p(1.0, 1.0));
         assert!(segment_meets_open_box(p(-1.0, 0.5), p(2.0, 0.5), min, max));
-        assert!(!segment_meets_open_box(p(-1.0, 1.0), p(2.0, 1.0), min, max), "touching an edge only");
+        assert!(
+            !segment_meets_open_box(p(-1.0, 1.0), p(2.0, 1.0), min, max),
+            "touching an edge only"
+        );
         assert!(!segment_meets_open_box(p(-1.0, -1.0), p(-0.5, 2.0), min, max));
-        assert!(segment_meets_open_box(p(0.2, 0.2), p(0.3, 0.3), min, max), "inside");
+        assert!(
+            segment_meets_open_box(p(0.2, 0.2), p(0.3, 0.3), min, max),
+            "inside"
+        );
     }
 }

@@ -37,7 +37,13 @@ pub struct OccupancyGrid {
 impl OccupancyGrid {
     /// A grid of `width` x `height` cells, all `fill`; cell (0, 0)'s lower-left corner is at `origin_m`.
     pub fn new(width: usize, height: usize, resolution_m: f64, origin_m: Point2, fill: CellState) -> Self {
-        OccupancyGrid { width, height, resolution_m, origin_m, cells: vec![fill; width * height] }
+        OccupancyGrid {
+            width,
+            height,
+            resolution_m,
+            origin_m,
+            cells: vec![fill; width * height],
+        }
     }
 
     /// A grid from row-major cells (row 0 at the bottom). `None` if `cells.len() != width * height`.
@@ -48,7 +54,13 @@ impl OccupancyGrid {
         origin_m: Point2,
         cells: Vec<CellState>,
     ) -> Option<Self> {
-        (cells.len() == width * height).then_some(OccupancyGrid { width, height, resolution_m, origin_m, cells })
+        (cells.len() == width * height).then_some(OccupancyGrid {
+            width,
+            height,
+            resolution_m,
+            origin_m,
+            cells,
+        })
     }
 
     /// Columns.
@@ -85,7 +97,10 @@ impl OccupancyGrid {
     }
     /// Cell of an index.
     pub fn cell(&self, index: usize) -> Cell {
-        Cell { x: index % self.width, y: index / self.width }
+        Cell {
+            x: index % self.width,
+            y: index / self.width,
+        }
     }
     /// The cell containing world point `p`, or `None` outside the grid.
     pub fn cell_at(&self, p: Point2) -> Option<Cell> {
@@ -96,8 +111,16 @@ impl OccupancyGrid {
         }
         // A point on the far edge belongs to the last cell.
         let (x, y) = (fx.floor() as usize, fy.floor() as usize);
-        let x = if x == self.width && fx <= self.width as f64 { x - 1 } else { x };
-        let y = if y == self.height && fy <= self.height as f64 { y - 1 } else { y };
+        let x = if x == self.width && fx <= self.width as f64 {
+            x - 1
+        } else {
+            x
+        };
+        let y = if y == self.height && fy <= self.height as f64 {
+            y - 1
+        } else {
+            y
+        };
         (x < self.width && y < self.height).then_some(Cell { x, y })
     }
     /// World position of a cell's centre.
@@ -125,7 +148,11 @@ mod tests {
     fn world_and_cells() {
         let g = OccupancyGrid::new(10, 5, 0.1, Point2::new(1.0, 2.0), CellState::Free);
         assert_eq!(g.cell_at(Point2::new(1.05, 2.05)), Some(Cell { x: 0, y: 0 }));
-        assert_eq!(g.cell_at(Point2::new(2.0, 2.5)), Some(Cell { x: 9, y: 4 }), "far edge");
+        assert_eq!(
+            g.cell_at(Point2::new(2.0, 2.5)),
+            Some(Cell { x: 9, y: 4 }),
+            "far edge"
+        );
         assert_eq!(g.cell_at(Point2::new(0.99, 2.5)), None);
         assert_eq!(g.cell_at(Point2::new(2.01, 2.5)), None);
         let c = g.center_m(Cell { x: 3, y: 2 });

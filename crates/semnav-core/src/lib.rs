@@ -3,7 +3,12 @@
 //! Scenes and their file format, occupancy grids, the exact Euclidean distance transform, A* with
 //! footprint and buffer inflation, path smoothing, candidate paths with metrics and descriptors, and
 //! collision checking. No I/O beyond reading and writing files, no language model, no async.
+pub mod astar;
+pub mod distance;
 pub mod geometry;
 pub mod grid;
+pub mod inflation;
+pub mod raster;
 pub mod scenario;
 pub mod scene;
+pub mod smooth;

@@ -31,7 +31,9 @@ impl LineIndex {
         if parser.load(&mut builder, false).is_err() {
             return LineIndex::default();
         }
-        LineIndex { positions: builder.positions }
+        LineIndex {
+            positions: builder.positions,
+        }
     }
 
     /// The position of `path`, or of its nearest indexed ancestor (`a.b[2].c` falls back to `a.b[2]`).
@@ -59,7 +61,10 @@ struct Builder {
 }
 
 fn pos(mark: Marker) -> SourcePos {
-    SourcePos { line: mark.line(), column: mark.col() + 1 }
+    SourcePos {
+        line: mark.line(),
+        column: mark.col() + 1,
+    }
 }
 
 impl Builder {
@@ -97,7 +102,11 @@ impl MarkedEventReceiver for Builder {
     fn on_event(&mut self, ev: Event, mark: Marker) {
         match ev {
             Event::Scalar(value, ..) => {
-                if let Some(Frame::Map { path, key: key @ None }) = self.stack.last_mut() {
+                if let Some(Frame::Map {
+                    path,
+                    key: key @ None,
+                }) = self.stack.last_mut()
+                {
                     let p = join(path, &value);
                     self.positions.entry(p).or_insert(pos(mark));
                     *key = Some(value);
@@ -139,7 +148,11 @@ mod tests {
         assert_eq!(idx.find("b.c").map(|p| p.line), Some(3));
         assert_eq!(idx.find("b.d[1]").map(|p| p.line), Some(6));
         assert_eq!(idx.find("b.d[1].y").map(|p| p.line), Some(7));
-        assert_eq!(idx.find("b.d[1].nope").map(|p| p.line), Some(6), "falls back to the parent");
+        assert_eq!(
+            idx.find("b.d[1].nope").map(|p| p.line),
+            Some(6),
+            "falls back to the parent"
+        );
         assert_eq!(idx.find("zzz"), None);
     }
 }

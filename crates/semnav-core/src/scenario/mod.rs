@@ -28,7 +28,9 @@ pub struct ParseOptions {
 
 impl Default for ParseOptions {
     fn default() -> Self {
-        ParseOptions { max_grid_cells: 25_000_000 }
+        ParseOptions {
+            max_grid_cells: 25_000_000,
+        }
     }
 }
 
@@ -65,7 +67,9 @@ pub enum ProblemKind {
     #[error("must be a finite number, got {0}")]
     NotFinite(f64),
     /// The arena at its resolution is a larger grid than allowed.
-    #[error("a {cols} x {rows} grid ({cells} cells) exceeds the limit of {limit} cells; use a coarser resolution")]
+    #[error(
+        "a {cols} x {rows} grid ({cells} cells) exceeds the limit of {limit} cells; use a coarser resolution"
+    )]
     GridTooLarge {
         /// Columns.
         cols: usize,
@@ -178,17 +182,32 @@ impl fmt::Display for Problems<'_> {
 /// Read and validate the scenario file at `path`.
 pub fn load(path: &Path, options: &ParseOptions) -> Result<Scenario, ScenarioError> {
     let file = path.display().to_string();
-    let text = std::fs::read_to_string(path).map_err(|source| ScenarioError::Io { file: file.clone(), source })?;
-    let default_name = path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
+    let text = std::fs::read_to_string(path).map_err(|source| ScenarioError::Io {
+        file: file.clone(),
+        source,
+    })?;
+    let default_name = path
+        .file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_default();
     parse(&text, &file, &default_name, options)
 }
 
 /// Parse and validate scenario `text`; `file` names it in errors, `default_name` is used when the file
 /// gives no `name`.
-pub fn parse(text: &str, file: &str, default_name: &str, options: &ParseOptions) -> Result<Scenario, ScenarioError> {
-    let invalid = |problems| ScenarioError::Invalid { file: file.to_string(), problems };
+pub fn parse(
+    text: &str,
+    file: &str,
+    default_name: &str,
+    options: &ParseOptions,
+) -> Result<Scenario, ScenarioError> {
+    let invalid = |problems| ScenarioError::Invalid {
+        file: file.to_string(),
+        problems,
+    };
     let de = serde_norway::Deserializer::from_str(text);
-    let parsed: ScenarioFile = serde_path_to_error::deserialize(de).map_err(|e| invalid(vec![serde_problem(e)]))?;
+    let parsed: ScenarioFile =
+        serde_path_to_error::deserialize(de).map_err(|e| invalid(vec![serde_problem(e)]))?;
     let index = LineIndex::new(text);
     let mut problems = validate::validate(&parsed, options, &index);
     if !problems.is_empty() {
@@ -206,8 +225,10 @@ pub fn to_yaml(scenario: &Scenario) -> Result<String, serde_norway::Error> {
 /// Write `scenario` to `path` as YAML.
 pub fn save(scenario: &Scenario, path: &Path) -> Result<(), ScenarioError> {
     let file = path.display().to_string();
-    let text = to_yaml(scenario)
-        .map_err(|e| ScenarioError::Io { file: file.clone(), source: std::io::Error::other(e) })?;
+    let text = to_yaml(scenario).map_err(|e| ScenarioError::Io {
+        file: file.clone(),
+        source: std::io::Error::other(e),
+    })?;
     std::fs::write(path, text).map_err(|source| ScenarioError::Io { file, source })
 }
 
@@ -227,11 +248,24 @@ fn serde_problem(e: serde_path_to_error::Error<serde_norway::Error>) -> Problem 
     };
     // serde words these two as "unknown field `x`, expected ..." and "missing field `x`".
     let quoted = |prefix: &str| {
-        message.strip_prefix(prefix).and_then(|rest| rest.split('`').next()).map(str::to_string)
+        message
+            .strip_prefix(prefix)
+            .and_then(|rest| rest.split('`').next())
+            .map(str::to_string)
     };
-    let join_key = |k: &str| if path.is_empty() { k.to_string() } else { format!("{path}.{k}") };
+    let join_key = |k: &str| {
+        if path.is_empty() {
+            k.to_string()
+        } else {
+            format!("{path}.{k}")
+        }
+    };
     let (key, kind) = if let Some(k) = quoted("unknown field `").or_else(|| quoted("unknown variant `")) {
-        let key = if path.ends_with(&k) { path.clone() } else { join_key(&k) };
+        let key = if path.ends_with(&k) {
+            path.clone()
+        } else {
+            join_key(&k)
+        };
         (key, ProblemKind::UnknownKey(k))
     } else if let Some(k) = quoted("missing field `") {
         (join_key(&k), ProblemKind::MissingKey(k))
@@ -242,7 +276,12 @@ fn serde_problem(e: serde_path_to_error::Error<serde_norway::Error>) -> Problem 
         };
         (path, ProblemKind::Syntax(text))
     };
-    Problem { line, column, key, kind }
+    Problem {
+        line,
+        column,
+        key,
+        kind,
+    }
 }
 
 mod validate;

@@ -75,12 +75,20 @@ fn writes_back_what_it_read() {
 #[test]
 fn name_defaults_to_file_name() {
     let text = GOOD.replace("name: toxic-spill-03\n", "");
-    assert_eq!(parse(&text, "dir/x.yaml", "x", &ParseOptions::default()).unwrap().name, "x");
+    assert_eq!(
+        parse(&text, "dir/x.yaml", "x", &ParseOptions::default())
+            .unwrap()
+            .name,
+        "x"
+    );
 }
 
 #[test]
 fn unknown_key_names_key_and_line() {
-    let p = problem(&GOOD.replace("    rect: {center: [0.70, 0.62], size:", "    rect: {center: [0.70, 0.62], sise:"));
+    let p = problem(&GOOD.replace(
+        "    rect: {center: [0.70, 0.62], size:",
+        "    rect: {center: [0.70, 0.62], sise:",
+    ));
     assert_eq!(p.kind, ProblemKind::UnknownKey("sise".into()));
     assert_eq!(p.key, "obstacles[0].rect.sise");
     assert_eq!(p.line, Some(11));
@@ -100,9 +108,19 @@ fn missing_id_is_reported() {
 #[test]
 fn duplicate_ids() {
     let p = problem(&GOOD.replace("id: rock", "id: bar"));
-    assert_eq!(p.kind, ProblemKind::DuplicateId { id: "bar".into(), first_line: 10 });
+    assert_eq!(
+        p.kind,
+        ProblemKind::DuplicateId {
+            id: "bar".into(),
+            first_line: 10
+        }
+    );
     assert_eq!((p.key.as_str(), p.line), ("obstacles[1].id", Some(13)));
-    let p = problem(&GOOD.replace("  - id: B\n", "  - id: A\n").replace("goal: B", "goal: A"));
+    let p = problem(
+        &GOOD
+            .replace("  - id: B\n", "  - id: A\n")
+            .replace("goal: B", "goal: A"),
+    );
     assert_eq!(p.key, "goals[1].id");
 }
 
@@ -136,7 +154,17 @@ fn non_positive_sizes() {
 #[test]
 fn grid_limit() {
     let p = problem(&GOOD.replace("resolution_m: 0.01", "resolution_m: 0.0001"));
-    assert!(matches!(p.kind, ProblemKind::GridTooLarge { cols: 10000, rows: 10000, .. }), "{p:?}");
+    assert!(
+        matches!(
+            p.kind,
+            ProblemKind::GridTooLarge {
+                cols: 10000,
+                rows: 10000,
+                ..
+            }
+        ),
+        "{p:?}"
+    );
     assert_eq!((p.key.as_str(), p.line), ("arena.resolution_m", Some(5)));
     let small = ParseOptions { max_grid_cells: 100 };
     assert!(parse(GOOD, "t.yaml", "t", &small).is_err());
@@ -145,7 +173,13 @@ fn grid_limit() {
 #[test]
 fn expect_goal_must_exist() {
     let p = problem(&GOOD.replace("expect: {goal: A}", "expect: {goal: Z}"));
-    assert_eq!(p.kind, ProblemKind::UnknownGoal { id: "Z".into(), known: "A, B".into() });
+    assert_eq!(
+        p.kind,
+        ProblemKind::UnknownGoal {
+            id: "Z".into(),
+            known: "A, B".into()
+        }
+    );
     assert_eq!((p.key.as_str(), p.line), ("mission[1].expect.goal", Some(32)));
     let p = problem(&GOOD.replace("avoid: {obstacles: [bar]", "avoid: {obstacles: [bra]"));
     assert_eq!(p.kind, ProblemKind::UnknownObstacle("bra".into()));
@@ -172,13 +206,24 @@ fn wrong_types_and_syntax() {
 
 #[test]
 fn several_problems_are_all_reported_in_line_order() {
-    let text = GOOD.replace("id: rock", "id: bar").replace("expect: {goal: A}", "expect: {goal: Z}");
-    let Err(ScenarioError::Invalid { problems, .. }) = parse_str(&text) else { panic!() };
+    let text = GOOD
+        .replace("id: rock", "id: bar")
+        .replace("expect: {goal: A}", "expect: {goal: Z}");
+    let Err(ScenarioError::Invalid { problems, .. }) = parse_str(&text) else {
+        panic!()
+    };
     assert_eq!(problems.len(), 2);
     assert!(problems[0].line < problems[1].line);
-    let shown = ScenarioError::Invalid { file: "t.yaml".into(), problems }.to_string();
+    let shown = ScenarioError::Invalid {
+        file: "t.yaml".into(),
+        problems,
+    }
+    .to_string();
     assert!(shown.starts_with("t.yaml:13:"), "{shown}");
-    assert!(shown.contains("mission[1].expect.goal: names no goal: `Z`"), "{shown}");
+    assert!(
+        shown.contains("mission[1].expect.goal: names no goal: `Z`"),
+        "{shown}"
+    );
 }
 
 #[test]

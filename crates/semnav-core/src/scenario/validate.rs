@@ -16,7 +16,12 @@ impl Checker<'_> {
     fn report(&mut self, key: impl Into<String>, kind: ProblemKind) {
         let key = key.into();
         let pos = self.index.find(&key);
-        self.problems.push(Problem { line: pos.map(|p| p.line), column: pos.map(|p| p.column), key, kind });
+        self.problems.push(Problem {
+            line: pos.map(|p| p.line),
+            column: pos.map(|p| p.column),
+            key,
+            kind,
+        });
     }
 
     /// Every value finite; returns whether they all were.
@@ -51,8 +56,17 @@ impl Checker<'_> {
             let key = format!("{list}[{i}].id");
             match seen.get(id) {
                 Some(&first) => {
-                    let first_line = self.index.find(&format!("{list}[{first}].id")).map_or(0, |p| p.line);
-                    self.report(key, ProblemKind::DuplicateId { id: id.to_string(), first_line });
+                    let first_line = self
+                        .index
+                        .find(&format!("{list}[{first}].id"))
+                        .map_or(0, |p| p.line);
+                    self.report(
+                        key,
+                        ProblemKind::DuplicateId {
+                            id: id.to_string(),
+                            first_line,
+                        },
+                    );
                 }
                 None => {
                     seen.insert(id, i);
@@ -63,22 +77,43 @@ impl Checker<'_> {
 }
 
 pub(super) fn validate(f: &ScenarioFile, options: &ParseOptions, index: &LineIndex) -> Vec<Problem> {
-    let mut c = Checker { index, problems: Vec::new() };
+    let mut c = Checker {
+        index,
+        problems: Vec::new(),
+    };
     if f.version != FORMAT_VERSION {
         c.report("version", ProblemKind::UnsupportedVersion(f.version));
     }
 
     c.positive("arena.size_m", &f.arena.size_m);
     c.positive("arena.resolution_m", &[f.arena.resolution_m]);
-    let arena = Arena { size_m: f.arena.size_m, resolution_m: f.arena.resolution_m };
-    let arena_ok = arena.size_m.iter().chain([&arena.resolution_m]).all(|v| v.is_finite() && *v > 0.0);
+    let arena = Arena {
+        size_m: f.arena.size_m,
+        resolution_m: f.arena.resolution_m,
+    };
+    let arena_ok = arena
+        .size_m
+        .iter()
+        .chain([&arena.resolution_m])
+        .all(|v| v.is_finite() && *v > 0.0);
     if arena_ok {
-        let (cols_f, rows_f) = (arena.size_m[0] / arena.resolution_m, arena.size_m[1] / arena.resolution_m);
+        let (cols_f, rows_f) = (
+            arena.size_m[0] / arena.resolution_m,
+            arena.size_m[1] / arena.resolution_m,
+        );
         let limit = options.max_grid_cells;
         if cols_f * rows_f > limit as f64 {
             let (cols, rows) = (cols_f.ceil() as usize, rows_f.ceil() as usize);
             let cells = cols.saturating_mul(rows);
-            c.report("arena.resolution_m", ProblemKind::GridTooLarge { cols, rows, cells, limit });
+            c.report(
+                "arena.resolution_m",
+                ProblemKind::GridTooLarge {
+                    cols,
+                    rows,
+                    cells,
+                    limit,
+                },
+            );
         }
     }
 
@@ -126,17 +161,31 @@ pub(super) fn validate(f: &ScenarioFile, options: &ParseOptions, index: &LineInd
         c.finite(&format!("goals[{i}].position"), &g.position);
     }
 
-    let known_goals = f.goals.iter().map(|g| g.id.as_str()).collect::<Vec<_>>().join(", ");
+    let known_goals = f
+        .goals
+        .iter()
+        .map(|g| g.id.as_str())
+        .collect::<Vec<_>>()
+        .join(", ");
     for (i, stage) in f.mission.iter().enumerate() {
         let Some(e) = &stage.expect else { continue };
         let at = format!("mission[{i}].expect");
         if !f.goals.iter().any(|g| g.id == e.goal) {
-            c.report(format!("{at}.goal"), ProblemKind::UnknownGoal { id: e.goal.clone(), known: known_goals.clone() });
+            c.report(
+                format!("{at}.goal"),
+                ProblemKind::UnknownGoal {
+                    id: e.goal.clone(),
+                    known: known_goals.clone(),
+                },
+            );
         }
         if let Some(a) = &e.avoid {
             for (j, id) in a.obstacles.iter().enumerate() {
                 if !f.obstacles.iter().any(|o| &o.id == id) {
-                    c.report(format!("{at}.avoid.obstacles[{j}]"), ProblemKind::UnknownObstacle(id.clone()));
+                    c.report(
+                        format!("{at}.avoid.obstacles[{j}]"),
+                        ProblemKind::UnknownObstacle(id.clone()),
+                    );
                 }
             }
             c.positive(&format!("{at}.avoid.min_distance_m"), &[a.min_distance_m]);

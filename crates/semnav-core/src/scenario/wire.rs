@@ -148,10 +148,15 @@ impl ObstacleFile {
     /// The shape; `None` unless exactly one kind is given (validation reports that case).
     pub fn shape(&self) -> Option<Shape> {
         match (&self.rect, &self.circle, &self.polygon) {
-            (Some(r), None, None) => {
-                Some(Shape::Rect { center: r.center.into(), size: r.size, angle_rad: r.angle_rad })
-            }
-            (None, Some(c), None) => Some(Shape::Circle { center: c.center.into(), radius_m: c.radius_m }),
+            (Some(r), None, None) => Some(Shape::Rect {
+                center: r.center.into(),
+                size: r.size,
+                angle_rad: r.angle_rad,
+            }),
+            (None, Some(c), None) => Some(Shape::Circle {
+                center: c.center.into(),
+                radius_m: c.radius_m,
+            }),
             (None, None, Some(p)) => Some(Shape::Polygon(p.iter().map(|&v| v.into()).collect())),
             _ => None,
         }
@@ -180,12 +185,22 @@ impl ScenarioFile {
         let obstacles = self
             .obstacles
             .into_iter()
-            .filter_map(|o| Some(Obstacle { shape: o.shape()?, id: o.id, label: o.label }))
+            .filter_map(|o| {
+                Some(Obstacle {
+                    shape: o.shape()?,
+                    id: o.id,
+                    label: o.label,
+                })
+            })
             .collect();
         let goals = self
             .goals
             .into_iter()
-            .map(|g| Goal { id: g.id, position: g.position.into(), label: g.label })
+            .map(|g| Goal {
+                id: g.id,
+                position: g.position.into(),
+                label: g.label,
+            })
             .collect();
         let footprint = match self.robot.footprint {
             FootprintFile::Circle { radius_m } => Footprint::Circle { radius_m },
@@ -195,8 +210,17 @@ impl ScenarioFile {
         Scenario {
             name: self.name.unwrap_or_else(|| default_name.to_string()),
             scene: Scene {
-                arena: Arena { size_m: self.arena.size_m, resolution_m: self.arena.resolution_m },
-                robot: Robot { pose: Pose2 { position: Point2::new(x, y), heading_rad }, footprint },
+                arena: Arena {
+                    size_m: self.arena.size_m,
+                    resolution_m: self.arena.resolution_m,
+                },
+                robot: Robot {
+                    pose: Pose2 {
+                        position: Point2::new(x, y),
+                        heading_rad,
+                    },
+                    footprint,
+                },
                 obstacles,
                 goals,
             },
@@ -209,7 +233,10 @@ impl ScenarioFile {
                     expect: s.expect.map(|e| Expect {
                         goal: e.goal,
                         buffer_cells: e.buffer_cells,
-                        avoid: e.avoid.map(|a| Avoid { obstacles: a.obstacles, min_distance_m: a.min_distance_m }),
+                        avoid: e.avoid.map(|a| Avoid {
+                            obstacles: a.obstacles,
+                            min_distance_m: a.min_distance_m,
+                        }),
                     }),
                 })
                 .collect(),
@@ -224,9 +251,16 @@ impl ScenarioFile {
         ScenarioFile {
             version: 1,
             name: Some(s.name.clone()),
-            arena: ArenaFile { size_m: scene.arena.size_m, resolution_m: scene.arena.resolution_m },
+            arena: ArenaFile {
+                size_m: scene.arena.size_m,
+                resolution_m: scene.arena.resolution_m,
+            },
             robot: RobotFile {
-                pose: [scene.robot.pose.position.x, scene.robot.pose.position.y, scene.robot.pose.heading_rad],
+                pose: [
+                    scene.robot.pose.position.x,
+                    scene.robot.pose.position.y,
+                    scene.robot.pose.heading_rad,
+                ],
                 footprint: match scene.robot.footprint {
                     Footprint::Circle { radius_m } => FootprintFile::Circle { radius_m },
                     Footprint::Rect { length_m, width_m } => FootprintFile::Rect { length_m, width_m },
@@ -236,7 +270,11 @@ impl ScenarioFile {
             goals: scene
                 .goals
                 .iter()
-                .map(|g| GoalFile { id: g.id.clone(), position: g.position.into(), label: g.label.clone() })
+                .map(|g| GoalFile {
+                    id: g.id.clone(),
+                    position: g.position.into(),
+                    label: g.label.clone(),
+                })
                 .collect(),
             context: s.context.clone(),
             mission: s
@@ -266,13 +304,30 @@ impl ScenarioFile {
 }
 
 fn obstacle_file(o: &Obstacle) -> ObstacleFile {
-    let mut f = ObstacleFile { id: o.id.clone(), rect: None, circle: None, polygon: None, label: o.label.clone() };
+    let mut f = ObstacleFile {
+        id: o.id.clone(),
+        rect: None,
+        circle: None,
+        polygon: None,
+        label: o.label.clone(),
+    };
     match &o.shape {
-        Shape::Rect { center, size, angle_rad } => {
-            f.rect = Some(RectFile { center: (*center).into(), size: *size, angle_rad: *angle_rad })
+        Shape::Rect {
+            center,
+            size,
+            angle_rad,
+        } => {
+            f.rect = Some(RectFile {
+                center: (*center).into(),
+                size: *size,
+                angle_rad: *angle_rad,
+            })
         }
         Shape::Circle { center, radius_m } => {
-            f.circle = Some(CircleFile { center: (*center).into(), radius_m: *radius_m })
+            f.circle = Some(CircleFile {
+                center: (*center).into(),
+                radius_m: *radius_m,
+            })
         }
         Shape::Polygon(v) => f.polygon = Some(v.iter().map(|&p| p.into()).collect()),
     }
