@@ -4,10 +4,15 @@
 //! footprint and buffer inflation, path smoothing, candidate paths with metrics and descriptors, and
 //! collision checking. No I/O beyond reading and writing files, no language model, no async.
 pub mod astar;
+pub mod candidates;
+pub mod collision;
+pub mod descriptor;
 pub mod distance;
 pub mod geometry;
 pub mod grid;
 pub mod inflation;
+pub mod metrics;
+pub mod planner;
 pub mod raster;
 pub mod scenario;
 pub mod scene;

@@ -1,0 +1,237 @@
+//! Measurements of a path: length, turns, clearance along it (from the distance field), the narrowest
+//! passage it goes through, the obstacles near it, and how far it strays from another path.
+//!
+//! Every number is finite: where a quantity does not exist (no obstacle anywhere, no passage) it is `None`.
+
+use serde::Serialize;
+
+use crate::distance::{DistanceField, FAR_SQ};
+use crate::geometry::{point_segment_distance, Point2};
+use crate::grid::OccupancyGrid;
+use crate::scene::Obstacle;
+
+/// Total length of a polyline, metres.
+pub fn length_m(waypoints: &[Point2]) -> f64 {
+    waypoints.windows(2).map(|w| w[0].distance(w[1])).sum()
+}
+
+/// Number of waypoints where the heading changes by more than `threshold_deg`.
+pub fn turns(waypoints: &[Point2], threshold_deg: f64) -> usize {
+    let headings: Vec<f64> = waypoints
+        .windows(2)
+        .filter(|w| w[0].distance(w[1]) > 0.0)
+        .map(|w| {
+            let d = w[1].sub(w[0]);
+            d.y.atan2(d.x)
+        })
+        .collect();
+    headings
+        .windows(2)
+        .filter(|h| {
+            let mut delta = (h[1] - h[0]).abs() % std::f64::consts::TAU;
+            if delta > std::f64::consts::PI {
+                delta = std::f64::consts::TAU - delta;
+            }
+            delta.to_degrees() > threshold_deg
+        })
+        .count()
+}
+
+/// Points along a polyline no more than `step_m` apart, both ends included.
+pub fn samples(waypoints: &[Point2], step_m: f64) -> Vec<Point2> {
+    let mut out = Vec::new();
+    if let Some(first) = waypoints.first() {
+        out.push(*first);
+    }
+    for w in waypoints.windows(2) {
+        let len = w[0].distance(w[1]);
+        let n = (len / step_m).ceil().max(1.0) as usize;
+        for k in 1..=n {
+            out.push(w[0].add(w[1].sub(w[0]).scale(k as f64 / n as f64)));
+        }
+    }
+    out
+}
+
+/// Minimum and length-weighted mean clearance from the footprint's edge (centre-line clearance less
+/// `footprint_radius_m`) along the path, metres, sampled every half cell. `None` when the field has no
+/// obstacle at all. Negative values mean the footprint overlaps an occupied cell.
+pub fn clearance_m(
+    grid: &OccupancyGrid,
+    field: &DistanceField,
+    waypoints: &[Point2],
+    footprint_radius_m: f64,
+) -> Option<(f64, f64)> {
+    let pts = samples(waypoints, field.resolution_m() / 2.0);
+    let clearance = |p: &Point2| {
+        let cell = grid.cell_at(*p)?;
+        field
+            .clearance_m(grid.index(cell))
+            .map(|c| c - footprint_radius_m)
+    };
+    let values: Vec<f64> = pts.iter().map(clearance).collect::<Option<Vec<_>>>()?;
+    let min = values.iter().copied().fold(f64::INFINITY, f64::min);
+    // Trapezoidal mean over arc length; a zero-length path has its one value as the mean.
+    let mut total = 0.0;
+    let mut weighted = 0.0;
+    for (k, pair) in pts.windows(2).enumerate() {
+        let len = pair[0].distance(pair[1]);
+        total += len;
+        weighted += len * (values[k] + values[k + 1]) / 2.0;
+    }
+    let mean = if total > 0.0 { weighted / total } else { min };
+    min.is_finite().then_some((min, mean))
+}
+
+/// The narrowest gap a path passes through.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Passage {
+    /// Free width across the path between occupied cells' edges, metres.
+    pub width_m: f64,
+    /// Where on the path, world frame.
+    pub at_m: [f64; 2],
+}
+
+/// Passages wider than this on either side are not measured, metres.
+pub const PASSAGE_RAY_CAP_M: f64 = 1.0;
+
+/// The narrowest passage along the path: at samples one cell apart, rays cast both ways perpendicular to
+/// the path until they meet an occupied cell (or leave the grid: the arena wall); the width is the sum of
+/// both rays. Samples where a ray goes further than [`PASSAGE_RAY_CAP_M`] are skipped; `None` if all are.
+pub fn narrowest_passage(grid: &OccupancyGrid, waypoints: &[Point2]) -> Option<Passage> {
+    let res = grid.resolution_m();
+    let mut best: Option<Passage> = None;
+    for seg in waypoints.windows(2) {
+        let d = seg[1].sub(seg[0]);
+        let len = d.norm();
+        if len == 0.0 {
+            continue;
+        }
+        let normal = Point2::new(-d.y / len, d.x / len);
+        for p in samples(&[seg[0], seg[1]], res) {
+            let left = ray_to_blocked(grid, p, normal);
+            let right = ray_to_blocked(grid, p, normal.scale(-1.0));
+            if let (Some(l), Some(r)) = (left, right) {
+                let width_m = l + r;
+                if best.is_none_or(|b| width_m < b.width_m) {
+                    best = Some(Passage {
+                        width_m,
+                        at_m: p.into(),
+                    });
+                }
+            }
+        }
+    }
+    best
+}
+
+/// Distance from `from` along unit `dir` to the first occupied cell or the grid's edge, metres; `None`
+/// beyond [`PASSAGE_RAY_CAP_M`]. Marched at a quarter cell, so accurate to that.
+fn ray_to_blocked(grid: &OccupancyGrid, from: Point2, dir: Point2) -> Option<f64> {
+    let step = grid.resolution_m() / 4.0;
+    let mut t = 0.0;
+    while t <= PASSAGE_RAY_CAP_M {
+        match grid.cell_at(from.add(dir.scale(t))) {
+            Some(c) if grid.is_free(grid.index(c)) => t += step,
+            _ => return Some(t),
+        }
+    }
+    None
+}
+
+/// An obstacle close to a path or a goal.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct NearbyObstacle {
+    /// Its id.
+    pub id: String,
+    /// Its label, if any.
+    pub label: Option<String>,
+    /// `rect`, `circle` or `polygon`.
+    pub shape: &'static str,
+    /// Distance, metres (see the function that produced it for from what).
+    pub distance_m: f64,
+    /// Length and width of its smallest enclosing rectangle, metres (length >= width).
+    pub size_m: [f64; 2],
+    /// Length over width (1 for a disc); `None` for a degenerate shape of zero width.
+    pub aspect_ratio: Option<f64>,
+}
+
+fn nearby(o: &Obstacle, distance_m: f64) -> NearbyObstacle {
+    let size_m = o.shape.extent_m();
+    NearbyObstacle {
+        id: o.id.clone(),
+        label: o.label.clone(),
+        shape: o.shape.kind(),
+        distance_m,
+        size_m,
+        aspect_ratio: (size_m[1] > 0.0).then(|| size_m[0] / size_m[1]),
+    }
+}
+
+/// Obstacles whose edge comes within `within_m` of the footprint's edge along the path (centre-line
+/// distance less `footprint_radius_m`), nearest first.
+pub fn obstacles_near_path(
+    obstacles: &[Obstacle],
+    waypoints: &[Point2],
+    footprint_radius_m: f64,
+    within_m: f64,
+) -> Vec<NearbyObstacle> {
+    let mut out: Vec<NearbyObstacle> = obstacles
+        .iter()
+        .filter_map(|o| {
+            let d = match waypoints {
+                [single] => o.shape.distance_to_point(*single),
+                _ => waypoints
+                    .windows(2)
+                    .map(|w| o.shape.distance_to_segment(w[0], w[1]))
+                    .fold(f64::INFINITY, f64::min),
+            };
+            let d = d - footprint_radius_m;
+            (d <= within_m).then(|| nearby(o, d))
+        })
+        .collect();
+    out.sort_by(|a, b| a.distance_m.total_cmp(&b.distance_m));
+    out
+}
+
+/// Obstacles whose edge is within `within_m` of `point`, nearest first.
+pub fn obstacles_near_point(obstacles: &[Obstacle], point: Point2, within_m: f64) -> Vec<NearbyObstacle> {
+    obstacles_near_path(obstacles, &[point], 0.0, within_m)
+}
+
+/// The largest distance from a point of `path` to the polyline `reference`, metres (sampled every
+/// `step_m`).
+pub fn deviation_m(path: &[Point2], reference: &[Point2], step_m: f64) -> f64 {
+    let dist = |p: Point2| match reference {
+        [] => f64::INFINITY,
+        [only] => p.distance(*only),
+        _ => reference
+            .windows(2)
+            .map(|w| point_segment_distance(p, w[0], w[1]))
+            .fold(f64::INFINITY, f64::min),
+    };
+    samples(path, step_m).into_iter().map(dist).fold(0.0, f64::max)
+}
+
+/// Whether the field has any obstacle (else clearances are `None`).
+pub fn has_obstacles(field: &DistanceField) -> bool {
+    field.as_slice().first().is_some_and(|&d| d != FAR_SQ)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn turns_and_length() {
+        let p = |x, y| Point2::new(x, y);
+        let zig = [p(0.0, 0.0), p(1.0, 0.0), p(1.0, 1.0), p(1.1, 2.0)];
+        assert_eq!(turns(&zig, 15.0), 1, "90 degrees counts, ~6 degrees does not");
+        assert!((length_m(&zig[..3]) - 2.0).abs() < 1e-12);
+        let s = samples(&[p(0.0, 0.0), p(1.0, 0.0)], 0.3);
+        assert_eq!(s.len(), 5);
+        assert!(
+            (deviation_m(&[p(0.0, 1.0), p(1.0, 1.0)], &[p(0.0, 0.0), p(1.0, 0.0)], 0.1) - 1.0).abs() < 1e-12
+        );
+    }
+}
