@@ -5,5 +5,7 @@
 //! collision checking. No I/O beyond reading and writing files, no language model, no async.
 pub mod geometry;
 pub mod grid;
+pub mod map_server;
+pub mod movingai;
 pub mod scenario;
 pub mod scene;
