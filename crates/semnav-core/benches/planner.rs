@@ -1,1 +1,289 @@
-fn main() {}
+//! Planner benchmarks: A* on Moving AI maps against the `pathfinding` crate's `astar` on the same
+//! queries (the baseline), the distance transform on 1024 x 1024, and full candidate sets on the
+//! paper-size arena and on a 20 m warehouse at 1 cm.
+//!
+//! Run with `cargo bench -p semnav-core --bench planner`. After criterion's own report, a summary table
+//! (medians of repeated whole-suite runs made in this same process) prints time per query, expansions
+//! per query and the speed ratio to the baseline.
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
+use std::cell::Cell as StdCell;
+use std::hint::black_box;
+use std::path::{Path, PathBuf};
+use std::time::{Duration, Instant};
+
+use criterion::{criterion_group, Criterion, Throughput};
+use semnav_core::astar::{octile_cost, SearchArena, DIAGONAL_COST, STRAIGHT_COST};
+use semnav_core::candidates::plan_candidates;
+use semnav_core::distance::{Border, DistanceField};
+use semnav_core::geometry::{Point2, Shape};
+use semnav_core::grid::{Cell, OccupancyGrid};
+use semnav_core::movingai::{self, Query};
+use semnav_core::planner::Planner;
+use semnav_core::scenario::{self, ParseOptions};
+use semnav_core::scene::{Arena, Footprint, Goal, Obstacle, PlannerConfig, Pose2, Robot, Scene};
+
+fn data_dir() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/data/movingai")
+}
+
+fn load(name: &str) -> (OccupancyGrid, Vec<Query>) {
+    let dir = data_dir();
+    let grid = movingai::load_map(&dir.join(format!("{name}.map"))).unwrap();
+    let queries = movingai::load_scen(&dir.join(format!("{name}.map.scen")), &grid).unwrap();
+    (grid, queries)
+}
+
+/// All queries with the project's A*; returns total expansions.
+fn run_ours(
+    grid: &OccupancyGrid,
+    queries: &[Query],
+    arena: &mut SearchArena,
+    path: &mut Vec<usize>,
+) -> usize {
+    let mut expansions = 0;
+    for q in queries {
+        let stats = arena.search(grid, q.start, q.goal, path).unwrap();
+        expansions += stats.expansions;
+        black_box(stats.cost);
+    }
+    expansions
+}
+
+/// All queries with `pathfinding::astar`, same moves, costs and heuristic; returns total expansions.
+fn run_baseline(grid: &OccupancyGrid, queries: &[Query]) -> usize {
+    let (w, h) = (grid.width() as i64, grid.height() as i64);
+    let free = |x: i64, y: i64| x >= 0 && y >= 0 && x < w && y < h && grid.is_free((y * w + x) as usize);
+    let expansions = StdCell::new(0usize);
+    for q in queries {
+        let goal = (q.goal.x as i64, q.goal.y as i64);
+        let successors = |&(x, y): &(i64, i64)| {
+            expansions.set(expansions.get() + 1);
+            let (l, r, d, u) = (free(x - 1, y), free(x + 1, y), free(x, y - 1), free(x, y + 1));
+            let s = STRAIGHT_COST;
+            let g = DIAGONAL_COST;
+            [
+                l.then_some(((x - 1, y), s)),
+                r.then_some(((x + 1, y), s)),
+                d.then_some(((x, y - 1), s)),
+                u.then_some(((x, y + 1), s)),
+                (l && d && free(x - 1, y - 1)).then_some(((x - 1, y - 1), g)),
+                (r && d && free(x + 1, y - 1)).then_some(((x + 1, y - 1), g)),
+                (l && u && free(x - 1, y + 1)).then_some(((x - 1, y + 1), g)),
+                (r && u && free(x + 1, y + 1)).then_some(((x + 1, y + 1), g)),
+            ]
+            .into_iter()
+            .flatten()
+        };
+        let heuristic = |&(x, y): &(i64, i64)| {
+            octile_cost(
+                Cell {
+                    x: x as usize,
+                    y: y as usize,
+                },
+                Cell {
+                    x: goal.0 as usize,
+                    y: goal.1 as usize,
+                },
+            )
+        };
+        let found = pathfinding::prelude::astar(
+            &(q.start.x as i64, q.start.y as i64),
+            successors,
+            heuristic,
+            |p| *p == goal,
+        );
+        black_box(found.map(|f| f.1).unwrap());
+    }
+    expansions.get()
+}
+
+/// A 20 m x 20 m warehouse at 1 cm: rows of 4 m x 0.8 m shelves with 1.6 m aisles, pillars, two goals.
+fn warehouse() -> (Scene, PlannerConfig) {
+    let mut obstacles = Vec::new();
+    for row in 0..8 {
+        for col in 0..3 {
+            obstacles.push(Obstacle {
+                id: format!("shelf-{row}-{col}"),
+                shape: Shape::Rect {
+                    center: Point2::new(3.5 + col as f64 * 6.0, 2.0 + row as f64 * 2.4),
+                    size: [4.0, 0.8],
+                    angle_rad: 0.0,
+                },
+                label: Some("shelf".into()),
+            });
+        }
+    }
+    for k in 0..6 {
+        obstacles.push(Obstacle {
+            id: format!("pillar-{k}"),
+            shape: Shape::Circle {
+                center: Point2::new(0.6 + k as f64 * 3.7, 19.2),
+                radius_m: 0.25,
+            },
+            label: None,
+        });
+    }
+    let scene = Scene {
+        arena: Arena {
+            size_m: [20.0, 20.0],
+            resolution_m: 0.01,
+        },
+        robot: Robot {
+            pose: Pose2 {
+                position: Point2::new(0.5, 0.5),
+                heading_rad: 0.0,
+            },
+            footprint: Footprint::Circle { radius_m: 0.3 },
+        },
+        obstacles,
+        goals: vec![
+            Goal {
+                id: "dock".into(),
+                position: Point2::new(19.3, 18.5),
+                label: Some("charging dock".into()),
+            },
+            Goal {
+                id: "bay".into(),
+                position: Point2::new(12.5, 10.4),
+                label: Some("loading bay".into()),
+            },
+        ],
+    };
+    (
+        scene,
+        PlannerConfig {
+            buffers_cells: vec![0, 20],
+            ..PlannerConfig::default()
+        },
+    )
+}
+
+fn paper_arena() -> (Scene, PlannerConfig) {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/toxic-spill.yaml");
+    let s = scenario::load(&path, &ParseOptions::default()).unwrap();
+    (s.scene, s.planner)
+}
+
+fn candidate_set(scene: &Scene, config: &PlannerConfig) -> usize {
+    let mut planner = Planner::new(scene);
+    let set = plan_candidates(
+        &mut planner,
+        scene,
+        config,
+        scene.robot.pose.position,
+        &scene.goals,
+    );
+    set.candidates.len()
+}
+
+fn bench_astar(c: &mut Criterion) {
+    for name in ["Berlin_0_512", "maze512-8-0"] {
+        let (grid, queries) = load(name);
+        let mut group = c.benchmark_group(format!("astar/{name}"));
+        group.throughput(Throughput::Elements(queries.len() as u64));
+        group.sample_size(10);
+        let mut arena = SearchArena::new();
+        let mut path = Vec::new();
+        group.bench_function("semnav", |b| {
+            b.iter(|| run_ours(&grid, &queries, &mut arena, &mut path))
+        });
+        group.bench_function("pathfinding", |b| b.iter(|| run_baseline(&grid, &queries)));
+        group.finish();
+    }
+}
+
+fn bench_edt(c: &mut Criterion) {
+    let (grid, _) = load("Berlin_0_1024");
+    c.bench_function("edt/Berlin_0_1024", |b| {
+        b.iter(|| DistanceField::new(black_box(&grid), Border::Open))
+    });
+}
+
+fn bench_candidates(c: &mut Criterion) {
+    let (paper, paper_config) = paper_arena();
+    c.bench_function("candidates/paper-arena-1m-1cm", |b| {
+        b.iter(|| candidate_set(&paper, &paper_config))
+    });
+    let (wh, wh_config) = warehouse();
+    let mut group = c.benchmark_group("candidates");
+    group.sample_size(10);
+    group.bench_function("warehouse-20m-1cm", |b| b.iter(|| candidate_set(&wh, &wh_config)));
+    group.finish();
+}
+
+fn median_of<F: FnMut()>(runs: usize, mut f: F) -> Duration {
+    let mut times: Vec<Duration> = (0..runs)
+        .map(|_| {
+            let t = Instant::now();
+            f();
+            t.elapsed()
+        })
+        .collect();
+    times.sort();
+    times[runs / 2]
+}
+
+/// The summary table: both planners timed in this process, on the same queries, medians of 5 runs.
+fn summary() {
+    println!("\nsummary (median of 5 whole-suite runs, this process)");
+    println!(
+        "{:<14} {:>7} {:>14} {:>14} {:>12} {:>12} {:>7}",
+        "map", "queries", "semnav/query", "baseline/query", "exp semnav", "exp base", "ratio"
+    );
+    for name in ["Berlin_0_512", "maze512-8-0"] {
+        let (grid, queries) = load(name);
+        let mut arena = SearchArena::new();
+        let mut path = Vec::new();
+        let n = queries.len() as f64;
+        let ours_exp = run_ours(&grid, &queries, &mut arena, &mut path);
+        let base_exp = run_baseline(&grid, &queries);
+        let ours = median_of(5, || {
+            run_ours(&grid, &queries, &mut arena, &mut path);
+        });
+        let base = median_of(5, || {
+            run_baseline(&grid, &queries);
+        });
+        println!(
+            "{:<14} {:>7} {:>11.1} us {:>11.1} us {:>12.0} {:>12.0} {:>6.2}x",
+            name,
+            queries.len(),
+            ours.as_secs_f64() * 1e6 / n,
+            base.as_secs_f64() * 1e6 / n,
+            ours_exp as f64 / n,
+            base_exp as f64 / n,
+            base.as_secs_f64() / ours.as_secs_f64()
+        );
+    }
+    let (grid, _) = load("Berlin_0_1024");
+    let edt = median_of(11, || {
+        black_box(DistanceField::new(&grid, Border::Open));
+    });
+    println!("edt 1024x1024: {:.2} ms", edt.as_secs_f64() * 1e3);
+    let (paper, paper_config) = paper_arena();
+    let t = median_of(101, || {
+        black_box(candidate_set(&paper, &paper_config));
+    });
+    println!(
+        "candidates paper arena (1 m at 1 cm, {} candidates): {:.3} ms",
+        candidate_set(&paper, &paper_config),
+        t.as_secs_f64() * 1e3
+    );
+    let (wh, wh_config) = warehouse();
+    let t = median_of(5, || {
+        black_box(candidate_set(&wh, &wh_config));
+    });
+    println!(
+        "candidates warehouse (20 m at 1 cm, {} candidates): {:.1} ms",
+        candidate_set(&wh, &wh_config),
+        t.as_secs_f64() * 1e3
+    );
+}
+
+criterion_group!(benches, bench_astar, bench_edt, bench_candidates);
+
+fn main() {
+    benches();
+    Criterion::default().configure_from_args().final_summary();
+    summary();
+}

@@ -48,7 +48,7 @@ fn oriented_rect(center: Point2, dir: Point2, length_m: f64, width_m: f64) -> Ve
     let (hl, hw) = (length_m / 2.0, width_m / 2.0);
     [(hl, hw), (-hl, hw), (-hl, -hw), (hl, -hw)]
         .iter()
-        .map(|&(l, w)| center.add(u.scale(l)).add(v.scale(w)))
+        .map(|&(l, w)| center.plus(u.scale(l)).plus(v.scale(w)))
         .collect()
 }
 
@@ -57,7 +57,7 @@ impl Swept {
         match footprint {
             Footprint::Circle { radius_m } => Swept::Capsule { a, b, radius_m },
             Footprint::Rect { length_m, width_m } => {
-                let d = b.sub(a);
+                let d = b.minus(a);
                 let len = d.norm();
                 if len == 0.0 {
                     return Swept::Disc {
@@ -65,7 +65,7 @@ impl Swept {
                         radius_m: footprint.circumscribed_radius_m(),
                     };
                 }
-                let mid = a.add(d.scale(0.5));
+                let mid = a.plus(d.scale(0.5));
                 Swept::Polygon(oriented_rect(mid, d.scale(1.0 / len), len + length_m, width_m))
             }
         }
@@ -187,7 +187,7 @@ fn first_hit_along(
     if hits.is_empty() {
         return None;
     }
-    let d = b.sub(a);
+    let d = b.minus(a);
     let len = d.norm();
     let dir = if len > 0.0 {
         d.scale(1.0 / len)
@@ -207,13 +207,13 @@ fn first_hit_along(
         // The swept test is exact; sampling only locates the contact, so a grazing hit that falls between
         // samples is placed at the segment's end.
         let k = (0..=steps)
-            .find(|&k| touches(shape, a.add(d.scale(k as f64 / steps as f64))))
+            .find(|&k| touches(shape, a.plus(d.scale(k as f64 / steps as f64))))
             .unwrap_or(steps);
         if best.as_ref().is_none_or(|(bk, _)| k < *bk) {
             best = Some((k, hit));
         }
     }
-    best.map(|(k, hit)| (hit, a.add(d.scale(k as f64 / steps as f64))))
+    best.map(|(k, hit)| (hit, a.plus(d.scale(k as f64 / steps as f64))))
 }
 
 #[cfg(test)]

@@ -35,11 +35,11 @@ impl Point2 {
         Point2 { x, y }
     }
     /// Vector difference `self - other`.
-    pub fn sub(self, other: Point2) -> Point2 {
+    pub fn minus(self, other: Point2) -> Point2 {
         Point2::new(self.x - other.x, self.y - other.y)
     }
     /// Vector sum.
-    pub fn add(self, other: Point2) -> Point2 {
+    pub fn plus(self, other: Point2) -> Point2 {
         Point2::new(self.x + other.x, self.y + other.y)
     }
     /// Scaled vector.
@@ -60,7 +60,7 @@ impl Point2 {
     }
     /// Euclidean distance to `other`.
     pub fn distance(self, other: Point2) -> f64 {
-        self.sub(other).norm()
+        self.minus(other).norm()
     }
     /// This vector rotated counter-clockwise by `angle_rad`.
     pub fn rotated(self, angle_rad: f64) -> Point2 {
@@ -71,21 +71,21 @@ impl Point2 {
 
 /// Distance from point `p` to the closed segment `a`-`b`.
 pub fn point_segment_distance(p: Point2, a: Point2, b: Point2) -> f64 {
-    let ab = b.sub(a);
+    let ab = b.minus(a);
     let len_sq = ab.dot(ab);
     if len_sq == 0.0 {
         return p.distance(a);
     }
-    let t = (p.sub(a).dot(ab) / len_sq).clamp(0.0, 1.0);
-    p.distance(a.add(ab.scale(t)))
+    let t = (p.minus(a).dot(ab) / len_sq).clamp(0.0, 1.0);
+    p.distance(a.plus(ab.scale(t)))
 }
 
 /// Whether the closed segments `a`-`b` and `c`-`d` intersect (touching counts).
 pub fn segments_intersect(a: Point2, b: Point2, c: Point2, d: Point2) -> bool {
-    let o1 = b.sub(a).cross(c.sub(a));
-    let o2 = b.sub(a).cross(d.sub(a));
-    let o3 = d.sub(c).cross(a.sub(c));
-    let o4 = d.sub(c).cross(b.sub(c));
+    let o1 = b.minus(a).cross(c.minus(a));
+    let o2 = b.minus(a).cross(d.minus(a));
+    let o3 = d.minus(c).cross(a.minus(c));
+    let o4 = d.minus(c).cross(b.minus(c));
     if ((o1 > 0.0 && o2 < 0.0) || (o1 < 0.0 && o2 > 0.0))
         && ((o3 > 0.0 && o4 < 0.0) || (o3 < 0.0 && o4 > 0.0))
     {
@@ -127,7 +127,7 @@ pub fn point_in_polygon(p: Point2, vertices: &[Point2]) -> bool {
 
 /// Whether the segment `a`-`b` meets the open axis-aligned box `(min, max)` (Liang-Barsky clipping).
 pub fn segment_meets_open_box(a: Point2, b: Point2, min: Point2, max: Point2) -> bool {
-    let d = b.sub(a);
+    let d = b.minus(a);
     let mut t0 = 0.0_f64;
     let mut t1 = 1.0_f64;
     for (p, q) in [
@@ -199,7 +199,7 @@ impl Shape {
                 let (hx, hy) = (size[0] / 2.0, size[1] / 2.0);
                 [(-hx, -hy), (hx, -hy), (hx, hy), (-hx, hy)]
                     .iter()
-                    .map(|&(x, y)| center.add(Point2::new(x, y).rotated(*angle_rad)))
+                    .map(|&(x, y)| center.plus(Point2::new(x, y).rotated(*angle_rad)))
                     .collect()
             }
             Shape::Circle { .. } => Vec::new(),
@@ -279,7 +279,7 @@ fn min_area_rect_extent(vertices: &[Point2]) -> [f64; 2] {
     let mut best = [f64::INFINITY, f64::INFINITY];
     let mut best_area = f64::INFINITY;
     for i in 0..n {
-        let e = vertices[(i + 1) % n].sub(vertices[i]);
+        let e = vertices[(i + 1) % n].minus(vertices[i]);
         let len = e.norm();
         if len == 0.0 {
             continue;

@@ -21,7 +21,7 @@ pub fn turns(waypoints: &[Point2], threshold_deg: f64) -> usize {
         .windows(2)
         .filter(|w| w[0].distance(w[1]) > 0.0)
         .map(|w| {
-            let d = w[1].sub(w[0]);
+            let d = w[1].minus(w[0]);
             d.y.atan2(d.x)
         })
         .collect();
@@ -47,7 +47,7 @@ pub fn samples(waypoints: &[Point2], step_m: f64) -> Vec<Point2> {
         let len = w[0].distance(w[1]);
         let n = (len / step_m).ceil().max(1.0) as usize;
         for k in 1..=n {
-            out.push(w[0].add(w[1].sub(w[0]).scale(k as f64 / n as f64)));
+            out.push(w[0].plus(w[1].minus(w[0]).scale(k as f64 / n as f64)));
         }
     }
     out
@@ -102,7 +102,7 @@ pub fn narrowest_passage(grid: &OccupancyGrid, waypoints: &[Point2]) -> Option<P
     let res = grid.resolution_m();
     let mut best: Option<Passage> = None;
     for seg in waypoints.windows(2) {
-        let d = seg[1].sub(seg[0]);
+        let d = seg[1].minus(seg[0]);
         let len = d.norm();
         if len == 0.0 {
             continue;
@@ -131,7 +131,7 @@ fn ray_to_blocked(grid: &OccupancyGrid, from: Point2, dir: Point2) -> Option<f64
     let step = grid.resolution_m() / 4.0;
     let mut t = 0.0;
     while t <= PASSAGE_RAY_CAP_M {
-        match grid.cell_at(from.add(dir.scale(t))) {
+        match grid.cell_at(from.plus(dir.scale(t))) {
             Some(c) if grid.is_free(grid.index(c)) => t += step,
             _ => return Some(t),
         }

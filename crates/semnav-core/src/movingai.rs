@@ -635,3 +635,55 @@ mod tests {
         }
     }
 }
+
+/// The length tolerance of the published optimal lengths (printed with 4 to 6 significant digits):
+/// `1e-4 + 5e-6 * optimal`, in either direction.
+pub fn tolerance(optimal_length: f64) -> f64 {
+    1e-4 + 5e-6 * optimal_length
+}
+
+/// What the planner found for one benchmark query.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct QueryResult {
+    /// Position of the query in the `.scen` file, from 0.
+    pub query: usize,
+    /// The published optimal length.
+    pub optimal_length: f64,
+    /// The length found, `None` if no path was found.
+    pub length: Option<f64>,
+    /// Cells expanded.
+    pub expansions: usize,
+    /// Search time, seconds.
+    pub time_s: f64,
+    /// Whether `length` is within [`tolerance`] of the optimal length.
+    pub matches: bool,
+}
+
+/// Run every query with A* on `grid` (one reused search arena) and compare with the optimal lengths.
+pub fn run_queries(grid: &OccupancyGrid, queries: &[Query]) -> Vec<QueryResult> {
+    let mut arena = crate::astar::SearchArena::new();
+    let mut path = Vec::new();
+    queries
+        .iter()
+        .enumerate()
+        .map(|(query, q)| {
+            let started = std::time::Instant::now();
+            let found = arena.search(grid, q.start, q.goal, &mut path);
+            let time_s = started.elapsed().as_secs_f64();
+            let (length, expansions) = match found {
+                Ok(stats) => (Some(stats.length_cells), stats.expansions),
+                Err(crate::astar::SearchError::Unreachable { expansions }) => (None, expansions),
+                Err(_) => (None, 0),
+            };
+            let matches = length.is_some_and(|l| (l - q.optimal_length).abs() <= tolerance(q.optimal_length));
+            QueryResult {
+                query,
+                optimal_length: q.optimal_length,
+                length,
+                expansions,
+                time_s,
+                matches,
+            }
+        })
+        .collect()
+}

@@ -1,0 +1,58 @@
+//! The `semnav` command: argument parsing and printing only; the work is in the library crates.
+
+mod movingai;
+mod plan;
+
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+
+/// Semantic navigation for low-cost robots: A* candidates, a language model's choice, safe execution.
+#[derive(Parser)]
+#[command(name = "semnav", version, about)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Plan the candidate paths of a scenario's first stage and print their metrics.
+    Plan(plan::PlanArgs),
+    /// Run every query of a Moving AI scenario file and compare with the optimal lengths.
+    Movingai(movingai::MovingAiArgs),
+}
+
+/// Exit status for bad input (a malformed scenario or map), as for usage errors.
+const EXIT_BAD_INPUT: u8 = 2;
+
+/// An error caused by the user's input rather than by the program or the system.
+#[derive(Debug)]
+struct BadInput(anyhow::Error);
+
+impl std::fmt::Display for BadInput {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{:#}", self.0)
+    }
+}
+
+impl std::error::Error for BadInput {}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Plan(args) => plan::run(&args),
+        Command::Movingai(args) => movingai::run(&args),
+    };
+    match result {
+        Ok(code) => code,
+        Err(e) => {
+            eprintln!("error: {e:#}");
+            if e.downcast_ref::<BadInput>().is_some() {
+                ExitCode::from(EXIT_BAD_INPUT)
+            } else {
+                ExitCode::FAILURE
+            }
+        }
+    }
+}
