@@ -49,8 +49,15 @@ pub fn run(args: &PlanArgs) -> anyhow::Result<ExitCode> {
     } else {
         print_table(&scenario, &args.scenario, &set);
     }
-    if args.png.is_some() {
-        anyhow::bail!("--png: not yet wired");
+    if let Some(png) = &args.png {
+        let options = semnav_viz::RenderOptions { title: Some(scenario.name.clone()), ..Default::default() };
+        let pixmap = semnav_viz::render_plan(&scenario.scene, &planner, &set, &options)?;
+        semnav_viz::save_png(&pixmap, png).with_context(|| format!("writing {}", png.display()))?;
+        if args.json {
+            eprintln!("wrote {}", png.display());
+        } else {
+            println!("wrote {}", png.display());
+        }
     }
     Ok(ExitCode::SUCCESS)
 }
