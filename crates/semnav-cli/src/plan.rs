@@ -50,7 +50,10 @@ pub fn run(args: &PlanArgs) -> anyhow::Result<ExitCode> {
         print_table(&scenario, &args.scenario, &set);
     }
     if let Some(png) = &args.png {
-        let options = semnav_viz::RenderOptions { title: Some(scenario.name.clone()), ..Default::default() };
+        let options = semnav_viz::RenderOptions {
+            title: Some(scenario.name.clone()),
+            ..Default::default()
+        };
         let pixmap = semnav_viz::render_plan(&scenario.scene, &planner, &set, &options)?;
         semnav_viz::save_png(&pixmap, png).with_context(|| format!("writing {}", png.display()))?;
         if args.json {

@@ -15,7 +15,8 @@ use crate::scene::{Goal, PlannerConfig, Scene};
 pub struct PathMetrics {
     /// Length of the smoothed path, metres.
     pub length_m: f64,
-    /// Heading changes larger than the configured threshold.
+    /// Heading changes larger than the configured threshold; a bend of segments shorter than the
+    /// footprint's diameter counts once.
     pub turns: usize,
     /// Smallest clearance from the footprint's edge along the path, metres (`None`: no obstacle at all).
     pub min_clearance_m: Option<f64>,
@@ -195,7 +196,7 @@ fn measure(
     let buffer_m = path.buffer_cells as f64 * res;
     PathMetrics {
         length_m: metrics::length_m(wp),
-        turns: metrics::turns(wp, config.turn_threshold_deg),
+        turns: metrics::turns(wp, config.turn_threshold_deg, 2.0 * r),
         min_clearance_m: clearance.map(|c| c.0),
         mean_clearance_m: clearance.map(|c| c.1),
         obstacles_near_path: metrics::obstacles_near_path(&scene.obstacles, wp, r, config.near_path_m),

@@ -15,26 +15,36 @@ pub fn length_m(waypoints: &[Point2]) -> f64 {
     waypoints.windows(2).map(|w| w[0].distance(w[1])).sum()
 }
 
-/// Number of waypoints where the heading changes by more than `threshold_deg`.
-pub fn turns(waypoints: &[Point2], threshold_deg: f64) -> usize {
-    let headings: Vec<f64> = waypoints
+/// Number of turns: places where the heading changes by more than `threshold_deg`. A bend made of
+/// several vertices joined by segments shorter than `merge_within_m` is one manoeuvre: its heading
+/// changes are summed (with sign) and it counts once, if the sum exceeds the threshold.
+pub fn turns(waypoints: &[Point2], threshold_deg: f64, merge_within_m: f64) -> usize {
+    let segments: Vec<(f64, f64)> = waypoints
         .windows(2)
-        .filter(|w| w[0].distance(w[1]) > 0.0)
-        .map(|w| {
-            let d = w[1].minus(w[0]);
-            d.y.atan2(d.x)
-        })
+        .map(|w| w[1].minus(w[0]))
+        .filter(|d| d.norm() > 0.0)
+        .map(|d| (d.y.atan2(d.x), d.norm()))
         .collect();
-    headings
-        .windows(2)
-        .filter(|h| {
-            let mut delta = (h[1] - h[0]).abs() % std::f64::consts::TAU;
-            if delta > std::f64::consts::PI {
-                delta = std::f64::consts::TAU - delta;
+    let mut count = 0;
+    let mut bend_rad = 0.0;
+    for k in 1..segments.len() {
+        let mut delta = segments[k].0 - segments[k - 1].0;
+        if delta > std::f64::consts::PI {
+            delta -= std::f64::consts::TAU;
+        } else if delta < -std::f64::consts::PI {
+            delta += std::f64::consts::TAU;
+        }
+        bend_rad += delta;
+        // The bend goes on through the next vertex if the segment to it is short.
+        let continues = k + 1 < segments.len() && segments[k].1 < merge_within_m;
+        if !continues {
+            if bend_rad.abs().to_degrees() > threshold_deg {
+                count += 1;
             }
-            delta.to_degrees() > threshold_deg
-        })
-        .count()
+            bend_rad = 0.0;
+        }
+    }
+    count
 }
 
 /// Points along a polyline no more than `step_m` apart, both ends included.
@@ -226,7 +236,29 @@ mod tests {
     fn turns_and_length() {
         let p = |x, y| Point2::new(x, y);
         let zig = [p(0.0, 0.0), p(1.0, 0.0), p(1.0, 1.0), p(1.1, 2.0)];
-        assert_eq!(turns(&zig, 15.0), 1, "90 degrees counts, ~6 degrees does not");
+        assert_eq!(
+            turns(&zig, 15.0, 0.0),
+            1,
+            "90 degrees counts, ~6 degrees does not"
+        );
+        // A quarter circle in five short facets: four 18-degree changes unmerged, one 90-degree bend merged.
+        let arc: Vec<Point2> = (0..=6)
+            .map(|k| {
+                let a = (k.min(5) as f64) * std::f64::consts::FRAC_PI_2 / 5.0;
+                if k == 6 {
+                    p(1.0, 2.0)
+                } else {
+                    p(a.sin(), 1.0 - a.cos())
+                }
+            })
+            .collect();
+        let arc = [vec![p(-1.0, 0.0)], arc].concat();
+        assert_eq!(
+            turns(&arc, 15.0, 0.0),
+            4,
+            "18-degree changes count, the 9-degree ends do not"
+        );
+        assert_eq!(turns(&arc, 15.0, 0.5), 1);
         assert!((length_m(&zig[..3]) - 2.0).abs() < 1e-12);
         let s = samples(&[p(0.0, 0.0), p(1.0, 0.0)], 0.3);
         assert_eq!(s.len(), 5);

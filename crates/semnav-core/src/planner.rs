@@ -8,7 +8,7 @@ use crate::grid::{Cell, OccupancyGrid};
 use crate::inflation::InflatedMap;
 use crate::raster::rasterize;
 use crate::scene::Scene;
-use crate::smooth::smooth;
+use crate::smooth::{segment_clear, smooth};
 
 /// Why a point-to-point plan failed.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, thiserror::Error)]
@@ -43,8 +43,8 @@ impl PlanError {
 pub struct PlannedPath {
     /// The buffer it was planned with, cells.
     pub buffer_cells: u32,
-    /// Waypoints in the world frame: the exact start, the smoothed path's corner cells' centres, the
-    /// exact goal.
+    /// Waypoints in the world frame: the exact start, the centres of the smoothed path's corner cells,
+    /// the exact goal.
     pub waypoints_m: Vec<Point2>,
     /// The A* cell path, row-major indices from start to goal.
     pub cells: Vec<usize>,
@@ -113,13 +113,27 @@ impl Planner {
                 SearchError::Unreachable { expansions } => PlanError::Unreachable { expansions },
             })?;
         let corners = smooth(&map, &self.scratch);
-        let mut waypoints_m = Vec::with_capacity(corners.len());
+        // The exact start, the smoothed corners' centres, the exact goal. The inner segments passed the
+        // line-of-sight check; an end segment that would not (the exact point is off its cell's centre)
+        // goes through the end cell's centre instead, and that short leg stays inside the end cell.
+        let centre = |i: usize| self.grid.center_m(self.grid.cell(i));
+        let res = self.grid.resolution_m();
+        let origin = self.grid.origin_m();
+        let in_cells = |p: Point2| [(p.x - origin.x) / res, (p.y - origin.y) / res];
+        let mut waypoints_m = Vec::with_capacity(corners.len() + 2);
         waypoints_m.push(from);
-        let inner = corners.len().saturating_sub(1);
-        for &i in corners.iter().take(inner).skip(1) {
-            waypoints_m.push(self.grid.center_m(self.grid.cell(i)));
+        let inner = &corners[1..corners.len().saturating_sub(1)];
+        let first_inner = inner.first().map_or(to, |&i| centre(i));
+        if !segment_clear(&map, in_cells(from), in_cells(first_inner)) {
+            waypoints_m.push(centre(corners[0]));
+        }
+        waypoints_m.extend(inner.iter().map(|&i| centre(i)));
+        let last_inner = waypoints_m.last().copied().unwrap_or(from);
+        if corners.len() > 1 && !segment_clear(&map, in_cells(last_inner), in_cells(to)) {
+            waypoints_m.push(centre(corners[corners.len() - 1]));
         }
         waypoints_m.push(to);
+        waypoints_m.dedup();
         Ok(PlannedPath {
             buffer_cells,
             waypoints_m,
