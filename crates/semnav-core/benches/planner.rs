@@ -3,8 +3,8 @@
 //! paper-size arena and on a 20 m warehouse at 1 cm.
 //!
 //! Run with `cargo bench -p semnav-core --bench planner`. After criterion's own report, a summary table
-//! (medians of repeated whole-suite runs made in this same process) prints time per query, expansions
-//! per query and the speed ratio to the baseline.
+//! (every query of each map once per planner, in this same process) prints the mean time per query,
+//! expansions per query and the speed ratio to the baseline.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
 use std::cell::Cell as StdCell;
@@ -177,18 +177,43 @@ fn candidate_set(scene: &Scene, config: &PlannerConfig) -> usize {
     set.candidates.len()
 }
 
+/// Time per query: each iteration runs the next query of the file, cycling, so the estimate is the mean
+/// over the queries visited (the summary below runs every query once).
 fn bench_astar(c: &mut Criterion) {
     for name in ["Berlin_0_512", "maze512-8-0"] {
         let (grid, queries) = load(name);
         let mut group = c.benchmark_group(format!("astar/{name}"));
-        group.throughput(Throughput::Elements(queries.len() as u64));
+        group.throughput(Throughput::Elements(1));
         group.sample_size(10);
         let mut arena = SearchArena::new();
         let mut path = Vec::new();
+        let mut next = 0usize;
         group.bench_function("semnav", |b| {
-            b.iter(|| run_ours(&grid, &queries, &mut arena, &mut path))
+            b.iter_custom(|iters| {
+                let started = Instant::now();
+                for _ in 0..iters {
+                    run_ours(
+                        &grid,
+                        std::slice::from_ref(&queries[next % queries.len()]),
+                        &mut arena,
+                        &mut path,
+                    );
+                    next += 1;
+                }
+                started.elapsed()
+            })
         });
-        group.bench_function("pathfinding", |b| b.iter(|| run_baseline(&grid, &queries)));
+        let mut next = 0usize;
+        group.bench_function("pathfinding", |b| {
+            b.iter_custom(|iters| {
+                let started = Instant::now();
+                for _ in 0..iters {
+                    run_baseline(&grid, std::slice::from_ref(&queries[next % queries.len()]));
+                    next += 1;
+                }
+                started.elapsed()
+            })
+        });
         group.finish();
     }
 }
@@ -224,11 +249,11 @@ fn median_of<F: FnMut()>(runs: usize, mut f: F) -> Duration {
     times[runs / 2]
 }
 
-/// The summary table: both planners timed in this process, on the same queries, medians of 5 runs.
+/// The summary table: both planners on every query of each map, once each, in this process.
 fn summary() {
-    println!("\nsummary (median of 5 whole-suite runs, this process)");
+    println!("\nsummary: every query once per planner, this process");
     println!(
-        "{:<14} {:>7} {:>14} {:>14} {:>12} {:>12} {:>7}",
+        "{:<14} {:>7} {:>14} {:>16} {:>11} {:>11} {:>7}",
         "map", "queries", "semnav/query", "baseline/query", "exp semnav", "exp base", "ratio"
     );
     for name in ["Berlin_0_512", "maze512-8-0"] {
@@ -236,16 +261,14 @@ fn summary() {
         let mut arena = SearchArena::new();
         let mut path = Vec::new();
         let n = queries.len() as f64;
+        let started = Instant::now();
         let ours_exp = run_ours(&grid, &queries, &mut arena, &mut path);
+        let ours = started.elapsed();
+        let started = Instant::now();
         let base_exp = run_baseline(&grid, &queries);
-        let ours = median_of(5, || {
-            run_ours(&grid, &queries, &mut arena, &mut path);
-        });
-        let base = median_of(5, || {
-            run_baseline(&grid, &queries);
-        });
+        let base = started.elapsed();
         println!(
-            "{:<14} {:>7} {:>11.1} us {:>11.1} us {:>12.0} {:>12.0} {:>6.2}x",
+            "{:<14} {:>7} {:>11.1} us {:>13.1} us {:>11.0} {:>11.0} {:>6.2}x",
             name,
             queries.len(),
             ours.as_secs_f64() * 1e6 / n,

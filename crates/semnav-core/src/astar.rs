@@ -2,15 +2,16 @@
 //!
 //! Costs are integers: a straight move costs [`STRAIGHT_COST`] = 2^32 and a diagonal move
 //! [`DIAGONAL_COST`] = round(2^32 * sqrt 2), so sums are exact and the octile heuristic with the same two
-//! integers is consistent. Ties on f are broken toward the larger g (deeper nodes), which cuts expansions
-//! on open maps. A diagonal move needs both orthogonal neighbours passable (no corner cutting).
+//! integers is consistent, so f never decreases from one expansion to the next and a radix heap serves as
+//! the exact open list. Ties on f go to the cell pushed last (deeper), which cuts expansions on open maps. A diagonal move needs both orthogonal neighbours passable (no corner cutting).
 //!
 //! [`SearchArena`] keeps every buffer between queries: after the first query on a grid of a given size, a
 //! search allocates nothing (the caller provides the output path vector). Per-node state is invalidated by
 //! a generation counter, not by clearing.
 
-use std::cmp::Ordering;
-use std::collections::BinaryHeap;
+use std::cmp::Reverse;
+
+use radix_heap::RadixHeapMap;
 
 use crate::grid::{Cell, OccupancyGrid};
 
@@ -69,24 +70,16 @@ pub struct SearchStats {
     pub expansions: usize,
 }
 
-#[derive(Clone, Copy, PartialEq, Eq)]
-struct Entry {
-    f: u64,
+/// Per-cell search state, kept together so a relaxation touches one cache line.
+#[derive(Debug, Clone, Copy, Default)]
+struct Node {
+    /// Best known cost from the start (valid when `seen` is the current generation).
     g: u64,
-    index: u32,
-}
-
-impl Ord for Entry {
-    fn cmp(&self, other: &Self) -> Ordering {
-        // BinaryHeap is a max-heap: smallest f first, then largest g.
-        other.f.cmp(&self.f).then(self.g.cmp(&other.g))
-    }
-}
-
-impl PartialOrd for Entry {
-    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
-        Some(self.cmp(other))
-    }
+    /// Row-major index of the predecessor on that best path.
+    parent: u32,
+    /// `2 * generation` once the search of that generation reached this cell, `2 * generation + 1`
+    /// once it expanded it (closed: with a consistent heuristic its g is then final).
+    seen: u32,
 }
 
 /// Octile distance with the search's integer costs.
@@ -98,18 +91,21 @@ pub fn octile_cost(a: Cell, b: Cell) -> u64 {
 }
 
 /// Reusable state for A* searches on grids of up to a given size.
-#[derive(Debug, Default)]
+#[derive(Default)]
 pub struct SearchArena {
-    g: Vec<u64>,
-    parent: Vec<u32>,
-    seen: Vec<u32>,
+    nodes: Vec<Node>,
     generation: u32,
-    heap: BinaryHeap<Entry>,
+    /// The open list: a radix heap keyed on f, exact for the monotone pops of a consistent heuristic;
+    /// among equal f the last pushed (deepest) cell comes first.
+    open: RadixHeapMap<Reverse<u64>, u32>,
 }
 
-impl std::fmt::Debug for Entry {
+impl std::fmt::Debug for SearchArena {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "Entry({}, f={}, g={})", self.index, self.f, self.g)
+        f.debug_struct("SearchArena")
+            .field("cells", &self.nodes.len())
+            .field("generation", &self.generation)
+            .finish()
     }
 }
 
@@ -120,17 +116,15 @@ impl SearchArena {
     }
 
     fn prepare(&mut self, cells: usize) {
-        if self.g.len() < cells {
-            self.g.resize(cells, 0);
-            self.parent.resize(cells, 0);
-            self.seen.resize(cells, 0);
+        if self.nodes.len() < cells {
+            self.nodes.resize(cells, Node::default());
         }
-        if self.generation == u32::MAX {
-            self.seen.fill(0);
+        if self.generation >= u32::MAX / 2 - 1 {
+            self.nodes.iter_mut().for_each(|n| n.seen = 0);
             self.generation = 0;
         }
         self.generation += 1;
-        self.heap.clear();
+        self.open.clear();
     }
 
     /// Shortest 8-connected path from `start` to `goal` on `map`, written to `path` as row-major cell
@@ -152,24 +146,27 @@ impl SearchArena {
             return Err(SearchError::GoalBlocked);
         }
         self.prepare(w * h);
-        let generation = self.generation;
+        let open = 2 * self.generation;
+        let closed = open + 1;
         let start_index = start.y * w + start.x;
         let goal_index = goal.y * w + goal.x;
-        self.g[start_index] = 0;
-        self.seen[start_index] = generation;
-        self.parent[start_index] = start_index as u32;
-        self.heap.push(Entry {
-            f: octile_cost(start, goal),
+        self.nodes[start_index] = Node {
             g: 0,
-            index: start_index as u32,
-        });
+            parent: start_index as u32,
+            seen: open,
+        };
+        let h_start = octile_cost(start, goal);
+        self.open.push(Reverse(h_start), start_index as u32);
         let mut expansions = 0usize;
 
-        while let Some(Entry { g, index, .. }) = self.heap.pop() {
+        while let Some((_, index)) = self.open.pop() {
             let i = index as usize;
-            if g > self.g[i] {
-                continue; // stale entry: a cheaper one was already expanded
+            let node = &mut self.nodes[i];
+            if node.seen == closed {
+                continue; // a duplicate entry: the cell was expanded with its best g already
             }
+            node.seen = closed;
+            let g = node.g;
             if i == goal_index {
                 return Ok(self.finish(i, start_index, w, g, expansions, path));
             }
@@ -180,18 +177,7 @@ impl SearchArena {
             let down = y > 0 && map.passable(i - w);
             let up = y + 1 < h && map.passable(i + w);
             let mut relax = |n: usize, nx: usize, ny: usize, step: u64| {
-                let ng = g + step;
-                if self.seen[n] != generation || ng < self.g[n] {
-                    self.seen[n] = generation;
-                    self.g[n] = ng;
-                    self.parent[n] = index;
-                    let f = ng + octile_cost(Cell { x: nx, y: ny }, goal);
-                    self.heap.push(Entry {
-                        f,
-                        g: ng,
-                        index: n as u32,
-                    });
-                }
+                self.relax(n, Cell { x: nx, y: ny }, g + step, index, open, goal);
             };
             if left {
                 relax(i - 1, x - 1, y, STRAIGHT_COST);
@@ -221,6 +207,22 @@ impl SearchArena {
         Err(SearchError::Unreachable { expansions })
     }
 
+    /// Offer cell `n` (at `cell`) a path of cost `g` through `parent`.
+    #[inline(always)]
+    fn relax(&mut self, n: usize, cell: Cell, g: u64, parent: u32, open: u32, goal: Cell) {
+        let node = &mut self.nodes[n];
+        let closed = open + 1;
+        if node.seen == closed || (node.seen == open && g >= node.g) {
+            return;
+        }
+        *node = Node {
+            g,
+            parent,
+            seen: open,
+        };
+        self.open.push(Reverse(g + octile_cost(cell, goal)), n as u32);
+    }
+
     fn finish(
         &self,
         goal: usize,
@@ -234,7 +236,7 @@ impl SearchArena {
         path.push(at);
         let mut diagonals = 0u64;
         while at != start {
-            let prev = self.parent[at] as usize;
+            let prev = self.nodes[at].parent as usize;
             if at % width != prev % width && at / width != prev / width {
                 diagonals += 1;
             }
