@@ -1,10 +1,11 @@
 //! Planner benchmarks: A* on Moving AI maps against the `pathfinding` crate's `astar` on the same
 //! queries (the baseline), the distance transform on 1024 x 1024, and full candidate sets on the
-//! paper-size arena and on a 20 m warehouse at 1 cm.
+//! paper-size arena (`examples/toxic-spill.yaml`) and on a 20 m warehouse at 1 cm
+//! (`examples/warehouse.yaml`).
 //!
 //! Run with `cargo bench -p semnav-core --bench planner`. After criterion's own report, a summary table
 //! (every query of each map once per planner, in this same process) prints the mean time per query,
-//! expansions per query and the speed ratio to the baseline.
+//! expansions per query and the speed ratio to the baseline; a name filter skips the summary.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
 use std::cell::Cell as StdCell;
@@ -16,12 +17,11 @@ use criterion::{criterion_group, Criterion, Throughput};
 use semnav_core::astar::{octile_cost, SearchArena, DIAGONAL_COST, STRAIGHT_COST};
 use semnav_core::candidates::plan_candidates;
 use semnav_core::distance::{Border, DistanceField};
-use semnav_core::geometry::{Point2, Shape};
 use semnav_core::grid::{Cell, OccupancyGrid};
 use semnav_core::movingai::{self, Query};
 use semnav_core::planner::Planner;
 use semnav_core::scenario::{self, ParseOptions};
-use semnav_core::scene::{Arena, Footprint, Goal, Obstacle, PlannerConfig, Pose2, Robot, Scene};
+use semnav_core::scene::{PlannerConfig, Scene};
 
 fn data_dir() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/data/movingai")
@@ -98,69 +98,9 @@ fn run_baseline(grid: &OccupancyGrid, queries: &[Query]) -> usize {
     expansions.get()
 }
 
-/// A 20 m x 20 m warehouse at 1 cm: rows of 4 m x 0.8 m shelves with 1.6 m aisles, pillars, two goals.
-fn warehouse() -> (Scene, PlannerConfig) {
-    let mut obstacles = Vec::new();
-    for row in 0..8 {
-        for col in 0..3 {
-            obstacles.push(Obstacle {
-                id: format!("shelf-{row}-{col}"),
-                shape: Shape::Rect {
-                    center: Point2::new(3.5 + col as f64 * 6.0, 2.0 + row as f64 * 2.4),
-                    size: [4.0, 0.8],
-                    angle_rad: 0.0,
-                },
-                label: Some("shelf".into()),
-            });
-        }
-    }
-    for k in 0..6 {
-        obstacles.push(Obstacle {
-            id: format!("pillar-{k}"),
-            shape: Shape::Circle {
-                center: Point2::new(0.6 + k as f64 * 3.7, 19.2),
-                radius_m: 0.25,
-            },
-            label: None,
-        });
-    }
-    let scene = Scene {
-        arena: Arena {
-            size_m: [20.0, 20.0],
-            resolution_m: 0.01,
-        },
-        robot: Robot {
-            pose: Pose2 {
-                position: Point2::new(0.5, 0.5),
-                heading_rad: 0.0,
-            },
-            footprint: Footprint::Circle { radius_m: 0.3 },
-        },
-        obstacles,
-        goals: vec![
-            Goal {
-                id: "dock".into(),
-                position: Point2::new(19.3, 18.5),
-                label: Some("charging dock".into()),
-            },
-            Goal {
-                id: "bay".into(),
-                position: Point2::new(12.5, 10.4),
-                label: Some("loading bay".into()),
-            },
-        ],
-    };
-    (
-        scene,
-        PlannerConfig {
-            buffers_cells: vec![0, 20],
-            ..PlannerConfig::default()
-        },
-    )
-}
-
-fn paper_arena() -> (Scene, PlannerConfig) {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/toxic-spill.yaml");
+/// An example scenario's scene and planner settings.
+fn example(name: &str) -> (Scene, PlannerConfig) {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("../../examples/{name}.yaml"));
     let s = scenario::load(&path, &ParseOptions::default()).unwrap();
     (s.scene, s.planner)
 }
@@ -226,11 +166,11 @@ fn bench_edt(c: &mut Criterion) {
 }
 
 fn bench_candidates(c: &mut Criterion) {
-    let (paper, paper_config) = paper_arena();
+    let (paper, paper_config) = example("toxic-spill");
     c.bench_function("candidates/paper-arena-1m-1cm", |b| {
         b.iter(|| candidate_set(&paper, &paper_config))
     });
-    let (wh, wh_config) = warehouse();
+    let (wh, wh_config) = example("warehouse");
     let mut group = c.benchmark_group("candidates");
     group.sample_size(10);
     group.bench_function("warehouse-20m-1cm", |b| b.iter(|| candidate_set(&wh, &wh_config)));
@@ -283,7 +223,7 @@ fn summary() {
         black_box(DistanceField::new(&grid, Border::Open));
     });
     println!("edt 1024x1024: {:.2} ms", edt.as_secs_f64() * 1e3);
-    let (paper, paper_config) = paper_arena();
+    let (paper, paper_config) = example("toxic-spill");
     let t = median_of(101, || {
         black_box(candidate_set(&paper, &paper_config));
     });
@@ -292,7 +232,7 @@ fn summary() {
         candidate_set(&paper, &paper_config),
         t.as_secs_f64() * 1e3
     );
-    let (wh, wh_config) = warehouse();
+    let (wh, wh_config) = example("warehouse");
     let t = median_of(5, || {
         black_box(candidate_set(&wh, &wh_config));
     });
@@ -308,5 +248,9 @@ criterion_group!(benches, bench_astar, bench_edt, bench_candidates);
 fn main() {
     benches();
     Criterion::default().configure_from_args().final_summary();
-    summary();
+    // A name filter (`cargo bench --bench planner -- edt`) runs just those benchmarks, without the summary.
+    let filtered = std::env::args().skip(1).any(|a| !a.starts_with('-'));
+    if !filtered {
+        summary();
+    }
 }

@@ -201,7 +201,7 @@ fn measure(
         mean_clearance_m: clearance.map(|c| c.1),
         obstacles_near_path: metrics::obstacles_near_path(&scene.obstacles, wp, r, config.near_path_m),
         obstacles_near_goal,
-        narrowest_passage: metrics::narrowest_passage(planner.grid(), wp),
+        narrowest_passage: metrics::narrowest_passage(planner.grid(), planner.field(), wp),
         route_changed_by_buffer: deviation.map(|d| d > 1.5 * buffer_m + 2.0 * res),
         deviation_from_tightest_m: deviation,
         expansions: path.search.expansions,

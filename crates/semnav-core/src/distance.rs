@@ -4,7 +4,8 @@
 //!
 //! Inflation for any footprint and buffer is a threshold on this field (see [`crate::inflation`]); no
 //! per-obstacle dilation is ever done. The first pass (along columns) is a pair of sweeps over whole rows,
-//! so it runs over contiguous memory; the second pass is the 1D lower envelope of parabolas on each row.
+//! so it runs over contiguous memory; the second pass is the 1D lower envelope of parabolas on each row,
+//! shared out over the machine's cores for large grids.
 
 use crate::grid::OccupancyGrid;
 
@@ -29,6 +30,11 @@ pub struct DistanceField {
     dist_sq_cells: Vec<u32>,
 }
 
+/// Grids with at least this many cells run the row pass on several threads.
+const PARALLEL_MIN_CELLS: usize = 1 << 18;
+/// At most this many threads.
+const MAX_WORKERS: usize = 8;
+
 /// Column distances larger than this are "none in this column"; small enough that squaring stays exact.
 const NONE_IN_COLUMN: u32 = u32::MAX / 4;
 
@@ -50,10 +56,38 @@ impl DistanceField {
         blocked: impl Fn(usize) -> bool,
     ) -> Self {
         let mut dist = vec![0u32; width * height];
+        if width == 0 || height == 0 {
+            return DistanceField {
+                width,
+                height,
+                resolution_m,
+                dist_sq_cells: dist,
+            };
+        }
         column_pass(&mut dist, width, height, border, blocked);
-        let mut scratch = RowScratch::new(width);
-        for row in dist.chunks_exact_mut(width) {
-            row_pass(row, border, &mut scratch);
+        // Rows are independent: large grids share them out over the cores.
+        let workers = if dist.len() >= PARALLEL_MIN_CELLS {
+            std::thread::available_parallelism()
+                .map_or(1, |n| n.get())
+                .min(MAX_WORKERS)
+        } else {
+            1
+        };
+        let row_passes = |chunk: &mut [u32]| {
+            let mut scratch = RowScratch::new(width);
+            for row in chunk.chunks_exact_mut(width) {
+                row_pass(row, border, &mut scratch);
+            }
+        };
+        if workers == 1 {
+            row_passes(&mut dist);
+        } else {
+            let rows_per_worker = height.div_ceil(workers);
+            std::thread::scope(|scope| {
+                for chunk in dist.chunks_mut(rows_per_worker * width) {
+                    scope.spawn(|| row_passes(chunk));
+                }
+            });
         }
         DistanceField {
             width,
@@ -145,79 +179,75 @@ fn column_pass(
     }
 }
 
+/// The lower envelope of one row's parabolas: positions, their values, and where each begins, as the
+/// fraction `z_num / z_den` (kept as a fraction so that the hot loop multiplies instead of dividing).
 struct RowScratch {
-    /// Squared column distances of the row (the sampled function).
-    f: Vec<u64>,
-    /// Positions of the parabolas in the lower envelope.
     v: Vec<i64>,
-    /// Their f values.
     fv: Vec<u64>,
-    /// Boundaries between envelope parabolas.
-    z: Vec<f64>,
+    /// `fv + v * v`, as used by every intersection with parabola k.
+    lifted: Vec<f64>,
+    z_num: Vec<f64>,
+    z_den: Vec<f64>,
 }
 
 impl RowScratch {
     fn new(width: usize) -> Self {
         RowScratch {
-            f: vec![0; width],
             v: vec![0; width + 2],
             fv: vec![0; width + 2],
-            z: vec![0.0; width + 3],
+            lifted: vec![0.0; width + 2],
+            z_num: vec![0.0; width + 2],
+            z_den: vec![1.0; width + 2],
         }
     }
 }
 
 /// Replace a row of column distances by exact squared Euclidean distances (the 1D transform of
-/// Felzenszwalb and Huttenlocher applied to the squared column distances).
+/// Felzenszwalb and Huttenlocher applied to the squared column distances). With a blocked border the
+/// virtual cells at -1 and `width` are sites of value 0. Intersections are compared as fractions of
+/// integers held in `f64` (exact up to 2^53, i.e. for any grid within the scenario size limit).
 fn row_pass(row: &mut [u32], border: Border, s: &mut RowScratch) {
     let n = row.len() as i64;
-    for (f, &g) in s.f.iter_mut().zip(row.iter()) {
-        *f = if g >= NONE_IN_COLUMN {
-            u64::MAX
-        } else {
-            (g as u64) * (g as u64)
-        };
-    }
-    let mut k: usize = 0;
+    let (first, last) = match border {
+        Border::Blocked => (-1, n),
+        Border::Open => (0, n - 1),
+    };
+    // The envelope is v[0..count]; parabola k starts at z[k] (z[0] is minus infinity).
     let mut count = 0usize;
-    let mut push = |q: i64, fq: u64, s: &mut RowScratch| {
-        if fq == u64::MAX {
-            return;
+    for q in first..=last {
+        let fq = if q < 0 || q >= n {
+            0
+        } else {
+            let g = row[q as usize];
+            if g >= NONE_IN_COLUMN {
+                continue;
+            }
+            g as u64 * g as u64
+        };
+        let a = fq as f64 + (q * q) as f64;
+        while count > 0 {
+            let k = count - 1;
+            let num = a - s.lifted[k];
+            let den = (2 * (q - s.v[k])) as f64;
+            // The new parabola hides parabola k if it takes over at or before where k began.
+            if k > 0 && num * s.z_den[k] <= s.z_num[k] * den {
+                count -= 1;
+                continue;
+            }
+            s.v[count] = q;
+            s.fv[count] = fq;
+            s.lifted[count] = a;
+            s.z_num[count] = num;
+            s.z_den[count] = den;
+            count += 1;
+            break;
         }
         if count == 0 {
             s.v[0] = q;
             s.fv[0] = fq;
-            s.z[0] = f64::NEG_INFINITY;
-            s.z[1] = f64::INFINITY;
+            s.lifted[0] = a;
             count = 1;
-            return;
         }
-        let a = fq as f64 + (q * q) as f64;
-        loop {
-            let vk = s.v[k];
-            let sep = (a - (s.fv[k] as f64 + (vk * vk) as f64)) / (2 * (q - vk)) as f64;
-            if sep <= s.z[k] {
-                // The parabola at v[k] is hidden by the new one; k > 0 here since z[0] is -inf.
-                k -= 1;
-                continue;
-            }
-            k += 1;
-            s.v[k] = q;
-            s.fv[k] = fq;
-            s.z[k] = sep;
-            s.z[k + 1] = f64::INFINITY;
-            break;
-        }
-    };
-    if border == Border::Blocked {
-        push(-1, 0, s);
-    }
-    for q in 0..n {
-        let fq = s.f[q as usize];
-        push(q, fq, s);
-    }
-    if border == Border::Blocked {
-        push(n, 0, s);
     }
     if count == 0 {
         row.fill(FAR_SQ);
@@ -226,12 +256,11 @@ fn row_pass(row: &mut [u32], border: Border, s: &mut RowScratch) {
     let mut j = 0usize;
     for (x, out) in row.iter_mut().enumerate() {
         let xf = x as f64;
-        while s.z[j + 1] < xf {
+        while j + 1 < count && s.z_num[j + 1] < xf * s.z_den[j + 1] {
             j += 1;
         }
         let d = x as i64 - s.v[j];
-        let value = (d * d) as u64 + s.fv[j];
-        *out = value.min(FAR_SQ as u64 - 1) as u32;
+        *out = ((d * d) as u64 + s.fv[j]).min(FAR_SQ as u64 - 1) as u32;
     }
 }
 
@@ -292,7 +321,7 @@ mod tests {
         let walled = DistanceField::from_blocked(5, 4, 0.1, Border::Blocked, |_| false);
         assert_eq!(walled.dist_sq_cells(0), 1);
         assert_eq!(
-            walled.dist_sq_cells(2 + 5 * 1),
+            walled.dist_sq_cells(5 + 2), // row 1 of width 5, column 2
             4,
             "(2,1): two cells from the bottom and left walls"
         );

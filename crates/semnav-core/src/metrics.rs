@@ -108,7 +108,11 @@ pub const PASSAGE_RAY_CAP_M: f64 = 1.0;
 /// The narrowest passage along the path: at samples one cell apart, rays cast both ways perpendicular to
 /// the path until they meet an occupied cell (or leave the grid: the arena wall); the width is the sum of
 /// both rays. Samples where a ray goes further than [`PASSAGE_RAY_CAP_M`] are skipped; `None` if all are.
-pub fn narrowest_passage(grid: &OccupancyGrid, waypoints: &[Point2]) -> Option<Passage> {
+pub fn narrowest_passage(
+    grid: &OccupancyGrid,
+    field: &DistanceField,
+    waypoints: &[Point2],
+) -> Option<Passage> {
     let res = grid.resolution_m();
     let mut best: Option<Passage> = None;
     for seg in waypoints.windows(2) {
@@ -119,8 +123,8 @@ pub fn narrowest_passage(grid: &OccupancyGrid, waypoints: &[Point2]) -> Option<P
         }
         let normal = Point2::new(-d.y / len, d.x / len);
         for p in samples(&[seg[0], seg[1]], res) {
-            let left = ray_to_blocked(grid, p, normal);
-            let right = ray_to_blocked(grid, p, normal.scale(-1.0));
+            let left = ray_to_blocked(grid, field, p, normal);
+            let right = ray_to_blocked(grid, field, p, normal.scale(-1.0));
             if let (Some(l), Some(r)) = (left, right) {
                 let width_m = l + r;
                 if best.is_none_or(|b| width_m < b.width_m) {
@@ -136,15 +140,27 @@ pub fn narrowest_passage(grid: &OccupancyGrid, waypoints: &[Point2]) -> Option<P
 }
 
 /// Distance from `from` along unit `dir` to the first occupied cell or the grid's edge, metres; `None`
-/// beyond [`PASSAGE_RAY_CAP_M`]. Marched at a quarter cell, so accurate to that.
-fn ray_to_blocked(grid: &OccupancyGrid, from: Point2, dir: Point2) -> Option<f64> {
-    let step = grid.resolution_m() / 4.0;
+/// beyond [`PASSAGE_RAY_CAP_M`]. Sphere tracing on the distance field: from a point whose cell is `d`
+/// cells from the nearest occupied cell's centre, nothing occupied lies within `d - sqrt 2` cells, so the
+/// ray jumps that far less a little; near obstacles it creeps a quarter cell at a time, which is also
+/// its accuracy.
+fn ray_to_blocked(grid: &OccupancyGrid, field: &DistanceField, from: Point2, dir: Point2) -> Option<f64> {
+    let res = grid.resolution_m();
     let mut t = 0.0;
     while t <= PASSAGE_RAY_CAP_M {
-        match grid.cell_at(from.plus(dir.scale(t))) {
-            Some(c) if grid.is_free(grid.index(c)) => t += step,
-            _ => return Some(t),
+        let Some(c) = grid.cell_at(from.plus(dir.scale(t))) else {
+            return Some(t);
+        };
+        let d_sq = field.dist_sq_cells(grid.index(c));
+        if d_sq == 0 {
+            return Some(t);
         }
+        let jump_cells = if d_sq == FAR_SQ {
+            PASSAGE_RAY_CAP_M / res
+        } else {
+            (d_sq as f64).sqrt() - 1.5
+        };
+        t += jump_cells.max(0.25) * res;
     }
     None
 }
@@ -221,11 +237,6 @@ pub fn deviation_m(path: &[Point2], reference: &[Point2], step_m: f64) -> f64 {
             .fold(f64::INFINITY, f64::min),
     };
     samples(path, step_m).into_iter().map(dist).fold(0.0, f64::max)
-}
-
-/// Whether the field has any obstacle (else clearances are `None`).
-pub fn has_obstacles(field: &DistanceField) -> bool {
-    field.as_slice().first().is_some_and(|&d| d != FAR_SQ)
 }
 
 #[cfg(test)]
