@@ -1,0 +1,136 @@
+//! The `semnav` binary end to end: exit statuses, messages, JSON and PNG output.
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn semnav(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_semnav"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+fn repo() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
+fn example(name: &str) -> String {
+    repo().join("examples").join(name).display().to_string()
+}
+
+fn stdout(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+#[test]
+fn plan_prints_a_table_and_writes_a_png() {
+    let dir = tempfile::tempdir().unwrap();
+    let png = dir.path().join("plan.png");
+    let o = semnav(&[
+        "plan",
+        &example("toxic-spill.yaml"),
+        "--png",
+        png.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let out = stdout(&o);
+    assert!(
+        out.contains("stage 1: Go to the goal that is far from the toxic spill."),
+        "{out}"
+    );
+    assert!(out.contains("label 'toxic spill'"), "{out}");
+    assert!(out.contains(&format!("wrote {}", png.display())), "{out}");
+    let bytes = std::fs::read(&png).unwrap();
+    assert_eq!(&bytes[..8], b"\x89PNG\r\n\x1a\n");
+}
+
+#[test]
+fn plan_json_is_the_whole_candidate_set() {
+    let o = semnav(&["plan", &example("two-stage.yaml"), "--json"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let candidates = v["candidates"].as_array().unwrap();
+    assert_eq!(candidates.len(), 4, "2 goals x 2 buffers");
+    for (i, c) in candidates.iter().enumerate() {
+        assert_eq!(c["index"], i);
+        assert!(c["metrics"]["length_m"].as_f64().unwrap() > 0.0);
+        assert!(c["waypoints_m"].as_array().unwrap().len() >= 2);
+        assert!(c["descriptor"].as_str().unwrap().starts_with("goal "));
+    }
+    let text = stdout(&o);
+    assert!(
+        !text.contains("expect"),
+        "scoring information never reaches the candidate output"
+    );
+}
+
+#[test]
+fn every_example_plans() {
+    for entry in std::fs::read_dir(repo().join("examples")).unwrap() {
+        let path = entry.unwrap().path();
+        if path.extension().is_some_and(|e| e == "yaml") {
+            let o = semnav(&["plan", path.to_str().unwrap()]);
+            assert!(o.status.success(), "{}: {}", path.display(), stderr(&o));
+        }
+    }
+}
+
+#[test]
+fn malformed_scenario_exits_2_naming_file_line_and_key() {
+    let dir = tempfile::tempdir().unwrap();
+    let text = std::fs::read_to_string(example("toxic-spill.yaml")).unwrap();
+    let bad = dir.path().join("bad.yaml");
+    std::fs::write(&bad, format!("{text}colour: red\n")).unwrap();
+    let line = text.lines().count() + 1;
+    let o = semnav(&["plan", bad.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2));
+    let err = stderr(&o);
+    assert!(err.contains(&format!("{}:{line}:", bad.display())), "{err}");
+    assert!(err.contains("unknown key `colour`"), "{err}");
+    let missing = semnav(&["plan", "no/such/file.yaml"]);
+    assert_eq!(missing.status.code(), Some(2));
+    assert!(stderr(&missing).contains("no/such/file.yaml"));
+}
+
+#[test]
+fn unreachable_goal_is_reported_while_others_plan() {
+    let o = semnav(&["plan", &example("course-3.yaml")]);
+    assert!(o.status.success());
+    let out = stdout(&o);
+    assert!(out.contains("goal G with buffer 10 cells: not planned"), "{out}");
+    assert!(out.lines().any(|l| l.trim_start().starts_with("0  G")), "{out}");
+}
+
+#[test]
+fn movingai_exit_status_follows_the_lengths() {
+    let data = repo().join("../shared/data/movingai");
+    let map = data.join("arena.map");
+    let scen = data.join("arena.map.scen");
+    let o = semnav(&["movingai", map.to_str().unwrap(), scen.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stdout(&o));
+    assert!(
+        stdout(&o).contains("160 queries: 0 off the optimal length"),
+        "{}",
+        stdout(&o)
+    );
+
+    // The same file with one optimal length changed must fail, naming the query.
+    let dir = tempfile::tempdir().unwrap();
+    let text = std::fs::read_to_string(&scen).unwrap();
+    let mut lines: Vec<String> = text.lines().map(str::to_string).collect();
+    let fields: Vec<&str> = lines[1].split('\t').collect();
+    let wrong = format!("{}", fields[8].parse::<f64>().unwrap() + 1.0);
+    lines[1] = [&fields[..8], &[wrong.as_str()]].concat().join("\t");
+    let bad = dir.path().join("arena.map.scen");
+    std::fs::write(&bad, lines.join("\n")).unwrap();
+    let o = semnav(&["movingai", map.to_str().unwrap(), bad.to_str().unwrap(), "--json"]);
+    assert_eq!(o.status.code(), Some(1));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["mismatches"], 1);
+    assert_eq!(v["results"][0]["matches"], false);
+}
