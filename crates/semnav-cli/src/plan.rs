@@ -5,7 +5,7 @@ use std::process::ExitCode;
 
 use anyhow::Context;
 use clap::Args;
-use semnav_core::candidates::{plan_candidates, CandidateSet};
+use semnav_core::candidates::{plan_from_start, CandidateSet};
 use semnav_core::descriptor::format_length;
 use semnav_core::planner::Planner;
 use semnav_core::scenario::{self, ParseOptions};
@@ -36,14 +36,7 @@ pub fn run(args: &PlanArgs) -> anyhow::Result<ExitCode> {
     };
     let scenario = scenario::load(&args.scenario, &options).map_err(|e| BadInput(e.into()))?;
     let mut planner = Planner::new(&scenario.scene);
-    let from = scenario.scene.robot.pose.position;
-    let set = plan_candidates(
-        &mut planner,
-        &scenario.scene,
-        &scenario.planner,
-        from,
-        &scenario.scene.goals,
-    );
+    let set = plan_from_start(&mut planner, &scenario);
     if args.json {
         println!("{}", serde_json::to_string_pretty(&set)?);
     } else {

@@ -8,7 +8,7 @@ use crate::descriptor::{describe_goal, wall_distance_m};
 use crate::geometry::Point2;
 use crate::metrics::{self, NearbyObstacle, Passage};
 use crate::planner::{PlanError, PlannedPath, Planner};
-use crate::scene::{Goal, PlannerConfig, Scene};
+use crate::scene::{Goal, PlannerConfig, Scenario, Scene};
 
 /// A path's measurements.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -165,6 +165,19 @@ pub fn plan_candidates<'g>(
         candidates,
         unplanned,
     }
+}
+
+/// The candidates of a scenario's first stage: every goal, from the robot's start pose, with the
+/// scenario's planner settings.
+pub fn plan_from_start(planner: &mut Planner, scenario: &Scenario) -> CandidateSet {
+    let scene = &scenario.scene;
+    plan_candidates(
+        planner,
+        scene,
+        &scenario.planner,
+        scene.robot.pose.position,
+        &scene.goals,
+    )
 }
 
 fn unplanned_entry(goal: &Goal, buffer_cells: u32, e: PlanError) -> Unplanned {

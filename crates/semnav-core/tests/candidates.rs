@@ -4,7 +4,7 @@
 
 use std::path::{Path, PathBuf};
 
-use semnav_core::candidates::{plan_candidates, CandidateSet};
+use semnav_core::candidates::{plan_from_start, CandidateSet};
 use semnav_core::collision::first_collision;
 use semnav_core::planner::Planner;
 use semnav_core::scenario::{self, ParseOptions};
@@ -23,13 +23,7 @@ fn examples() -> Vec<PathBuf> {
 
 fn plan(s: &Scenario) -> (Planner, CandidateSet) {
     let mut planner = Planner::new(&s.scene);
-    let set = plan_candidates(
-        &mut planner,
-        &s.scene,
-        &s.planner,
-        s.scene.robot.pose.position,
-        &s.scene.goals,
-    );
+    let set = plan_from_start(&mut planner, s);
     (planner, set)
 }
 

@@ -7,7 +7,7 @@
 //! so that other pictures (a run's executed track, say) are built the same way.
 //!
 //! ```no_run
-//! use semnav_core::candidates::plan_candidates;
+//! use semnav_core::candidates::plan_from_start;
 //! use semnav_core::planner::Planner;
 //! use semnav_core::scenario::{parse, ParseOptions};
 //! use semnav_viz::{render_plan, save_png, RenderOptions};
@@ -17,7 +17,7 @@
 //! let scenario = parse(&text, "scenario.yaml", "scenario", &ParseOptions::default())?;
 //! let scene = &scenario.scene;
 //! let mut planner = Planner::new(scene);
-//! let set = plan_candidates(&mut planner, scene, &scenario.planner, scene.robot.pose.position, &scene.goals);
+//! let set = plan_from_start(&mut planner, &scenario);
 //! let options = RenderOptions { title: Some(scenario.name.clone()), ..RenderOptions::default() };
 //! save_png(&render_plan(scene, &planner, &set, &options)?, "plan.png")?;
 //! # Ok(())

@@ -2,7 +2,7 @@
 //! PNG output.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
-use semnav_core::candidates::{plan_candidates, CandidateSet};
+use semnav_core::candidates::{plan_from_start, CandidateSet};
 use semnav_core::geometry::{point_segment_distance, Point2};
 use semnav_core::planner::Planner;
 use semnav_core::scenario::{parse, ParseOptions};
@@ -48,13 +48,7 @@ struct Fixture {
 fn fixture() -> Fixture {
     let scenario = parse(SCENARIO, "t.yaml", "t", &ParseOptions::default()).unwrap();
     let mut planner = Planner::new(&scenario.scene);
-    let set = plan_candidates(
-        &mut planner,
-        &scenario.scene,
-        &scenario.planner,
-        scenario.scene.robot.pose.position,
-        &scenario.scene.goals,
-    );
+    let set = plan_from_start(&mut planner, &scenario);
     assert_eq!(set.candidates.len(), 4, "unplanned: {:?}", set.unplanned);
     Fixture {
         scenario,
