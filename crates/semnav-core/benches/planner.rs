@@ -117,11 +117,32 @@ fn candidate_set(scene: &Scene, config: &PlannerConfig) -> usize {
     set.candidates.len()
 }
 
-/// Time per query: each iteration runs the next query of the file, cycling, so the estimate is the mean
-/// over the queries visited (the summary below runs every query once).
+/// The queries in a fixed spread-out order (a stride coprime with their number), so that any prefix
+/// samples every length bucket of the file, which is sorted by length.
+fn spread(queries: Vec<Query>) -> Vec<Query> {
+    let n = queries.len();
+    let stride = (1..n)
+        .rev()
+        .find(|s| gcd(*s, n) == 1 && *s <= n * 5 / 8)
+        .unwrap_or(1);
+    (0..n).map(|k| queries[(k * stride) % n]).collect()
+}
+
+fn gcd(a: usize, b: usize) -> usize {
+    if b == 0 {
+        a
+    } else {
+        gcd(b, a % b)
+    }
+}
+
+/// Time per query: each iteration runs the next query, cycling through the spread-out order, for both
+/// planners alike, so each estimate is the mean over a sample of all buckets (the summary below runs
+/// every query once).
 fn bench_astar(c: &mut Criterion) {
     for name in ["Berlin_0_512", "maze512-8-0"] {
         let (grid, queries) = load(name);
+        let queries = spread(queries);
         let mut group = c.benchmark_group(format!("astar/{name}"));
         group.throughput(Throughput::Elements(1));
         group.sample_size(10);

@@ -19,3 +19,4 @@ pub mod raster;
 pub mod scenario;
 pub mod scene;
 pub mod smooth;
+mod yaml_error;

@@ -23,6 +23,7 @@ use serde::Deserialize;
 
 use crate::geometry::Point2;
 use crate::grid::{Cell, CellState, OccupancyGrid};
+use crate::yaml_error::{locate, YamlProblem};
 
 /// The pixel value [`save`] writes for an occupied cell (as `map_saver` does).
 pub const OCCUPIED_PIXEL: u8 = 0;
@@ -364,39 +365,17 @@ pub fn parse_yaml(text: &str, file: &str) -> Result<MapMetadata, MapError> {
 }
 
 fn yaml_error(e: serde_path_to_error::Error<serde_norway::Error>, file: &str) -> MapError {
-    let path = e.path().to_string();
-    let key = if path == "." { String::new() } else { path };
-    let inner = e.into_inner();
-    let line = inner.location().map(|l| l.line());
-    let message = inner.to_string();
-    // serde_norway puts the key path in front ("origin: invalid length ...") and the place at the end.
-    let message = match message.split_once(": ") {
-        Some((head, rest)) if !head.contains(' ') => rest.to_string(),
-        _ => message,
-    };
-    let message = match message.find(" at line ") {
-        Some(cut) => message[..cut].to_string(),
-        None => message,
-    };
-    // serde words these as "unknown field `x`, expected ..." and "missing field `x`".
-    let quoted = |prefix: &str| {
-        message
-            .strip_prefix(prefix)
-            .and_then(|r| r.split('`').next())
-            .map(str::to_string)
-    };
-    let file = file.to_string();
-    if let Some(key) = quoted("unknown field `") {
-        MapError::UnknownKey { file, line, key }
-    } else if let Some(key) = quoted("missing field `") {
-        MapError::MissingKey { file, key }
-    } else {
-        MapError::Yaml {
+    let located = locate(e);
+    let (file, line) = (file.to_string(), located.line);
+    match located.problem {
+        YamlProblem::UnknownKey(key) => MapError::UnknownKey { file, line, key },
+        YamlProblem::MissingKey(key) => MapError::MissingKey { file, key },
+        YamlProblem::Other(message) => MapError::Yaml {
             file,
             line,
-            key,
+            key: located.key,
             message,
-        }
+        },
     }
 }
 

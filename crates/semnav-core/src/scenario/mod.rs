@@ -13,6 +13,7 @@ use std::fmt;
 use std::path::Path;
 
 use crate::scene::Scenario;
+use crate::yaml_error::{locate, YamlProblem};
 use lines::LineIndex;
 use wire::ScenarioFile;
 
@@ -233,53 +234,16 @@ pub fn save(scenario: &Scenario, path: &Path) -> Result<(), ScenarioError> {
 }
 
 fn serde_problem(e: serde_path_to_error::Error<serde_norway::Error>) -> Problem {
-    let path = e.path().to_string();
-    let path = if path == "." { String::new() } else { path };
-    let inner = e.into_inner();
-    let (line, column) = match inner.location() {
-        Some(loc) => (Some(loc.line()), Some(loc.column())),
-        None => (None, None),
-    };
-    let message = inner.to_string();
-    // serde_norway puts the path in front of its message: "a.b: unknown field ...".
-    let message = match message.split_once(": ") {
-        Some((head, rest)) if !head.contains(' ') => rest.to_string(),
-        _ => message,
-    };
-    // serde words these two as "unknown field `x`, expected ..." and "missing field `x`".
-    let quoted = |prefix: &str| {
-        message
-            .strip_prefix(prefix)
-            .and_then(|rest| rest.split('`').next())
-            .map(str::to_string)
-    };
-    let join_key = |k: &str| {
-        if path.is_empty() {
-            k.to_string()
-        } else {
-            format!("{path}.{k}")
-        }
-    };
-    let (key, kind) = if let Some(k) = quoted("unknown field `").or_else(|| quoted("unknown variant `")) {
-        let key = if path.ends_with(&k) {
-            path.clone()
-        } else {
-            join_key(&k)
-        };
-        (key, ProblemKind::UnknownKey(k))
-    } else if let Some(k) = quoted("missing field `") {
-        (join_key(&k), ProblemKind::MissingKey(k))
-    } else {
-        let text = match message.find(" at line ") {
-            Some(cut) => message[..cut].to_string(),
-            None => message,
-        };
-        (path, ProblemKind::Syntax(text))
+    let located = locate(e);
+    let kind = match located.problem {
+        YamlProblem::UnknownKey(k) => ProblemKind::UnknownKey(k),
+        YamlProblem::MissingKey(k) => ProblemKind::MissingKey(k),
+        YamlProblem::Other(message) => ProblemKind::Syntax(message),
     };
     Problem {
-        line,
-        column,
-        key,
+        line: located.line,
+        column: located.column,
+        key: located.key,
         kind,
     }
 }
