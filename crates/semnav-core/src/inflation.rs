@@ -79,16 +79,6 @@ impl<'a> InflatedMap<'a> {
             goal: Escape::new(goal, field, t, threshold_sq),
         }
     }
-
-    /// The squared threshold, in cells, of cells away from the endpoints.
-    pub fn threshold_sq_cells(&self) -> u32 {
-        self.threshold_sq
-    }
-
-    /// The distance field underneath.
-    pub fn field(&self) -> &DistanceField {
-        self.field
-    }
 }
 
 impl Traversable for InflatedMap<'_> {

@@ -4,7 +4,7 @@
 use crate::astar::{SearchArena, SearchError, SearchStats};
 use crate::distance::{Border, DistanceField};
 use crate::geometry::Point2;
-use crate::grid::{Cell, OccupancyGrid};
+use crate::grid::OccupancyGrid;
 use crate::inflation::InflatedMap;
 use crate::raster::rasterize;
 use crate::scene::Scene;
@@ -92,11 +92,6 @@ impl Planner {
     /// The footprint's inscribed radius the planner inflates by, metres.
     pub fn footprint_radius_m(&self) -> f64 {
         self.footprint_radius_m
-    }
-
-    /// The passable view for one query.
-    pub fn inflated(&self, buffer_cells: u32, start: Cell, goal: Cell) -> InflatedMap<'_> {
-        InflatedMap::new(&self.field, self.footprint_radius_m, buffer_cells, start, goal)
     }
 
     /// Plan from `from` to `to` keeping the footprint plus `buffer_cells` clear of obstacles.
