@@ -1,5 +1,6 @@
 //! The `semnav` command: argument parsing and printing only; the work is in the library crates.
 
+mod decide;
 mod movingai;
 mod plan;
 
@@ -19,6 +20,8 @@ struct Cli {
 enum Command {
     /// Plan the candidate paths of a scenario's first stage and print their metrics.
     Plan(plan::PlanArgs),
+    /// Decide on a scenario's first stage with a model-free reasoner and print the choice.
+    Decide(decide::DecideArgs),
     /// Run every query of a Moving AI scenario file and compare with the optimal lengths.
     Movingai(movingai::MovingAiArgs),
 }
@@ -42,6 +45,7 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Plan(args) => plan::run(&args),
+        Command::Decide(args) => decide::run(&args),
         Command::Movingai(args) => movingai::run(&args),
     };
     match result {

@@ -134,3 +134,23 @@ fn movingai_exit_status_follows_the_lengths() {
     assert_eq!(v["mismatches"], 1);
     assert_eq!(v["results"][0]["matches"], false);
 }
+
+#[test]
+fn decide_with_baselines() {
+    let o = semnav(&[
+        "decide",
+        &example("two-stage.yaml"),
+        "--reasoner",
+        "shortest",
+        "--json",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["reasoner"], "shortest");
+    assert_eq!(v["decision"]["buffer_cells"], 0);
+    assert_eq!(v["candidate"]["goal_id"], "R", "the resource is the nearer goal");
+    assert!(!stdout(&o).contains("expect"));
+    let o = semnav(&["decide", &example("two-stage.yaml"), "--reasoner", "oracle"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("unknown reasoner `oracle`"));
+}

@@ -1,0 +1,11 @@
+//! semnav-reason: the reasoner's side of the hybrid mode.
+//!
+//! A reasoner turns a stage instruction, the scene's context and the candidate paths into one admissible
+//! [`decision::Decision`]: a candidate index and a buffer from the allowed set. This crate holds the answer
+//! format (the paper's `{"mode":"candidate_selection","selected_candidate":i,"buffer":b}` and the raw
+//! `{"mode":"waypoint_plan","waypoints":[[x,y],...]}`), its JSON schema, the parser that accepts what real
+//! models emit and rejects what is wrong with a typed error, and the baselines that need no model.
+//! Prompt building and the model backends come with the rest of the reasoning issue.
+pub mod answer;
+pub mod baseline;
+pub mod decision;
