@@ -1,0 +1,280 @@
+//! Prompt building from templates (minijinja): a system part (the robot, what the metrics mean, the rules
+//! for the buffer, the answer schema) and a user part (what the robot knows, the labels, the instruction,
+//! the candidates as compact JSON, the allowed buffers).
+//!
+//! The defaults ship in `templates/`; users can give their own files. A [`PromptInput`] is built from the
+//! scene, the scenario's context and one instruction only, never from a stage, so the scoring part of a
+//! scenario (`expect`) cannot reach a prompt.
+
+use std::path::Path;
+
+use minijinja::{context, Environment};
+use serde::Serialize;
+use serde_json::Value;
+
+use semnav_core::candidates::{Candidate, CandidateSet};
+use semnav_core::scene::Scene;
+
+use crate::decision::{decision_schema, DecisionSpace};
+
+/// The default system template.
+pub const DEFAULT_SYSTEM_TEMPLATE: &str = include_str!("../templates/system.j2");
+/// The default user template.
+pub const DEFAULT_USER_TEMPLATE: &str = include_str!("../templates/user.j2");
+
+/// Why a prompt could not be built.
+#[derive(Debug, thiserror::Error)]
+pub enum PromptError {
+    /// A template file could not be read.
+    #[error("{file}: {source}")]
+    Io {
+        /// The file.
+        file: String,
+        /// The cause.
+        source: std::io::Error,
+    },
+    /// A template does not parse or does not render.
+    #[error("template {name}: {source}")]
+    Template {
+        /// `system` or `user`, or the file.
+        name: String,
+        /// The template engine's error, with its line.
+        source: minijinja::Error,
+    },
+}
+
+/// The two templates of a prompt.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct PromptTemplates {
+    /// System part.
+    pub system: String,
+    /// User part.
+    pub user: String,
+}
+
+impl Default for PromptTemplates {
+    fn default() -> Self {
+        PromptTemplates {
+            system: DEFAULT_SYSTEM_TEMPLATE.to_string(),
+            user: DEFAULT_USER_TEMPLATE.to_string(),
+        }
+    }
+}
+
+impl PromptTemplates {
+    /// Templates read from files (either may be `None` for the default).
+    pub fn from_files(system: Option<&Path>, user: Option<&Path>) -> Result<Self, PromptError> {
+        let read = |p: &Path| {
+            std::fs::read_to_string(p).map_err(|source| PromptError::Io {
+                file: p.display().to_string(),
+                source,
+            })
+        };
+        let defaults = PromptTemplates::default();
+        Ok(PromptTemplates {
+            system: system.map(read).transpose()?.unwrap_or(defaults.system),
+            user: user.map(read).transpose()?.unwrap_or(defaults.user),
+        })
+    }
+}
+
+/// What a prompt is made of: the world and what the robot is told, never how it will be scored.
+#[derive(Debug, Clone, Copy)]
+pub struct PromptInput<'a> {
+    /// The world.
+    pub scene: &'a Scene,
+    /// The scenario's context (what the robot knows).
+    pub context: Option<&'a str>,
+    /// This stage's instruction.
+    pub instruction: &'a str,
+    /// The candidates to choose from.
+    pub candidates: &'a CandidateSet,
+}
+
+/// A rendered prompt.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize)]
+pub struct Prompt {
+    /// The system message.
+    pub system: String,
+    /// The user message.
+    pub user: String,
+}
+
+fn round3(x: f64) -> f64 {
+    (x * 1000.0).round() / 1000.0
+}
+
+/// One candidate as the compact JSON line a prompt lists.
+pub fn candidate_json(c: &Candidate) -> Value {
+    let m = &c.metrics;
+    let mut map = serde_json::Map::new();
+    map.insert("index".into(), c.index.into());
+    map.insert("goal".into(), c.goal_id.clone().into());
+    map.insert(
+        "goal_label".into(),
+        c.goal_label.clone().map_or(Value::Null, Value::from),
+    );
+    map.insert("buffer_cells".into(), c.buffer_cells.into());
+    map.insert("length_m".into(), round3(m.length_m).into());
+    map.insert("turns".into(), m.turns.into());
+    map.insert("obstacles_near_path".into(), m.obstacles_near_path.len().into());
+    map.insert(
+        "min_clearance_m".into(),
+        m.min_clearance_m.map(round3).map_or(Value::Null, Value::from),
+    );
+    map.insert(
+        "mean_clearance_m".into(),
+        m.mean_clearance_m.map(round3).map_or(Value::Null, Value::from),
+    );
+    let surroundings = c
+        .descriptor
+        .split_once(": ")
+        .map_or(c.descriptor.as_str(), |(_, rest)| rest);
+    map.insert("goal_surroundings".into(), surroundings.into());
+    Value::Object(map)
+}
+
+/// Render `templates` for `input`.
+pub fn render(templates: &PromptTemplates, input: &PromptInput<'_>) -> Result<Prompt, PromptError> {
+    let set = input.candidates;
+    let space = DecisionSpace::of(set);
+    let scene = input.scene;
+    let labels: Vec<String> = scene
+        .obstacles
+        .iter()
+        .filter_map(|o| o.label.as_ref().map(|l| format!("obstacle {}: {l}", o.id)))
+        .chain(
+            scene
+                .goals
+                .iter()
+                .filter_map(|g| g.label.as_ref().map(|l| format!("goal {}: {l}", g.id))),
+        )
+        .collect();
+    let candidates: Vec<String> = set
+        .candidates
+        .iter()
+        .map(|c| candidate_json(c).to_string())
+        .collect();
+    let buffers = format!("{:?}", space.buffers_cells);
+    let values = context! {
+        arena_width_m => scene.arena.size_m[0],
+        arena_height_m => scene.arena.size_m[1],
+        resolution_cm => round3(scene.arena.resolution_m * 100.0),
+        near_path_cm => round3(set.settings.near_path_m * 100.0),
+        buffers => buffers,
+        schema => decision_schema(&space).to_string(),
+        context => input.context.map(str::trim),
+        labels => labels,
+        instruction => input.instruction.trim(),
+        candidates => candidates,
+    };
+    let one = |name: &str, source: &str| -> Result<String, PromptError> {
+        let wrap = |source| PromptError::Template {
+            name: name.to_string(),
+            source,
+        };
+        let mut env = Environment::new();
+        env.set_trim_blocks(true);
+        env.add_template(name, source).map_err(wrap)?;
+        env.get_template(name)
+            .and_then(|t| t.render(&values))
+            .map_err(wrap)
+    };
+    Ok(Prompt {
+        system: one("system", &templates.system)?,
+        user: one("user", &templates.user)?,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use semnav_core::candidates::plan_from_start;
+    use semnav_core::planner::Planner;
+    use semnav_core::scenario::{self, ParseOptions};
+    use semnav_core::scene::Scenario;
+
+    fn example(name: &str) -> Scenario {
+        let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("../../examples")
+            .join(name);
+        scenario::load(&path, &ParseOptions::default()).unwrap()
+    }
+
+    fn prompt_of(s: &Scenario) -> Prompt {
+        let mut planner = Planner::new(&s.scene);
+        let set = plan_from_start(&mut planner, s);
+        let input = PromptInput {
+            scene: &s.scene,
+            context: s.context.as_deref(),
+            instruction: &s.mission[0].instruction,
+            candidates: &set,
+        };
+        render(&PromptTemplates::default(), &input).unwrap()
+    }
+
+    #[test]
+    fn toxic_spill_prompt() {
+        let p = prompt_of(&example("toxic-spill.yaml"));
+        insta::assert_snapshot!("toxic_spill_system", p.system);
+        insta::assert_snapshot!("toxic_spill_user", p.user);
+    }
+
+    #[test]
+    fn two_stage_prompt() {
+        let p = prompt_of(&example("two-stage.yaml"));
+        insta::assert_snapshot!("two_stage_user", p.user);
+    }
+
+    #[test]
+    fn expect_never_reaches_the_prompt() {
+        let mut s = example("toxic-spill.yaml");
+        // Scoring values no other part of the scene has.
+        let expect = s.mission[0].expect.as_mut().unwrap();
+        expect.buffer_cells = Some(7_777);
+        if let Some(avoid) = expect.avoid.as_mut() {
+            avoid.min_distance_m = 0.123_456;
+        }
+        let p = prompt_of(&s);
+        let text = format!("{}\n{}", p.system, p.user);
+        for marker in ["7777", "0.123456", "expect", "min_distance", "avoid"] {
+            assert!(!text.contains(marker), "the prompt leaks `{marker}`");
+        }
+    }
+
+    #[test]
+    fn user_templates_override_and_errors_name_the_template() {
+        let dir = tempfile::tempdir().unwrap();
+        let user = dir.path().join("user.j2");
+        std::fs::write(
+            &user,
+            "Do this: {{ instruction }} ({{ candidates | length }} options)",
+        )
+        .unwrap();
+        let templates = PromptTemplates::from_files(None, Some(&user)).unwrap();
+        let s = example("low-battery.yaml");
+        let mut planner = Planner::new(&s.scene);
+        let set = plan_from_start(&mut planner, &s);
+        let input = PromptInput {
+            scene: &s.scene,
+            context: None,
+            instruction: "charge",
+            candidates: &set,
+        };
+        let p = render(&templates, &input).unwrap();
+        assert_eq!(
+            p.user,
+            format!("Do this: charge ({} options)", set.candidates.len())
+        );
+        let broken = PromptTemplates {
+            system: "{% if %}".into(),
+            user: String::new(),
+        };
+        let e = render(&broken, &input).unwrap_err();
+        assert!(e.to_string().starts_with("template system:"), "{e}");
+        assert!(matches!(
+            PromptTemplates::from_files(Some(&dir.path().join("nope.j2")), None),
+            Err(PromptError::Io { .. })
+        ));
+    }
+}
