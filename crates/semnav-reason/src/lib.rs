@@ -5,9 +5,12 @@
 //! format (the paper's `{"mode":"candidate_selection","selected_candidate":i,"buffer":b}` and the raw
 //! `{"mode":"waypoint_plan","waypoints":[[x,y],...]}`), its JSON schema, the parser that accepts what real
 //! models emit and rejects what is wrong with a typed error, and the baselines that need no model.
-//! Prompts are built from user-overridable templates ([`prompt`]). The model backends come with the rest
-//! of the reasoning issue.
+//! Prompts are built from user-overridable templates ([`prompt`]); [`reasoner::decide`] asks a
+//! [`reasoner::Backend`], validates, re-asks with the error, falls back and records. The model backends
+//! themselves come with the rest of the reasoning issue.
 pub mod answer;
 pub mod baseline;
 pub mod decision;
 pub mod prompt;
+pub mod reasoner;
+pub mod replay;

@@ -1,0 +1,398 @@
+//! The decision step: ask a model backend, validate its answer, ask again with the error on an invalid
+//! one (a bounded number of times), then apply the configured fallback, and record all of it.
+//!
+//! [`Backend`] is the async interface every model server implements (the OpenAI-compatible client, the
+//! embedded model, replay, scripted test backends). Each call runs under a deadline; a decision is
+//! cancelled by dropping its future (every await is a cancellation point). Only [`parse_decision`] or a
+//! baseline can produce the [`Decision`] that [`decide`] returns: an answer that failed validation is
+//! recorded and never executed.
+
+use std::time::{Duration, Instant};
+
+use async_trait::async_trait;
+use serde::{Deserialize, Serialize};
+use serde_json::Value;
+use sha2::{Digest, Sha256};
+
+use semnav_core::candidates::CandidateSet;
+
+use crate::answer::parse_decision;
+use crate::baseline::Baseline;
+use crate::decision::{decision_schema, Decision, DecisionSpace};
+use crate::prompt::Prompt;
+
+/// Tokens a call used, as the server reports them.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub struct TokenUsage {
+    /// Prompt tokens.
+    pub prompt: u32,
+    /// Completion tokens.
+    pub completion: u32,
+}
+
+/// One model call's answer.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Reply {
+    /// The raw text.
+    pub text: String,
+    /// The model that answered, as the backend names it.
+    pub model: String,
+    /// Token usage, if reported.
+    pub tokens: Option<TokenUsage>,
+}
+
+/// A backend call that failed (after the backend's own retries, if it has any).
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum BackendError {
+    /// The call did not answer within its deadline.
+    #[error("no answer within {0:?}")]
+    Timeout(Duration),
+    /// Anything else the backend reports (HTTP status, connection, protocol), in its words.
+    #[error("{0}")]
+    Failed(String),
+}
+
+/// A model server: one prompt in, one answer out.
+#[async_trait]
+pub trait Backend: Send + Sync {
+    /// Short name for records (`openai`, `local`, `replay`, ...).
+    fn name(&self) -> &str;
+    /// Answer `prompt`; `schema` is the JSON schema the answer must follow, for servers that can enforce it.
+    async fn complete(&self, prompt: &Prompt, schema: &Value) -> Result<Reply, BackendError>;
+}
+
+/// What to do when no valid answer came.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Fallback {
+    /// No decision: the stage ends.
+    Stop,
+    /// The candidate with the largest minimum clearance.
+    Safest,
+}
+
+/// How [`decide`] asks.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AskPolicy {
+    /// Calls at most, the first included (at least 1).
+    pub max_attempts: u32,
+    /// Deadline of each call.
+    pub call_deadline: Duration,
+    /// What to do when every attempt failed.
+    pub fallback: Fallback,
+    /// Record the prompt's SHA-256 instead of its text.
+    pub hash_prompt: bool,
+}
+
+impl Default for AskPolicy {
+    fn default() -> Self {
+        AskPolicy {
+            max_attempts: 3,
+            call_deadline: Duration::from_secs(60),
+            fallback: Fallback::Safest,
+            hash_prompt: false,
+        }
+    }
+}
+
+/// One call of a decision.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Attempt {
+    /// The raw answer, if the call returned one.
+    pub raw_answer: Option<String>,
+    /// Why it was not accepted (validation or backend error), if it was not.
+    pub error: Option<String>,
+    /// Wall time of the call, seconds.
+    pub latency_s: f64,
+    /// Tokens, if reported.
+    pub tokens: Option<TokenUsage>,
+}
+
+/// Everything about one decision, written as one JSON line.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct DecisionRecord {
+    /// Scenario name.
+    pub scenario: String,
+    /// Stage number, from 1.
+    pub stage: usize,
+    /// Backend name.
+    pub backend: String,
+    /// Model that answered last, if any did.
+    pub model: Option<String>,
+    /// The prompt (system then user), or `sha256:<hex>` of it.
+    pub prompt: String,
+    /// The calls, in order.
+    pub attempts: Vec<Attempt>,
+    /// The decision taken (from a valid answer or the fallback); `None` means stop.
+    pub decision: Option<Decision>,
+    /// The fallback applied, if no answer was valid.
+    pub fallback: Option<Fallback>,
+    /// Total wall time, seconds.
+    pub latency_s: f64,
+}
+
+impl DecisionRecord {
+    /// Re-asks after the first call.
+    pub fn retries(&self) -> usize {
+        self.attempts.len().saturating_sub(1)
+    }
+}
+
+/// The follow-up that tells the model what was wrong with its answer.
+pub fn correction(prompt: &Prompt, previous: &str, error: &str) -> Prompt {
+    Prompt {
+        system: prompt.system.clone(),
+        user: format!(
+            "{}\n\nYour previous answer was:\n{previous}\nIt was rejected: {error}.\nAnswer again with one JSON object that follows the schema.",
+            prompt.user
+        ),
+    }
+}
+
+fn prompt_text(prompt: &Prompt, hash: bool) -> String {
+    let text = format!("{}\n\n{}", prompt.system, prompt.user);
+    if hash {
+        let digest = Sha256::digest(text.as_bytes());
+        format!(
+            "sha256:{}",
+            digest.iter().map(|b| format!("{b:02x}")).collect::<String>()
+        )
+    } else {
+        text
+    }
+}
+
+/// Identifies a decision in its record.
+#[derive(Debug, Clone, Copy)]
+pub struct DecisionContext<'a> {
+    /// Scenario name.
+    pub scenario: &'a str,
+    /// Stage number, from 1.
+    pub stage: usize,
+}
+
+/// Ask `backend` to choose among `set` with `prompt`, under `policy`.
+pub async fn decide(
+    backend: &dyn Backend,
+    prompt: &Prompt,
+    set: &CandidateSet,
+    policy: &AskPolicy,
+    context: DecisionContext<'_>,
+) -> DecisionRecord {
+    let started = Instant::now();
+    let space = DecisionSpace::of(set);
+    let schema = decision_schema(&space);
+    let mut attempts = Vec::new();
+    let mut model = None;
+    let mut current = prompt.clone();
+    let mut decision = None;
+    for _ in 0..policy.max_attempts.max(1) {
+        let call_started = Instant::now();
+        let reply = tokio::time::timeout(policy.call_deadline, backend.complete(&current, &schema))
+            .await
+            .unwrap_or(Err(BackendError::Timeout(policy.call_deadline)));
+        let latency_s = call_started.elapsed().as_secs_f64();
+        match reply {
+            Ok(reply) => {
+                model = Some(reply.model.clone());
+                match parse_decision(&reply.text, &space) {
+                    Ok(d) => {
+                        attempts.push(Attempt {
+                            raw_answer: Some(reply.text),
+                            error: None,
+                            latency_s,
+                            tokens: reply.tokens,
+                        });
+                        decision = Some(d);
+                        break;
+                    }
+                    Err(e) => {
+                        current = correction(prompt, &reply.text, &e.to_string());
+                        let error = Some(e.to_string());
+                        attempts.push(Attempt {
+                            raw_answer: Some(reply.text),
+                            error,
+                            latency_s,
+                            tokens: reply.tokens,
+                        });
+                    }
+                }
+            }
+            Err(e) => attempts.push(Attempt {
+                raw_answer: None,
+                error: Some(e.to_string()),
+                latency_s,
+                tokens: None,
+            }),
+        }
+    }
+    let fallback = decision.is_none().then_some(policy.fallback);
+    if fallback == Some(Fallback::Safest) {
+        decision = Baseline::Safest.decide(set, 0);
+    }
+    DecisionRecord {
+        scenario: context.scenario.to_string(),
+        stage: context.stage,
+        backend: backend.name().to_string(),
+        model,
+        prompt: prompt_text(prompt, policy.hash_prompt),
+        attempts,
+        decision,
+        fallback,
+        latency_s: started.elapsed().as_secs_f64(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use semnav_core::candidates::plan_from_start;
+    use semnav_core::planner::Planner;
+    use semnav_core::scenario::{self, ParseOptions};
+    use std::sync::Mutex;
+
+    /// Replies with the given texts in order (an `Err` for `None`), sleeping first if asked.
+    struct Scripted {
+        replies: Mutex<Vec<Option<String>>>,
+        delay: Duration,
+        prompts: Mutex<Vec<Prompt>>,
+    }
+
+    impl Scripted {
+        fn new(replies: &[Option<&str>]) -> Self {
+            Scripted {
+                replies: Mutex::new(replies.iter().rev().map(|r| r.map(str::to_string)).collect()),
+                delay: Duration::ZERO,
+                prompts: Mutex::new(Vec::new()),
+            }
+        }
+    }
+
+    #[async_trait]
+    impl Backend for Scripted {
+        fn name(&self) -> &str {
+            "scripted"
+        }
+        async fn complete(&self, prompt: &Prompt, _schema: &Value) -> Result<Reply, BackendError> {
+            self.prompts.lock().unwrap().push(prompt.clone());
+            tokio::time::sleep(self.delay).await;
+            match self.replies.lock().unwrap().pop().flatten() {
+                Some(text) => Ok(Reply {
+                    text,
+                    model: "test-model".into(),
+                    tokens: Some(TokenUsage {
+                        prompt: 10,
+                        completion: 5,
+                    }),
+                }),
+                None => Err(BackendError::Failed("HTTP 500".into())),
+            }
+        }
+    }
+
+    fn set() -> CandidateSet {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/toxic-spill.yaml");
+        let s = scenario::load(&path, &ParseOptions::default()).unwrap();
+        let mut planner = Planner::new(&s.scene);
+        plan_from_start(&mut planner, &s)
+    }
+
+    fn prompt() -> Prompt {
+        Prompt {
+            system: "system".into(),
+            user: "user".into(),
+        }
+    }
+
+    const CONTEXT: DecisionContext<'static> = DecisionContext {
+        scenario: "t",
+        stage: 1,
+    };
+    const VALID: &str = r#"{"mode":"candidate_selection","selected_candidate":2,"buffer":10}"#;
+
+    #[tokio::test]
+    async fn valid_first_answer() {
+        let backend = Scripted::new(&[Some(VALID)]);
+        let r = decide(&backend, &prompt(), &set(), &AskPolicy::default(), CONTEXT).await;
+        assert_eq!(
+            r.decision,
+            Some(Decision {
+                candidate: 2,
+                buffer_cells: 10,
+                reason: None
+            })
+        );
+        assert_eq!(
+            (r.retries(), r.fallback, r.model.as_deref()),
+            (0, None, Some("test-model"))
+        );
+        assert_eq!(
+            r.attempts[0].tokens,
+            Some(TokenUsage {
+                prompt: 10,
+                completion: 5
+            })
+        );
+    }
+
+    #[tokio::test]
+    async fn invalid_answer_is_corrected_with_its_error() {
+        let bad = r#"{"mode":"candidate_selection","selected_candidate":9,"buffer":10}"#;
+        let backend = Scripted::new(&[Some(bad), Some(VALID)]);
+        let r = decide(&backend, &prompt(), &set(), &AskPolicy::default(), CONTEXT).await;
+        assert_eq!(r.decision.as_ref().map(|d| d.candidate), Some(2));
+        assert_eq!(r.retries(), 1);
+        assert!(r.attempts[0].error.as_deref().unwrap().contains("out of range"));
+        let second = &backend.prompts.lock().unwrap()[1];
+        assert!(
+            second.user.contains(bad) && second.user.contains("selected_candidate 9 is out of range"),
+            "{}",
+            second.user
+        );
+    }
+
+    #[tokio::test]
+    async fn exhausted_tries_apply_the_fallback_and_say_so() {
+        let bad = Some("no idea");
+        let backend = Scripted::new(&[bad, None, bad]);
+        let policy = AskPolicy {
+            fallback: Fallback::Stop,
+            ..AskPolicy::default()
+        };
+        let r = decide(&backend, &prompt(), &set(), &policy, CONTEXT).await;
+        assert_eq!(
+            (r.decision.clone(), r.fallback, r.attempts.len()),
+            (None, Some(Fallback::Stop), 3)
+        );
+        assert_eq!(r.attempts[1].error.as_deref(), Some("HTTP 500"));
+
+        let backend = Scripted::new(&[bad, bad, bad]);
+        let set = set();
+        let r = decide(&backend, &prompt(), &set, &AskPolicy::default(), CONTEXT).await;
+        assert_eq!(r.fallback, Some(Fallback::Safest));
+        assert_eq!(r.decision, Baseline::Safest.decide(&set, 0));
+    }
+
+    #[tokio::test]
+    async fn a_slow_call_times_out() {
+        let mut backend = Scripted::new(&[Some(VALID), Some(VALID)]);
+        backend.delay = Duration::from_millis(200);
+        let policy = AskPolicy {
+            max_attempts: 1,
+            call_deadline: Duration::from_millis(20),
+            fallback: Fallback::Stop,
+            hash_prompt: true,
+        };
+        let r = decide(&backend, &prompt(), &set(), &policy, CONTEXT).await;
+        assert_eq!(r.decision, None);
+        assert!(r.attempts[0]
+            .error
+            .as_deref()
+            .unwrap()
+            .starts_with("no answer within"));
+        assert!(r.prompt.starts_with("sha256:") && r.prompt.len() == 7 + 64);
+        let line = serde_json::to_string(&r).unwrap();
+        let back: DecisionRecord = serde_json::from_str(&line).unwrap();
+        assert_eq!(back, r);
+    }
+}
