@@ -11,6 +11,7 @@
 pub mod answer;
 pub mod baseline;
 pub mod decision;
+pub mod openai;
 pub mod prompt;
 pub mod reasoner;
 pub mod replay;

@@ -1,0 +1,306 @@
+//! The `openai` backend: any OpenAI-compatible chat completions server (OpenAI, Azure OpenAI, Ollama's
+//! `/v1`, llama.cpp's llama-server, vLLM).
+//!
+//! Built on `reqwest` with typed request and response structs rather than on `async-openai`: the retry
+//! policy needs the HTTP status and the `Retry-After` header, and the structured-output fallback needs the
+//! server's 400 body, which that crate does not expose.
+//!
+//! - Structured output: `response_format` `json_schema` (strict) first; when the server rejects it (a 400
+//!   naming `response_format` or `json_schema`), `json_object`, then plain text. The working mode is kept
+//!   for later calls.
+//! - Retries with exponential backoff and jitter on 429, 5xx, timeouts and dropped connections, honouring
+//!   `Retry-After` (seconds); no retry on other 4xx.
+//! - The API key comes from an environment variable only; it is never logged, printed or written.
+
+use std::sync::Mutex;
+use std::time::Duration;
+
+use async_trait::async_trait;
+use serde::{Deserialize, Serialize};
+use serde_json::Value;
+
+use crate::prompt::Prompt;
+use crate::reasoner::{Backend, BackendError, Reply, TokenUsage};
+
+/// How the answer's format is requested.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum OutputMode {
+    /// `response_format: {type: json_schema, json_schema: {strict: true, ...}}`.
+    JsonSchema,
+    /// `response_format: {type: json_object}`.
+    JsonObject,
+    /// No `response_format`: the prompt alone asks for JSON.
+    Text,
+}
+
+impl OutputMode {
+    fn weaker(self) -> Option<OutputMode> {
+        match self {
+            OutputMode::JsonSchema => Some(OutputMode::JsonObject),
+            OutputMode::JsonObject => Some(OutputMode::Text),
+            OutputMode::Text => None,
+        }
+    }
+}
+
+/// Settings of the `openai` backend (from a config file, flags and the environment; never the key).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct OpenAiConfig {
+    /// Base URL up to and including `/v1`, e.g. `http://127.0.0.1:8080/v1`.
+    pub base_url: String,
+    /// Model name as the server knows it.
+    pub model: String,
+    /// Sampling temperature.
+    pub temperature: f32,
+    /// Most tokens in an answer.
+    pub max_tokens: u32,
+    /// Deadline of one HTTP request, seconds.
+    pub timeout_s: f64,
+    /// Retries after the first request, for retryable failures.
+    pub max_retries: u32,
+    /// First backoff, seconds; doubles each retry, with jitter, up to `backoff_max_s`.
+    pub backoff_s: f64,
+    /// Longest wait between retries, seconds (also caps `Retry-After`).
+    pub backoff_max_s: f64,
+    /// The environment variable holding the API key (none sent if it is unset).
+    pub api_key_env: String,
+    /// The first output mode to try.
+    pub output: OutputMode,
+}
+
+impl Default for OpenAiConfig {
+    fn default() -> Self {
+        OpenAiConfig {
+            base_url: "https://api.openai.com/v1".into(),
+            model: "gpt-4o".into(),
+            temperature: 0.0,
+            max_tokens: 200,
+            timeout_s: 60.0,
+            max_retries: 4,
+            backoff_s: 0.5,
+            backoff_max_s: 30.0,
+            api_key_env: "OPENAI_API_KEY".into(),
+            output: OutputMode::JsonSchema,
+        }
+    }
+}
+
+/// A secret that never shows in `Debug` output.
+struct ApiKey(String);
+
+impl std::fmt::Debug for ApiKey {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("ApiKey(***)")
+    }
+}
+
+/// An OpenAI-compatible chat completions client.
+#[derive(Debug)]
+pub struct OpenAiBackend {
+    config: OpenAiConfig,
+    client: reqwest::Client,
+    api_key: Option<ApiKey>,
+    mode: Mutex<OutputMode>,
+}
+
+#[derive(Serialize)]
+struct Message<'a> {
+    role: &'a str,
+    content: &'a str,
+}
+
+#[derive(Deserialize)]
+struct Completion {
+    #[serde(default)]
+    model: Option<String>,
+    choices: Vec<Choice>,
+    #[serde(default)]
+    usage: Option<Usage>,
+}
+
+#[derive(Deserialize)]
+struct Choice {
+    message: AnswerMessage,
+}
+
+#[derive(Deserialize)]
+struct AnswerMessage {
+    #[serde(default)]
+    content: Option<String>,
+}
+
+#[derive(Deserialize)]
+struct Usage {
+    #[serde(default)]
+    prompt_tokens: u32,
+    #[serde(default)]
+    completion_tokens: u32,
+}
+
+/// What one HTTP request came to.
+enum Outcome {
+    Answer(Reply),
+    /// Worth another try, after at least this long (from `Retry-After`) if given.
+    Retry(String, Option<Duration>),
+    /// The server refused the output mode.
+    ModeRejected(String),
+    /// Not worth another try.
+    Fail(String),
+}
+
+impl OpenAiBackend {
+    /// A client for `config`, reading the API key from `config.api_key_env` now.
+    pub fn new(config: OpenAiConfig) -> Result<Self, BackendError> {
+        let api_key = std::env::var(&config.api_key_env)
+            .ok()
+            .filter(|k| !k.is_empty())
+            .map(ApiKey);
+        let client = reqwest::Client::builder()
+            .timeout(Duration::from_secs_f64(config.timeout_s))
+            .build()
+            .map_err(|e| BackendError::Failed(format!("cannot build the HTTP client: {e}")))?;
+        let mode = Mutex::new(config.output);
+        Ok(OpenAiBackend {
+            config,
+            client,
+            api_key,
+            mode,
+        })
+    }
+
+    /// The output mode the next call will use.
+    pub fn output_mode(&self) -> OutputMode {
+        self.mode.lock().map_or(OutputMode::Text, |m| *m)
+    }
+
+    fn body(&self, prompt: &Prompt, schema: &Value, mode: OutputMode) -> Value {
+        let mut body = serde_json::json!({
+            "model": self.config.model,
+            "messages": [
+                Message { role: "system", content: &prompt.system },
+                Message { role: "user", content: &prompt.user },
+            ],
+            "temperature": self.config.temperature,
+            "max_tokens": self.config.max_tokens,
+        });
+        let format = match mode {
+            OutputMode::JsonSchema => Some(serde_json::json!({
+                "type": "json_schema",
+                "json_schema": {"name": "decision", "strict": true, "schema": schema},
+            })),
+            OutputMode::JsonObject => Some(serde_json::json!({"type": "json_object"})),
+            OutputMode::Text => None,
+        };
+        if let (Some(format), Some(map)) = (format, body.as_object_mut()) {
+            map.insert("response_format".into(), format);
+        }
+        body
+    }
+
+    async fn request(&self, body: &Value) -> Outcome {
+        let url = format!("{}/chat/completions", self.config.base_url.trim_end_matches('/'));
+        let mut request = self.client.post(&url).json(body);
+        if let Some(key) = &self.api_key {
+            request = request.bearer_auth(&key.0);
+        }
+        let response = match request.send().await {
+            Ok(r) => r,
+            Err(e) if e.is_timeout() => {
+                return Outcome::Retry(format!("no answer within {} s", self.config.timeout_s), None)
+            }
+            Err(e) => return Outcome::Retry(format!("request failed: {}", without_url(e)), None),
+        };
+        let status = response.status();
+        let retry_after = response
+            .headers()
+            .get(reqwest::header::RETRY_AFTER)
+            .and_then(|v| v.to_str().ok())
+            .and_then(|v| v.trim().parse::<f64>().ok())
+            .filter(|s| s.is_finite() && *s >= 0.0)
+            .map(Duration::from_secs_f64);
+        let text = match response.text().await {
+            Ok(t) => t,
+            Err(e) => return Outcome::Retry(format!("the response broke off: {}", without_url(e)), None),
+        };
+        let excerpt: String = text.chars().take(300).collect();
+        if status.is_success() {
+            return match serde_json::from_str::<Completion>(&text) {
+                Ok(c) => match c.choices.into_iter().next().and_then(|ch| ch.message.content) {
+                    Some(content) => Outcome::Answer(Reply {
+                        text: content,
+                        model: c.model.unwrap_or_else(|| self.config.model.clone()),
+                        tokens: c.usage.map(|u| TokenUsage {
+                            prompt: u.prompt_tokens,
+                            completion: u.completion_tokens,
+                        }),
+                    }),
+                    None => Outcome::Fail("the response has no message content".into()),
+                },
+                Err(e) => Outcome::Fail(format!("unreadable response ({e}): {excerpt}")),
+            };
+        }
+        let message = format!("HTTP {}: {excerpt}", status.as_u16());
+        if status.as_u16() == 429 || status.is_server_error() {
+            Outcome::Retry(message, retry_after)
+        } else if status.as_u16() == 400 && (text.contains("response_format") || text.contains("json_schema"))
+        {
+            Outcome::ModeRejected(message)
+        } else {
+            Outcome::Fail(message)
+        }
+    }
+
+    fn backoff(&self, retry: u32) -> Duration {
+        let base = self.config.backoff_s * 2f64.powi(retry as i32);
+        // Full jitter between half and all of the exponential step.
+        let nanos = std::time::SystemTime::now()
+            .duration_since(std::time::UNIX_EPOCH)
+            .map_or(0, |d| d.subsec_nanos());
+        let jitter = 0.5 + 0.5 * (nanos % 1000) as f64 / 1000.0;
+        Duration::from_secs_f64((base * jitter).min(self.config.backoff_max_s))
+    }
+}
+
+/// A reqwest error's words without its URL (which could carry credentials in some set-ups).
+fn without_url(e: reqwest::Error) -> String {
+    e.without_url().to_string()
+}
+
+#[async_trait]
+impl Backend for OpenAiBackend {
+    fn name(&self) -> &str {
+        "openai"
+    }
+
+    async fn complete(&self, prompt: &Prompt, schema: &Value) -> Result<Reply, BackendError> {
+        let mut retries = 0;
+        loop {
+            let mode = self.output_mode();
+            match self.request(&self.body(prompt, schema, mode)).await {
+                Outcome::Answer(reply) => return Ok(reply),
+                Outcome::Fail(message) => return Err(BackendError::Failed(message)),
+                Outcome::ModeRejected(message) => match mode.weaker() {
+                    Some(weaker) => {
+                        if let Ok(mut m) = self.mode.lock() {
+                            *m = weaker;
+                        }
+                    }
+                    None => return Err(BackendError::Failed(message)),
+                },
+                Outcome::Retry(message, retry_after) => {
+                    if retries >= self.config.max_retries {
+                        return Err(BackendError::Failed(format!(
+                            "{message} (after {retries} retries)"
+                        )));
+                    }
+                    let cap = Duration::from_secs_f64(self.config.backoff_max_s);
+                    let wait = retry_after.map_or_else(|| self.backoff(retries), |d| d.min(cap));
+                    tokio::time::sleep(wait).await;
+                    retries += 1;
+                }
+            }
+        }
+    }
+}

@@ -1,0 +1,273 @@
+//! The `openai` backend against a local mock server: structured output and its fallback, retries on 429
+//! (honouring Retry-After), 5xx, timeouts and dropped connections, no retry on other 4xx, garbage bodies,
+//! and the API key sent but never shown.
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
+use std::time::{Duration, Instant};
+
+use serde_json::{json, Value};
+use wiremock::matchers::{method, path};
+use wiremock::{Mock, MockServer, ResponseTemplate};
+
+use semnav_reason::openai::{OpenAiBackend, OpenAiConfig, OutputMode};
+use semnav_reason::prompt::Prompt;
+use semnav_reason::reasoner::{Backend, BackendError};
+
+const ANSWER: &str = r#"{"mode":"candidate_selection","selected_candidate":1,"buffer":0}"#;
+
+fn completion(content: &str) -> Value {
+    json!({
+        "model": "served-model",
+        "choices": [{"index": 0, "message": {"role": "assistant", "content": content}}],
+        "usage": {"prompt_tokens": 120, "completion_tokens": 17},
+    })
+}
+
+fn config(base: &str) -> OpenAiConfig {
+    OpenAiConfig {
+        base_url: format!("{base}/v1"),
+        model: "test-model".into(),
+        timeout_s: 2.0,
+        max_retries: 2,
+        backoff_s: 0.01,
+        backoff_max_s: 2.0,
+        api_key_env: "SEMNAV_TEST_KEY_UNSET".into(),
+        ..OpenAiConfig::default()
+    }
+}
+
+fn prompt() -> Prompt {
+    Prompt {
+        system: "You control a robot.".into(),
+        user: "Choose.".into(),
+    }
+}
+
+fn schema() -> Value {
+    json!({"type": "object"})
+}
+
+async fn bodies(server: &MockServer) -> Vec<Value> {
+    server
+        .received_requests()
+        .await
+        .unwrap()
+        .iter()
+        .map(|r| r.body_json::<Value>().unwrap())
+        .collect()
+}
+
+fn endpoint() -> wiremock::MockBuilder {
+    Mock::given(method("POST")).and(path("/v1/chat/completions"))
+}
+
+#[tokio::test]
+async fn structured_output_request_and_reply() {
+    let server = MockServer::start().await;
+    endpoint()
+        .respond_with(ResponseTemplate::new(200).set_body_json(completion(ANSWER)))
+        .mount(&server)
+        .await;
+    let backend = OpenAiBackend::new(config(&server.uri())).unwrap();
+    let reply = backend.complete(&prompt(), &schema()).await.unwrap();
+    assert_eq!(reply.text, ANSWER);
+    assert_eq!(reply.model, "served-model");
+    assert_eq!(reply.tokens.map(|t| (t.prompt, t.completion)), Some((120, 17)));
+    let sent = &bodies(&server).await[0];
+    assert_eq!(sent["model"], "test-model");
+    assert_eq!(sent["messages"][0]["role"], "system");
+    assert_eq!(sent["messages"][1]["content"], "Choose.");
+    assert_eq!(sent["response_format"]["type"], "json_schema");
+    assert_eq!(sent["response_format"]["json_schema"]["strict"], true);
+    assert_eq!(sent["response_format"]["json_schema"]["schema"], schema());
+}
+
+#[tokio::test]
+async fn a_server_that_rejects_json_schema_gets_json_object_then_text() {
+    let server = MockServer::start().await;
+    let rejection = json!({"error": {"message": "response_format json_schema is not supported"}});
+    endpoint()
+        .respond_with(ResponseTemplate::new(400).set_body_json(rejection.clone()))
+        .up_to_n_times(2)
+        .mount(&server)
+        .await;
+    endpoint()
+        .respond_with(ResponseTemplate::new(200).set_body_json(completion(ANSWER)))
+        .mount(&server)
+        .await;
+    let backend = OpenAiBackend::new(config(&server.uri())).unwrap();
+    assert!(backend.complete(&prompt(), &schema()).await.is_ok());
+    let sent = bodies(&server).await;
+    assert_eq!(sent.len(), 3);
+    assert_eq!(sent[0]["response_format"]["type"], "json_schema");
+    assert_eq!(sent[1]["response_format"]["type"], "json_object");
+    assert!(sent[2].get("response_format").is_none());
+    assert_eq!(
+        backend.output_mode(),
+        OutputMode::Text,
+        "the working mode is kept"
+    );
+}
+
+#[tokio::test]
+async fn retry_after_is_honoured_on_429() {
+    let server = MockServer::start().await;
+    endpoint()
+        .respond_with(ResponseTemplate::new(429).insert_header("Retry-After", "1"))
+        .up_to_n_times(1)
+        .mount(&server)
+        .await;
+    endpoint()
+        .respond_with(ResponseTemplate::new(200).set_body_json(completion(ANSWER)))
+        .mount(&server)
+        .await;
+    let backend = OpenAiBackend::new(config(&server.uri())).unwrap();
+    let started = Instant::now();
+    assert!(backend.complete(&prompt(), &schema()).await.is_ok());
+    assert!(
+        started.elapsed() >= Duration::from_millis(950),
+        "waited {:?}",
+        started.elapsed()
+    );
+    assert_eq!(bodies(&server).await.len(), 2);
+}
+
+#[tokio::test]
+async fn server_errors_are_retried_then_reported() {
+    let server = MockServer::start().await;
+    endpoint()
+        .respond_with(ResponseTemplate::new(500).set_body_string("boom"))
+        .up_to_n_times(1)
+        .mount(&server)
+        .await;
+    endpoint()
+        .respond_with(ResponseTemplate::new(200).set_body_json(completion(ANSWER)))
+        .mount(&server)
+        .await;
+    let backend = OpenAiBackend::new(config(&server.uri())).unwrap();
+    assert!(backend.complete(&prompt(), &schema()).await.is_ok());
+
+    let always = MockServer::start().await;
+    endpoint()
+        .respond_with(ResponseTemplate::new(503).set_body_string("overloaded"))
+        .mount(&always)
+        .await;
+    let backend = OpenAiBackend::new(config(&always.uri())).unwrap();
+    let e = backend.complete(&prompt(), &schema()).await.unwrap_err();
+    assert_eq!(
+        e,
+        BackendError::Failed("HTTP 503: overloaded (after 2 retries)".into())
+    );
+    assert_eq!(bodies(&always).await.len(), 3);
+}
+
+#[tokio::test]
+async fn other_client_errors_are_not_retried() {
+    let server = MockServer::start().await;
+    endpoint()
+        .respond_with(ResponseTemplate::new(401).set_body_string("bad key"))
+        .mount(&server)
+        .await;
+    let backend = OpenAiBackend::new(config(&server.uri())).unwrap();
+    let e = backend.complete(&prompt(), &schema()).await.unwrap_err();
+    assert_eq!(e, BackendError::Failed("HTTP 401: bad key".into()));
+    assert_eq!(bodies(&server).await.len(), 1);
+}
+
+#[tokio::test]
+async fn garbage_bodies_are_reported() {
+    let server = MockServer::start().await;
+    endpoint()
+        .respond_with(ResponseTemplate::new(200).set_body_string("<html>gateway</html>"))
+        .mount(&server)
+        .await;
+    let backend = OpenAiBackend::new(config(&server.uri())).unwrap();
+    let BackendError::Failed(message) = backend.complete(&prompt(), &schema()).await.unwrap_err() else {
+        panic!()
+    };
+    assert!(
+        message.starts_with("unreadable response") && message.contains("<html>gateway"),
+        "{message}"
+    );
+    let empty = MockServer::start().await;
+    endpoint()
+        .respond_with(ResponseTemplate::new(200).set_body_json(json!({"choices": []})))
+        .mount(&empty)
+        .await;
+    let backend = OpenAiBackend::new(config(&empty.uri())).unwrap();
+    assert_eq!(
+        backend.complete(&prompt(), &schema()).await.unwrap_err(),
+        BackendError::Failed("the response has no message content".into())
+    );
+}
+
+#[tokio::test]
+async fn slow_answers_time_out_and_are_retried() {
+    let server = MockServer::start().await;
+    let slow = ResponseTemplate::new(200)
+        .set_body_json(completion(ANSWER))
+        .set_delay(Duration::from_millis(1500));
+    endpoint()
+        .respond_with(slow)
+        .up_to_n_times(1)
+        .mount(&server)
+        .await;
+    endpoint()
+        .respond_with(ResponseTemplate::new(200).set_body_json(completion(ANSWER)))
+        .mount(&server)
+        .await;
+    let backend = OpenAiBackend::new(OpenAiConfig {
+        timeout_s: 0.3,
+        ..config(&server.uri())
+    })
+    .unwrap();
+    assert!(backend.complete(&prompt(), &schema()).await.is_ok());
+    assert_eq!(bodies(&server).await.len(), 2);
+}
+
+#[tokio::test]
+async fn dropped_connections_are_retried_then_reported() {
+    let listener = std::net::TcpListener::bind("127.0.0.1:0").unwrap();
+    let port = listener.local_addr().unwrap().port();
+    let accepted = std::thread::spawn(move || {
+        let mut count = 0;
+        for stream in listener.incoming().take(3) {
+            drop(stream.unwrap()); // hang up without a word
+            count += 1;
+        }
+        count
+    });
+    let backend = OpenAiBackend::new(config(&format!("http://127.0.0.1:{port}"))).unwrap();
+    let BackendError::Failed(message) = backend.complete(&prompt(), &schema()).await.unwrap_err() else {
+        panic!()
+    };
+    assert!(message.contains("after 2 retries"), "{message}");
+    assert_eq!(accepted.join().unwrap(), 3);
+}
+
+#[tokio::test]
+async fn the_api_key_is_sent_but_never_shown() {
+    let server = MockServer::start().await;
+    endpoint()
+        .respond_with(ResponseTemplate::new(200).set_body_json(completion(ANSWER)))
+        .mount(&server)
+        .await;
+    // The variable name is unique to this test, so no other test reads it.
+    std::env::set_var("SEMNAV_TEST_KEY_SET", "sk-test-secret");
+    let backend = OpenAiBackend::new(OpenAiConfig {
+        api_key_env: "SEMNAV_TEST_KEY_SET".into(),
+        ..config(&server.uri())
+    })
+    .unwrap();
+    backend.complete(&prompt(), &schema()).await.unwrap();
+    let requests = server.received_requests().await.unwrap();
+    let auth = requests[0]
+        .headers
+        .get("authorization")
+        .unwrap()
+        .to_str()
+        .unwrap()
+        .to_string();
+    assert_eq!(auth, "Bearer sk-test-secret");
+    assert!(!format!("{backend:?}").contains("sk-test-secret"));
+}
