@@ -1,87 +1,299 @@
-//! `semnav decide`: one decision on a scenario's first stage by a named reasoner, with its latency and the
-//! chosen path's metrics. Only the model-free baselines exist so far.
+//! `semnav decide`: the decision of one stage of a scenario by a named reasoner, with its latency and the
+//! chosen path's metrics. Stages before the one asked for are decided first, each starting where the
+//! previous choice ends, with reached goals left out (nothing is executed: this is the decision step
+//! alone). Every decision record can be appended to a JSON-lines log.
 
+use std::io::Write as _;
 use std::path::PathBuf;
 use std::process::ExitCode;
-use std::time::Instant;
+use std::time::{Duration, Instant};
 
-use clap::Args;
-use semnav_core::candidates::plan_from_start;
+use anyhow::Context as _;
+use clap::{Args, ValueEnum};
+use semnav_core::candidates::{plan_candidates, CandidateSet};
 use semnav_core::descriptor::format_length;
 use semnav_core::planner::Planner;
 use semnav_core::scenario::{self, ParseOptions};
+use semnav_core::scene::{Goal, Scenario};
 use semnav_reason::baseline::Baseline;
+use semnav_reason::openai::{OpenAiBackend, OpenAiConfig};
+use semnav_reason::prompt::{render, PromptInput, PromptTemplates};
+use semnav_reason::reasoner::{decide, AskPolicy, Backend, DecisionContext, DecisionRecord, Fallback};
+use semnav_reason::replay::ReplayBackend;
 
 use crate::BadInput;
+
+/// The fallback when no answer is valid.
+#[derive(Clone, Copy, ValueEnum)]
+enum FallbackArg {
+    Stop,
+    Safest,
+}
 
 /// Arguments of `semnav decide`.
 #[derive(Args)]
 pub struct DecideArgs {
     /// The scenario file.
     scenario: PathBuf,
-    /// Who decides: `shortest`, `safest` or `random`.
+    /// Who decides: `shortest`, `safest`, `random` (no model), `openai` (any OpenAI-compatible server) or
+    /// `replay` (answers from a decision log, see --replay).
     #[arg(long, default_value = "shortest")]
     reasoner: String,
+    /// The stage to decide, from 1.
+    #[arg(long, default_value_t = 1)]
+    stage: usize,
     /// Seed of the `random` reasoner.
     #[arg(long, default_value_t = 0)]
     seed: u64,
-    /// Print the decision and the chosen candidate as JSON.
+    /// Settings of the `openai` reasoner (YAML: base_url, model, temperature, max_tokens, timeout_s,
+    /// max_retries, backoff_s, backoff_max_s, api_key_env, output); SEMNAV_* variables and the flags below
+    /// override it. The API key is read from the variable named by api_key_env (OPENAI_API_KEY).
+    #[arg(long, value_name = "FILE")]
+    config: Option<PathBuf>,
+    /// Server base URL, up to `/v1`.
+    #[arg(long)]
+    base_url: Option<String>,
+    /// Model name.
+    #[arg(long)]
+    model: Option<String>,
+    /// The decision log the `replay` reasoner answers from.
+    #[arg(long, value_name = "FILE")]
+    replay: Option<PathBuf>,
+    /// Append every decision record to this JSON-lines file.
+    #[arg(long, value_name = "FILE")]
+    log: Option<PathBuf>,
+    /// Calls per decision at most, re-asks with the validation error included.
+    #[arg(long, default_value_t = 3)]
+    tries: u32,
+    /// Deadline of one call, seconds.
+    #[arg(long, default_value_t = 120.0)]
+    deadline_s: f64,
+    /// What to do when no answer is valid.
+    #[arg(long, value_enum, default_value = "safest")]
+    fallback: FallbackArg,
+    /// Record the prompt's SHA-256 instead of its text.
+    #[arg(long)]
+    hash_prompt: bool,
+    /// Own template for the system part of the prompt (minijinja).
+    #[arg(long, value_name = "FILE")]
+    system_template: Option<PathBuf>,
+    /// Own template for the user part of the prompt (minijinja).
+    #[arg(long, value_name = "FILE")]
+    user_template: Option<PathBuf>,
+    /// Print the decision record and the chosen candidate as JSON.
     #[arg(long)]
     json: bool,
 }
 
+enum Decider {
+    Baseline(Baseline),
+    Model(Box<dyn Backend>),
+}
+
+fn decider(args: &DecideArgs) -> anyhow::Result<Decider> {
+    if let Some(b) = Baseline::from_name(&args.reasoner, args.seed) {
+        return Ok(Decider::Baseline(b));
+    }
+    match args.reasoner.as_str() {
+        "openai" => {
+            let mut config = match &args.config {
+                Some(path) => OpenAiConfig::from_file(path).map_err(|e| BadInput(e.into()))?,
+                None => OpenAiConfig::default(),
+            }
+            .with_env()
+            .map_err(|e| BadInput(e.into()))?;
+            if let Some(url) = &args.base_url {
+                config.base_url = url.clone();
+            }
+            if let Some(model) = &args.model {
+                config.model = model.clone();
+            }
+            Ok(Decider::Model(Box::new(OpenAiBackend::new(config)?)))
+        }
+        "replay" => {
+            let path = args
+                .replay
+                .as_ref()
+                .ok_or_else(|| BadInput(anyhow::anyhow!("--reasoner replay needs --replay FILE")))?;
+            let records = ReplayBackend::read_log(path).map_err(|e| BadInput(e.into()))?;
+            Ok(Decider::Model(Box::new(ReplayBackend::new(&records, None))))
+        }
+        other => Err(BadInput(anyhow::anyhow!(
+            "unknown reasoner `{other}`; available: shortest, safest, random, openai, replay"
+        ))
+        .into()),
+    }
+}
+
 /// Run `semnav decide`.
 pub fn run(args: &DecideArgs) -> anyhow::Result<ExitCode> {
-    let baseline = Baseline::from_name(&args.reasoner, args.seed).ok_or_else(|| {
-        BadInput(anyhow::anyhow!(
-            "unknown reasoner `{}`; available: shortest, safest, random",
-            args.reasoner
-        ))
-    })?;
+    let decider = decider(args)?;
     let scenario =
         scenario::load(&args.scenario, &ParseOptions::default()).map_err(|e| BadInput(e.into()))?;
+    if args.stage == 0 || args.stage > scenario.mission.len() {
+        return Err(BadInput(anyhow::anyhow!(
+            "--stage {}: {} has {} stage(s)",
+            args.stage,
+            args.scenario.display(),
+            scenario.mission.len()
+        ))
+        .into());
+    }
+    let templates =
+        PromptTemplates::from_files(args.system_template.as_deref(), args.user_template.as_deref())
+            .map_err(|e| BadInput(e.into()))?;
+    let policy = AskPolicy {
+        max_attempts: args.tries,
+        call_deadline: Duration::from_secs_f64(args.deadline_s),
+        fallback: match args.fallback {
+            FallbackArg::Stop => Fallback::Stop,
+            FallbackArg::Safest => Fallback::Safest,
+        },
+        hash_prompt: args.hash_prompt,
+    };
+    let runtime = tokio::runtime::Builder::new_current_thread()
+        .enable_all()
+        .build()?;
     let mut planner = Planner::new(&scenario.scene);
-    let set = plan_from_start(&mut planner, &scenario);
-    let started = Instant::now();
-    let decision = baseline.decide(&set, 0);
-    let latency_s = started.elapsed().as_secs_f64();
-    let Some(decision) = decision else {
-        anyhow::bail!("{}: no candidate path to decide on", args.scenario.display());
+    let mut from = scenario.scene.robot.pose.position;
+    let mut reached: Vec<String> = Vec::new();
+    for stage in 1..=args.stage {
+        let goals: Vec<&Goal> = scenario
+            .scene
+            .goals
+            .iter()
+            .filter(|g| !reached.contains(&g.id))
+            .collect();
+        let set = plan_candidates(&mut planner, &scenario.scene, &scenario.planner, from, goals);
+        let record = runtime.block_on(decide_stage(
+            &decider, &scenario, stage, &set, &templates, &policy,
+        ))?;
+        if let Some(log) = &args.log {
+            append(log, &record)?;
+        }
+        let Some(decision) = record.decision.clone() else {
+            let why = record
+                .attempts
+                .last()
+                .and_then(|a| a.error.clone())
+                .unwrap_or_else(|| "no candidate".into());
+            anyhow::bail!("stage {stage}: no decision ({why}); fallback: stop");
+        };
+        let chosen = &set.candidates[decision.candidate];
+        if stage == args.stage {
+            print(args, &scenario, &record, &set)?;
+        } else if !args.json {
+            println!(
+                "stage {stage}: {} chose candidate {} (goal {})",
+                record.backend, decision.candidate, chosen.goal_id
+            );
+        }
+        from = scenario.scene.goal(&chosen.goal_id).map_or(from, |g| g.position);
+        reached.push(chosen.goal_id.clone());
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+async fn decide_stage(
+    decider: &Decider,
+    scenario: &Scenario,
+    stage: usize,
+    set: &CandidateSet,
+    templates: &PromptTemplates,
+    policy: &AskPolicy,
+) -> anyhow::Result<DecisionRecord> {
+    let context = DecisionContext {
+        scenario: &scenario.name,
+        stage,
+    };
+    match decider {
+        Decider::Baseline(b) => {
+            let started = Instant::now();
+            let decision = b.decide(set, stage as u64);
+            Ok(DecisionRecord {
+                scenario: scenario.name.clone(),
+                stage,
+                backend: b.name().to_string(),
+                model: None,
+                prompt: String::new(),
+                attempts: Vec::new(),
+                decision,
+                fallback: None,
+                latency_s: started.elapsed().as_secs_f64(),
+            })
+        }
+        Decider::Model(backend) => {
+            let input = PromptInput {
+                scene: &scenario.scene,
+                context: scenario.context.as_deref(),
+                instruction: &scenario.mission[stage - 1].instruction,
+                candidates: set,
+            };
+            let prompt = render(templates, &input)?;
+            Ok(decide(backend.as_ref(), &prompt, set, policy, context).await)
+        }
+    }
+}
+
+fn append(log: &std::path::Path, record: &DecisionRecord) -> anyhow::Result<()> {
+    let mut file = std::fs::OpenOptions::new()
+        .create(true)
+        .append(true)
+        .open(log)
+        .with_context(|| format!("opening {}", log.display()))?;
+    writeln!(file, "{}", serde_json::to_string(record)?).with_context(|| format!("writing {}", log.display()))
+}
+
+fn print(
+    args: &DecideArgs,
+    scenario: &Scenario,
+    record: &DecisionRecord,
+    set: &CandidateSet,
+) -> anyhow::Result<()> {
+    let Some(decision) = &record.decision else {
+        return Ok(());
     };
     let chosen = &set.candidates[decision.candidate];
     if args.json {
-        let doc = serde_json::json!({
-            "scenario": scenario.name,
-            "stage": 1,
-            "reasoner": baseline.name(),
-            "decision": decision,
-            "latency_s": latency_s,
-            "candidate": chosen,
-        });
+        let doc = serde_json::json!({ "record": record, "candidate": chosen });
         println!("{}", serde_json::to_string_pretty(&doc)?);
-    } else {
-        if let Some(stage) = scenario.mission.first() {
-            println!("stage 1: {}", stage.instruction.trim());
-        }
-        println!(
-            "{} chose candidate {} (goal {}) with buffer {} cells in {:.1} us: {}",
-            baseline.name(),
-            decision.candidate,
-            chosen.goal_id,
-            decision.buffer_cells,
-            latency_s * 1e6,
-            decision.reason.as_deref().unwrap_or("-"),
-        );
-        let m = &chosen.metrics;
-        println!(
-            "path: {}, {} turns, min clearance {}, narrowest passage {}",
-            format_length(m.length_m),
-            m.turns,
-            m.min_clearance_m.map_or("-".into(), format_length),
-            m.narrowest_passage
-                .map_or("-".into(), |p| format_length(p.width_m)),
-        );
-        println!("{}", chosen.descriptor);
+        return Ok(());
     }
-    Ok(ExitCode::SUCCESS)
+    let stage = record.stage;
+    println!(
+        "stage {stage}: {}",
+        scenario.mission[stage - 1].instruction.trim()
+    );
+    let who = match &record.model {
+        Some(model) => format!("{} ({model})", record.backend),
+        None => record.backend.clone(),
+    };
+    println!(
+        "{who} chose candidate {} (goal {}) with buffer {} cells in {:.3} s, {} retries{}",
+        decision.candidate,
+        chosen.goal_id,
+        decision.buffer_cells,
+        record.latency_s,
+        record.retries(),
+        record
+            .fallback
+            .map_or(String::new(), |f| format!(", fallback {f:?}")),
+    );
+    if let Some(reason) = &decision.reason {
+        println!("reason: {reason}");
+    }
+    let m = &chosen.metrics;
+    println!(
+        "path: {}, {} turns, min clearance {}, narrowest passage {}",
+        format_length(m.length_m),
+        m.turns,
+        m.min_clearance_m.map_or("-".into(), format_length),
+        m.narrowest_passage
+            .map_or("-".into(), |p| format_length(p.width_m)),
+    );
+    println!("{}", chosen.descriptor);
+    if let Some(log) = &args.log {
+        println!("logged to {}", log.display());
+    }
+    Ok(())
 }

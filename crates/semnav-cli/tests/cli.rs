@@ -136,21 +136,87 @@ fn movingai_exit_status_follows_the_lengths() {
 }
 
 #[test]
-fn decide_with_baselines() {
+fn decide_with_baselines_stage_by_stage() {
+    let dir = tempfile::tempdir().unwrap();
+    let log = dir.path().join("decisions.jsonl");
+    let file = example("two-stage.yaml");
     let o = semnav(&[
         "decide",
-        &example("two-stage.yaml"),
+        &file,
         "--reasoner",
         "shortest",
+        "--json",
+        "--log",
+        log.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["record"]["backend"], "shortest");
+    assert_eq!(v["record"]["decision"]["buffer_cells"], 0);
+    assert_eq!(v["candidate"]["goal_id"], "R", "the resource is the nearer goal");
+    assert!(!stdout(&o).contains("expect"));
+
+    // Stage 2 starts at the goal stage 1 chose, which is no longer a candidate.
+    let o = semnav(&[
+        "decide",
+        &file,
+        "--stage",
+        "2",
+        "--json",
+        "--log",
+        log.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["candidate"]["goal_id"], "F");
+    let lines = std::fs::read_to_string(&log).unwrap();
+    assert_eq!(
+        lines.lines().count(),
+        3,
+        "one record per decided stage: 1, then 1 and 2"
+    );
+
+    let o = semnav(&["decide", &file, "--stage", "3"]);
+    assert_eq!(o.status.code(), Some(2));
+    let o = semnav(&["decide", &file, "--reasoner", "oracle"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("unknown reasoner `oracle`"));
+}
+
+#[test]
+fn decide_replays_a_log_through_validation() {
+    let dir = tempfile::tempdir().unwrap();
+    let log = dir.path().join("recorded.jsonl");
+    // A recorded model run: one answer out of range, then a valid one.
+    let record = serde_json::json!({
+        "scenario": "toxic-spill", "stage": 1, "backend": "openai", "model": "m", "prompt": "",
+        "attempts": [
+            {"raw_answer": "{\"mode\":\"candidate_selection\",\"selected_candidate\":9,\"buffer\":0}", "error": "out of range", "latency_s": 1.0, "tokens": null},
+            {"raw_answer": "```json\n{\"mode\":\"candidate_selection\",\"selected_candidate\":3,\"buffer\":10}\n```", "error": null, "latency_s": 1.0, "tokens": null}
+        ],
+        "decision": null, "fallback": null, "latency_s": 2.0
+    });
+    std::fs::write(&log, format!("{record}\n")).unwrap();
+    let o = semnav(&[
+        "decide",
+        &example("toxic-spill.yaml"),
+        "--reasoner",
+        "replay",
+        "--replay",
+        log.to_str().unwrap(),
         "--json",
     ]);
     assert!(o.status.success(), "{}", stderr(&o));
     let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
-    assert_eq!(v["reasoner"], "shortest");
-    assert_eq!(v["decision"]["buffer_cells"], 0);
-    assert_eq!(v["candidate"]["goal_id"], "R", "the resource is the nearer goal");
-    assert!(!stdout(&o).contains("expect"));
-    let o = semnav(&["decide", &example("two-stage.yaml"), "--reasoner", "oracle"]);
-    assert_eq!(o.status.code(), Some(2));
-    assert!(stderr(&o).contains("unknown reasoner `oracle`"));
+    assert_eq!(v["record"]["decision"]["candidate"], 3);
+    assert_eq!(v["record"]["decision"]["buffer_cells"], 10);
+    assert_eq!(v["record"]["attempts"].as_array().unwrap().len(), 2);
+    assert!(v["record"]["attempts"][0]["error"]
+        .as_str()
+        .unwrap()
+        .contains("out of range"));
+    assert!(v["record"]["prompt"]
+        .as_str()
+        .unwrap()
+        .contains("Go to the goal that is far from the toxic spill"));
 }

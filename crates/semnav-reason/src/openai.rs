@@ -304,3 +304,84 @@ impl Backend for OpenAiBackend {
         }
     }
 }
+
+/// Why the backend's settings could not be read.
+#[derive(Debug, thiserror::Error)]
+pub enum ConfigError {
+    /// The file could not be read.
+    #[error("{file}: {source}")]
+    Io {
+        /// The file.
+        file: String,
+        /// The cause.
+        source: std::io::Error,
+    },
+    /// The file is not a valid settings file (unknown key, wrong type).
+    #[error("{file}: {message}")]
+    Invalid {
+        /// The file.
+        file: String,
+        /// What is wrong, with its line.
+        message: String,
+    },
+    /// An environment variable holds a value of the wrong kind.
+    #[error("environment variable {name}: {message}")]
+    Env {
+        /// The variable.
+        name: &'static str,
+        /// What is wrong.
+        message: String,
+    },
+}
+
+impl OpenAiConfig {
+    /// Settings from a YAML file with any of this struct's keys (the rest default).
+    pub fn from_file(path: &std::path::Path) -> Result<Self, ConfigError> {
+        let file = path.display().to_string();
+        let text = std::fs::read_to_string(path).map_err(|source| ConfigError::Io {
+            file: file.clone(),
+            source,
+        })?;
+        serde_norway::from_str(&text).map_err(|e| ConfigError::Invalid {
+            file,
+            message: e.to_string(),
+        })
+    }
+
+    /// Override with `SEMNAV_BASE_URL`, `SEMNAV_MODEL`, `SEMNAV_TEMPERATURE`, `SEMNAV_MAX_TOKENS`,
+    /// `SEMNAV_TIMEOUT_S` and `SEMNAV_MAX_RETRIES` where they are set.
+    pub fn with_env(mut self) -> Result<Self, ConfigError> {
+        fn var(name: &'static str) -> Option<String> {
+            std::env::var(name).ok().filter(|v| !v.trim().is_empty())
+        }
+        fn parsed<T: std::str::FromStr>(name: &'static str) -> Result<Option<T>, ConfigError> {
+            var(name)
+                .map(|v| {
+                    v.trim().parse::<T>().map_err(|_| ConfigError::Env {
+                        name,
+                        message: format!("cannot read `{v}`"),
+                    })
+                })
+                .transpose()
+        }
+        if let Some(v) = var("SEMNAV_BASE_URL") {
+            self.base_url = v;
+        }
+        if let Some(v) = var("SEMNAV_MODEL") {
+            self.model = v;
+        }
+        if let Some(v) = parsed("SEMNAV_TEMPERATURE")? {
+            self.temperature = v;
+        }
+        if let Some(v) = parsed("SEMNAV_MAX_TOKENS")? {
+            self.max_tokens = v;
+        }
+        if let Some(v) = parsed("SEMNAV_TIMEOUT_S")? {
+            self.timeout_s = v;
+        }
+        if let Some(v) = parsed("SEMNAV_MAX_RETRIES")? {
+            self.max_retries = v;
+        }
+        Ok(self)
+    }
+}
