@@ -56,6 +56,18 @@ pub struct DecideArgs {
     /// Model name.
     #[arg(long)]
     model: Option<String>,
+    /// Sampling temperature.
+    #[arg(long)]
+    temperature: Option<f32>,
+    /// Most tokens in an answer.
+    #[arg(long)]
+    max_tokens: Option<u32>,
+    /// Deadline of one HTTP request, seconds.
+    #[arg(long)]
+    timeout_s: Option<f64>,
+    /// HTTP retries on 429, 5xx, timeouts and dropped connections.
+    #[arg(long)]
+    retries: Option<u32>,
     /// The decision log the `replay` reasoner answers from.
     #[arg(long, value_name = "FILE")]
     replay: Option<PathBuf>,
@@ -108,6 +120,10 @@ fn decider(args: &DecideArgs) -> anyhow::Result<Decider> {
             if let Some(model) = &args.model {
                 config.model = model.clone();
             }
+            config.temperature = args.temperature.unwrap_or(config.temperature);
+            config.max_tokens = args.max_tokens.unwrap_or(config.max_tokens);
+            config.timeout_s = args.timeout_s.unwrap_or(config.timeout_s);
+            config.max_retries = args.retries.unwrap_or(config.max_retries);
             Ok(Decider::Model(Box::new(OpenAiBackend::new(config)?)))
         }
         "replay" => {
