@@ -5,9 +5,9 @@
 //! policy needs the HTTP status and the `Retry-After` header, and the structured-output fallback needs the
 //! server's 400 body, which that crate does not expose.
 //!
-//! - Structured output: `response_format` `json_schema` (strict) first; when the server rejects it (a 400
-//!   naming `response_format` or `json_schema`), `json_object`, then plain text. The working mode is kept
-//!   for later calls.
+//! - Structured output: `response_format` `json_schema` (strict) first; when the server rejects it (a 4xx
+//!   or 5xx naming `response_format` or `json_schema`), `json_object` (with the schema under `schema`,
+//!   which llama-cpp-python enforces), then plain text. The working mode is kept for later calls.
 //! - Retries with exponential backoff and jitter on 429, 5xx, timeouts and dropped connections, honouring
 //!   `Retry-After` (seconds); no retry on other 4xx.
 //! - The API key comes from an environment variable only; it is never logged, printed or written.
@@ -190,7 +190,9 @@ impl OpenAiBackend {
                 "type": "json_schema",
                 "json_schema": {"name": "decision", "strict": true, "schema": schema},
             })),
-            OutputMode::JsonObject => Some(serde_json::json!({"type": "json_object"})),
+            // `schema` is not OpenAI's, but llama-cpp-python constrains json_object output with it; a server
+            // that refuses the key sends the request on to plain text.
+            OutputMode::JsonObject => Some(serde_json::json!({"type": "json_object", "schema": schema})),
             OutputMode::Text => None,
         };
         if let (Some(format), Some(map)) = (format, body.as_object_mut()) {
@@ -242,11 +244,15 @@ impl OpenAiBackend {
             };
         }
         let message = format!("HTTP {}: {excerpt}", status.as_u16());
-        if status.as_u16() == 429 || status.is_server_error() {
+        // Servers word a refused output mode differently: OpenAI-style servers answer 400, llama-cpp-python
+        // answers 500 with its request validation error; both name the field.
+        let names_format = text.contains("response_format") || text.contains("json_schema");
+        if status.as_u16() == 429 {
             Outcome::Retry(message, retry_after)
-        } else if status.as_u16() == 400 && (text.contains("response_format") || text.contains("json_schema"))
-        {
+        } else if names_format && (status.is_client_error() || status.is_server_error()) {
             Outcome::ModeRejected(message)
+        } else if status.is_server_error() {
+            Outcome::Retry(message, retry_after)
         } else {
             Outcome::Fail(message)
         }

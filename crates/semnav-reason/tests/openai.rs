@@ -110,6 +110,29 @@ async fn a_server_that_rejects_json_schema_gets_json_object_then_text() {
 }
 
 #[tokio::test]
+async fn a_500_that_names_the_output_mode_is_a_rejection_not_an_outage() {
+    // What llama-cpp-python's server answers to json_schema.
+    let server = MockServer::start().await;
+    let refusal = r#"{"error":{"message":"1 validation error: ('body', 'response_format', 'type'): Input should be 'text' or 'json_object'"}}"#;
+    endpoint()
+        .respond_with(ResponseTemplate::new(500).set_body_string(refusal))
+        .up_to_n_times(1)
+        .mount(&server)
+        .await;
+    endpoint()
+        .respond_with(ResponseTemplate::new(200).set_body_json(completion(ANSWER)))
+        .mount(&server)
+        .await;
+    let backend = OpenAiBackend::new(config(&server.uri())).unwrap();
+    assert!(backend.complete(&prompt(), &schema()).await.is_ok());
+    let sent = bodies(&server).await;
+    assert_eq!(sent.len(), 2, "no backoff retries of the refused mode");
+    assert_eq!(sent[1]["response_format"]["type"], "json_object");
+    assert_eq!(sent[1]["response_format"]["schema"], schema());
+    assert_eq!(backend.output_mode(), OutputMode::JsonObject);
+}
+
+#[tokio::test]
 async fn retry_after_is_honoured_on_429() {
     let server = MockServer::start().await;
     endpoint()
