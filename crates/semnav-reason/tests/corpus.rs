@@ -1,7 +1,7 @@
 //! The regression corpus of malformed answers (`tests/corpus/`, also the fuzz target's seed corpus):
 //! every file is rejected with a typed error or accepted only as an admissible decision, and never
 //! panics. The expected outcome of each file is pinned below, so a parser change that flips one shows.
-#![allow(clippy::unwrap_used, clippy::expect_used)]
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
 use std::path::Path;
 
