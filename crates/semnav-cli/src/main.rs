@@ -21,7 +21,7 @@ enum Command {
     /// Plan the candidate paths of a scenario's first stage and print their metrics.
     Plan(plan::PlanArgs),
     /// Decide on a scenario's first stage with a model-free reasoner and print the choice.
-    Decide(decide::DecideArgs),
+    Decide(Box<decide::DecideArgs>),
     /// Run every query of a Moving AI scenario file and compare with the optimal lengths.
     Movingai(movingai::MovingAiArgs),
 }
