@@ -6,7 +6,7 @@
 use std::io::Write as _;
 use std::path::PathBuf;
 use std::process::ExitCode;
-use std::time::{Duration, Instant};
+use std::time::Duration;
 
 use anyhow::Context as _;
 use clap::{Args, ValueEnum};
@@ -17,8 +17,10 @@ use semnav_core::scenario::{self, ParseOptions};
 use semnav_core::scene::{Goal, Scenario};
 use semnav_reason::baseline::Baseline;
 use semnav_reason::openai::{OpenAiBackend, OpenAiConfig};
-use semnav_reason::prompt::{render, PromptInput, PromptTemplates};
-use semnav_reason::reasoner::{decide, AskPolicy, Backend, DecisionContext, DecisionRecord, Fallback};
+use semnav_reason::prompt::{PromptInput, PromptTemplates};
+use semnav_reason::reasoner::{
+    AskPolicy, Backend, DecisionContext, DecisionRecord, DecisionRequest, Fallback, ModelReasoner, Reasoner,
+};
 use semnav_reason::replay::ReplayBackend;
 
 use crate::BadInput;
@@ -97,16 +99,15 @@ pub struct DecideArgs {
     json: bool,
 }
 
-enum Decider {
-    Baseline(Baseline),
-    Model(Box<dyn Backend>),
-}
-
-fn decider(args: &DecideArgs) -> anyhow::Result<Decider> {
+fn reasoner(
+    args: &DecideArgs,
+    templates: PromptTemplates,
+    policy: AskPolicy,
+) -> anyhow::Result<Box<dyn Reasoner>> {
     if let Some(b) = Baseline::from_name(&args.reasoner, args.seed) {
-        return Ok(Decider::Baseline(b));
+        return Ok(Box::new(b));
     }
-    match args.reasoner.as_str() {
+    let backend: Box<dyn Backend> = match args.reasoner.as_str() {
         "openai" => {
             let mut config = match &args.config {
                 Some(path) => OpenAiConfig::from_file(path).map_err(|e| BadInput(e.into()))?,
@@ -124,7 +125,7 @@ fn decider(args: &DecideArgs) -> anyhow::Result<Decider> {
             config.max_tokens = args.max_tokens.unwrap_or(config.max_tokens);
             config.timeout_s = args.timeout_s.unwrap_or(config.timeout_s);
             config.max_retries = args.retries.unwrap_or(config.max_retries);
-            Ok(Decider::Model(Box::new(OpenAiBackend::new(config)?)))
+            Box::new(OpenAiBackend::new(config)?)
         }
         "replay" => {
             let path = args
@@ -132,29 +133,20 @@ fn decider(args: &DecideArgs) -> anyhow::Result<Decider> {
                 .as_ref()
                 .ok_or_else(|| BadInput(anyhow::anyhow!("--reasoner replay needs --replay FILE")))?;
             let records = ReplayBackend::read_log(path).map_err(|e| BadInput(e.into()))?;
-            Ok(Decider::Model(Box::new(ReplayBackend::new(&records, None))))
+            Box::new(ReplayBackend::new(&records, None))
         }
-        other => Err(BadInput(anyhow::anyhow!(
-            "unknown reasoner `{other}`; available: shortest, safest, random, openai, replay"
-        ))
-        .into()),
-    }
+        other => {
+            return Err(BadInput(anyhow::anyhow!(
+                "unknown reasoner `{other}`; available: shortest, safest, random, openai, replay"
+            ))
+            .into())
+        }
+    };
+    Ok(Box::new(ModelReasoner::new(backend, templates, policy)))
 }
 
 /// Run `semnav decide`.
 pub fn run(args: &DecideArgs) -> anyhow::Result<ExitCode> {
-    let decider = decider(args)?;
-    let scenario =
-        scenario::load(&args.scenario, &ParseOptions::default()).map_err(|e| BadInput(e.into()))?;
-    if args.stage == 0 || args.stage > scenario.mission.len() {
-        return Err(BadInput(anyhow::anyhow!(
-            "--stage {}: {} has {} stage(s)",
-            args.stage,
-            args.scenario.display(),
-            scenario.mission.len()
-        ))
-        .into());
-    }
     let templates =
         PromptTemplates::from_files(args.system_template.as_deref(), args.user_template.as_deref())
             .map_err(|e| BadInput(e.into()))?;
@@ -167,6 +159,18 @@ pub fn run(args: &DecideArgs) -> anyhow::Result<ExitCode> {
         },
         hash_prompt: args.hash_prompt,
     };
+    let reasoner = reasoner(args, templates, policy)?;
+    let scenario =
+        scenario::load(&args.scenario, &ParseOptions::default()).map_err(|e| BadInput(e.into()))?;
+    if args.stage == 0 || args.stage > scenario.mission.len() {
+        return Err(BadInput(anyhow::anyhow!(
+            "--stage {}: {} has {} stage(s)",
+            args.stage,
+            args.scenario.display(),
+            scenario.mission.len()
+        ))
+        .into());
+    }
     let runtime = tokio::runtime::Builder::new_current_thread()
         .enable_all()
         .build()?;
@@ -181,9 +185,19 @@ pub fn run(args: &DecideArgs) -> anyhow::Result<ExitCode> {
             .filter(|g| !reached.contains(&g.id))
             .collect();
         let set = plan_candidates(&mut planner, &scenario.scene, &scenario.planner, from, goals);
-        let record = runtime.block_on(decide_stage(
-            &decider, &scenario, stage, &set, &templates, &policy,
-        ))?;
+        let request = DecisionRequest {
+            context: DecisionContext {
+                scenario: &scenario.name,
+                stage,
+            },
+            input: PromptInput {
+                scene: &scenario.scene,
+                context: scenario.context.as_deref(),
+                instruction: &scenario.mission[stage - 1].instruction,
+                candidates: &set,
+            },
+        };
+        let record = runtime.block_on(reasoner.decide(&request))?;
         if let Some(log) = &args.log {
             append(log, &record)?;
         }
@@ -208,47 +222,6 @@ pub fn run(args: &DecideArgs) -> anyhow::Result<ExitCode> {
         reached.push(chosen.goal_id.clone());
     }
     Ok(ExitCode::SUCCESS)
-}
-
-async fn decide_stage(
-    decider: &Decider,
-    scenario: &Scenario,
-    stage: usize,
-    set: &CandidateSet,
-    templates: &PromptTemplates,
-    policy: &AskPolicy,
-) -> anyhow::Result<DecisionRecord> {
-    let context = DecisionContext {
-        scenario: &scenario.name,
-        stage,
-    };
-    match decider {
-        Decider::Baseline(b) => {
-            let started = Instant::now();
-            let decision = b.decide(set, stage as u64);
-            Ok(DecisionRecord {
-                scenario: scenario.name.clone(),
-                stage,
-                backend: b.name().to_string(),
-                model: None,
-                prompt: String::new(),
-                attempts: Vec::new(),
-                decision,
-                fallback: None,
-                latency_s: started.elapsed().as_secs_f64(),
-            })
-        }
-        Decider::Model(backend) => {
-            let input = PromptInput {
-                scene: &scenario.scene,
-                context: scenario.context.as_deref(),
-                instruction: &scenario.mission[stage - 1].instruction,
-                candidates: set,
-            };
-            let prompt = render(templates, &input)?;
-            Ok(decide(backend.as_ref(), &prompt, set, policy, context).await)
-        }
-    }
 }
 
 fn append(log: &std::path::Path, record: &DecisionRecord) -> anyhow::Result<()> {

@@ -1,8 +1,9 @@
 //! The decision step: ask a model backend, validate its answer, ask again with the error on an invalid
 //! one (a bounded number of times), then apply the configured fallback, and record all of it.
 //!
-//! [`Backend`] is the async interface every model server implements (the OpenAI-compatible client, the
-//! embedded model, replay, scripted test backends). Each call runs under a deadline; a decision is
+//! [`Reasoner`] is what the mission loop calls: [`ModelReasoner`] (a prompt and a [`Backend`]) or a
+//! [`Baseline`]. [`Backend`] is the async interface every model server implements (the OpenAI-compatible
+//! client, the embedded model, replay, scripted test backends). Each call runs under a deadline; a decision is
 //! cancelled by dropping its future (every await is a cancellation point). Only [`parse_decision`] or a
 //! baseline can produce the [`Decision`] that [`decide`] returns: an answer that failed validation is
 //! recorded and never executed.
@@ -19,7 +20,7 @@ use semnav_core::candidates::CandidateSet;
 use crate::answer::parse_decision;
 use crate::baseline::Baseline;
 use crate::decision::{decision_schema, Decision, DecisionSpace};
-use crate::prompt::Prompt;
+use crate::prompt::{render, Prompt, PromptError, PromptInput, PromptTemplates};
 
 /// Tokens a call used, as the server reports them.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
@@ -240,6 +241,85 @@ pub async fn decide(
         decision,
         fallback,
         latency_s: started.elapsed().as_secs_f64(),
+    }
+}
+
+/// One stage's decision to make: what the reasoner may see (never how the stage is scored).
+#[derive(Debug, Clone, Copy)]
+pub struct DecisionRequest<'a> {
+    /// Scenario name and stage number, for the record.
+    pub context: DecisionContext<'a>,
+    /// The world, the instruction and the candidates.
+    pub input: PromptInput<'a>,
+}
+
+/// Anything that decides: a model behind a prompt, or a model-free baseline. Cancel a decision by
+/// dropping its future; each model call has its own deadline ([`AskPolicy::call_deadline`]).
+#[async_trait]
+pub trait Reasoner: Send + Sync {
+    /// Short name for records.
+    fn name(&self) -> &str;
+    /// Decide `request`; the record holds the decision (`None`: stop) and how it came about.
+    async fn decide(&self, request: &DecisionRequest<'_>) -> Result<DecisionRecord, PromptError>;
+}
+
+/// A model backend behind a prompt: render, ask, validate, re-ask, fall back.
+pub struct ModelReasoner {
+    backend: Box<dyn Backend>,
+    templates: PromptTemplates,
+    policy: AskPolicy,
+}
+
+impl ModelReasoner {
+    /// A reasoner asking `backend` with prompts from `templates` under `policy`.
+    pub fn new(backend: Box<dyn Backend>, templates: PromptTemplates, policy: AskPolicy) -> Self {
+        ModelReasoner {
+            backend,
+            templates,
+            policy,
+        }
+    }
+}
+
+#[async_trait]
+impl Reasoner for ModelReasoner {
+    fn name(&self) -> &str {
+        self.backend.name()
+    }
+
+    async fn decide(&self, request: &DecisionRequest<'_>) -> Result<DecisionRecord, PromptError> {
+        let prompt = render(&self.templates, &request.input)?;
+        Ok(decide(
+            self.backend.as_ref(),
+            &prompt,
+            request.input.candidates,
+            &self.policy,
+            request.context,
+        )
+        .await)
+    }
+}
+
+#[async_trait]
+impl Reasoner for Baseline {
+    fn name(&self) -> &str {
+        Baseline::name(self)
+    }
+
+    async fn decide(&self, request: &DecisionRequest<'_>) -> Result<DecisionRecord, PromptError> {
+        let started = Instant::now();
+        let decision = Baseline::decide(self, request.input.candidates, request.context.stage as u64);
+        Ok(DecisionRecord {
+            scenario: request.context.scenario.to_string(),
+            stage: request.context.stage,
+            backend: Baseline::name(self).to_string(),
+            model: None,
+            prompt: String::new(),
+            attempts: Vec::new(),
+            decision,
+            fallback: None,
+            latency_s: started.elapsed().as_secs_f64(),
+        })
     }
 }
 
