@@ -48,7 +48,7 @@ pub struct DecideArgs {
     #[arg(long, default_value_t = 0)]
     seed: u64,
     /// Settings of the `openai` reasoner (YAML: base_url, model, temperature, max_tokens, timeout_s,
-    /// max_retries, backoff_s, backoff_max_s, api_key_env, output); SEMNAV_* variables and the flags below
+    /// max_retries, backoff_s, backoff_max_s, api_key_env, api_key_header, output); SEMNAV_* variables and the flags below
     /// override it. The API key is read from the variable named by api_key_env (OPENAI_API_KEY).
     #[arg(long, value_name = "FILE")]
     config: Option<PathBuf>,

@@ -66,6 +66,8 @@ pub struct OpenAiConfig {
     pub backoff_max_s: f64,
     /// The environment variable holding the API key (none sent if it is unset).
     pub api_key_env: String,
+    /// Send the key in this header instead of `Authorization: Bearer` (Azure OpenAI: `api-key`).
+    pub api_key_header: Option<String>,
     /// The first output mode to try.
     pub output: OutputMode,
 }
@@ -82,6 +84,7 @@ impl Default for OpenAiConfig {
             backoff_s: 0.5,
             backoff_max_s: 30.0,
             api_key_env: "OPENAI_API_KEY".into(),
+            api_key_header: None,
             output: OutputMode::JsonSchema,
         }
     }
@@ -204,8 +207,10 @@ impl OpenAiBackend {
     async fn request(&self, body: &Value) -> Outcome {
         let url = format!("{}/chat/completions", self.config.base_url.trim_end_matches('/'));
         let mut request = self.client.post(&url).json(body);
-        if let Some(key) = &self.api_key {
-            request = request.bearer_auth(&key.0);
+        match (&self.api_key, &self.config.api_key_header) {
+            (Some(key), Some(header)) => request = request.header(header.as_str(), key.0.as_str()),
+            (Some(key), None) => request = request.bearer_auth(&key.0),
+            (None, _) => {}
         }
         let response = match request.send().await {
             Ok(r) => r,

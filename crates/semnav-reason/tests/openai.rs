@@ -293,4 +293,21 @@ async fn the_api_key_is_sent_but_never_shown() {
         .to_string();
     assert_eq!(auth, "Bearer sk-test-secret");
     assert!(!format!("{backend:?}").contains("sk-test-secret"));
+    // Azure OpenAI style: the key in an `api-key` header.
+    let azure = OpenAiConfig {
+        api_key_env: "SEMNAV_TEST_KEY_SET".into(),
+        api_key_header: Some("api-key".into()),
+        ..config(&server.uri())
+    };
+    OpenAiBackend::new(azure)
+        .unwrap()
+        .complete(&prompt(), &schema())
+        .await
+        .unwrap();
+    let requests = server.received_requests().await.unwrap();
+    assert_eq!(
+        requests[1].headers.get("api-key").unwrap().to_str().unwrap(),
+        "sk-test-secret"
+    );
+    assert!(requests[1].headers.get("authorization").is_none());
 }
