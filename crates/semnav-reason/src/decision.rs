@@ -66,10 +66,31 @@ fn object(entries: Vec<(&str, Value)>) -> Value {
     Value::Object(map)
 }
 
-fn reason_property() -> Value {
+/// An answer object: `mode` fixed to `mode`, then `fields` (all required), then an optional `reason`;
+/// nothing else allowed.
+fn answer_schema(mode: &str, fields: Vec<(&str, Value)>) -> Value {
+    let mut required: Vec<Value> = vec!["mode".into()];
+    required.extend(fields.iter().map(|(k, _)| Value::from(*k)));
+    let mut properties = vec![(
+        "mode",
+        object(vec![
+            ("type", "string".into()),
+            ("enum", vec![Value::from(mode)].into()),
+        ]),
+    )];
+    properties.extend(fields);
+    properties.push((
+        "reason",
+        object(vec![
+            ("type", "string".into()),
+            ("maxLength", REASON_MAX_CHARS.into()),
+        ]),
+    ));
     object(vec![
-        ("type", "string".into()),
-        ("maxLength", REASON_MAX_CHARS.into()),
+        ("type", "object".into()),
+        ("properties", object(properties)),
+        ("required", required.into()),
+        ("additionalProperties", false.into()),
     ])
 }
 
@@ -77,32 +98,19 @@ fn reason_property() -> Value {
 pub fn decision_schema(space: &DecisionSpace) -> Value {
     let indices: Vec<Value> = (0..space.candidates).map(Value::from).collect();
     let buffers: Vec<Value> = space.buffers_cells.iter().map(|&b| Value::from(b)).collect();
-    object(vec![
-        ("type", "object".into()),
-        (
-            "properties",
-            object(vec![
-                (
-                    "mode",
-                    object(vec![
-                        ("type", "string".into()),
-                        ("enum", vec![Value::from(MODE_CANDIDATE)].into()),
-                    ]),
-                ),
-                (
-                    "selected_candidate",
-                    object(vec![("type", "integer".into()), ("enum", indices.into())]),
-                ),
-                (
-                    "buffer",
-                    object(vec![("type", "integer".into()), ("enum", buffers.into())]),
-                ),
-                ("reason", reason_property()),
-            ]),
-        ),
-        ("required", vec!["mode", "selected_candidate", "buffer"].into()),
-        ("additionalProperties", false.into()),
-    ])
+    answer_schema(
+        MODE_CANDIDATE,
+        vec![
+            (
+                "selected_candidate",
+                object(vec![("type", "integer".into()), ("enum", indices.into())]),
+            ),
+            (
+                "buffer",
+                object(vec![("type", "integer".into()), ("enum", buffers.into())]),
+            ),
+        ],
+    )
 }
 
 /// The JSON schema of a waypoint plan of at most `max_waypoints` points inside a `size_m` arena.
@@ -123,33 +131,18 @@ pub fn waypoint_schema(size_m: [f64; 2], max_waypoints: usize) -> Value {
         ("minItems", 2.into()),
         ("maxItems", 2.into()),
     ]);
-    object(vec![
-        ("type", "object".into()),
-        (
-            "properties",
+    answer_schema(
+        MODE_WAYPOINTS,
+        vec![(
+            "waypoints",
             object(vec![
-                (
-                    "mode",
-                    object(vec![
-                        ("type", "string".into()),
-                        ("enum", vec![Value::from(MODE_WAYPOINTS)].into()),
-                    ]),
-                ),
-                (
-                    "waypoints",
-                    object(vec![
-                        ("type", "array".into()),
-                        ("items", point),
-                        ("minItems", 1.into()),
-                        ("maxItems", max_waypoints.into()),
-                    ]),
-                ),
-                ("reason", reason_property()),
+                ("type", "array".into()),
+                ("items", point),
+                ("minItems", 1.into()),
+                ("maxItems", max_waypoints.into()),
             ]),
-        ),
-        ("required", vec!["mode", "waypoints"].into()),
-        ("additionalProperties", false.into()),
-    ])
+        )],
+    )
 }
 
 #[cfg(test)]

@@ -57,17 +57,26 @@ async fn bodies(server: &MockServer) -> Vec<Value> {
         .collect()
 }
 
-fn endpoint() -> wiremock::MockBuilder {
-    Mock::given(method("POST")).and(path("/v1/chat/completions"))
+/// Answer chat completion requests with `response`, `times` times at most (then the next mock answers).
+async fn mount(server: &MockServer, response: ResponseTemplate, times: Option<u64>) {
+    let mock = Mock::given(method("POST"))
+        .and(path("/v1/chat/completions"))
+        .respond_with(response);
+    match times {
+        Some(n) => mock.up_to_n_times(n).mount(server).await,
+        None => mock.mount(server).await,
+    }
 }
 
 #[tokio::test]
 async fn structured_output_request_and_reply() {
     let server = MockServer::start().await;
-    endpoint()
-        .respond_with(ResponseTemplate::new(200).set_body_json(completion(ANSWER)))
-        .mount(&server)
-        .await;
+    mount(
+        &server,
+        ResponseTemplate::new(200).set_body_json(completion(ANSWER)),
+        None,
+    )
+    .await;
     let backend = OpenAiBackend::new(config(&server.uri())).unwrap();
     let reply = backend.complete(&prompt(), &schema()).await.unwrap();
     assert_eq!(reply.text, ANSWER);
@@ -86,15 +95,18 @@ async fn structured_output_request_and_reply() {
 async fn a_server_that_rejects_json_schema_gets_json_object_then_text() {
     let server = MockServer::start().await;
     let rejection = json!({"error": {"message": "response_format json_schema is not supported"}});
-    endpoint()
-        .respond_with(ResponseTemplate::new(400).set_body_json(rejection.clone()))
-        .up_to_n_times(2)
-        .mount(&server)
-        .await;
-    endpoint()
-        .respond_with(ResponseTemplate::new(200).set_body_json(completion(ANSWER)))
-        .mount(&server)
-        .await;
+    mount(
+        &server,
+        ResponseTemplate::new(400).set_body_json(rejection.clone()),
+        Some(2),
+    )
+    .await;
+    mount(
+        &server,
+        ResponseTemplate::new(200).set_body_json(completion(ANSWER)),
+        None,
+    )
+    .await;
     let backend = OpenAiBackend::new(config(&server.uri())).unwrap();
     assert!(backend.complete(&prompt(), &schema()).await.is_ok());
     let sent = bodies(&server).await;
@@ -114,15 +126,18 @@ async fn a_500_that_names_the_output_mode_is_a_rejection_not_an_outage() {
     // What llama-cpp-python's server answers to json_schema.
     let server = MockServer::start().await;
     let refusal = r#"{"error":{"message":"1 validation error: ('body', 'response_format', 'type'): Input should be 'text' or 'json_object'"}}"#;
-    endpoint()
-        .respond_with(ResponseTemplate::new(500).set_body_string(refusal))
-        .up_to_n_times(1)
-        .mount(&server)
-        .await;
-    endpoint()
-        .respond_with(ResponseTemplate::new(200).set_body_json(completion(ANSWER)))
-        .mount(&server)
-        .await;
+    mount(
+        &server,
+        ResponseTemplate::new(500).set_body_string(refusal),
+        Some(1),
+    )
+    .await;
+    mount(
+        &server,
+        ResponseTemplate::new(200).set_body_json(completion(ANSWER)),
+        None,
+    )
+    .await;
     let backend = OpenAiBackend::new(config(&server.uri())).unwrap();
     assert!(backend.complete(&prompt(), &schema()).await.is_ok());
     let sent = bodies(&server).await;
@@ -135,15 +150,18 @@ async fn a_500_that_names_the_output_mode_is_a_rejection_not_an_outage() {
 #[tokio::test]
 async fn retry_after_is_honoured_on_429() {
     let server = MockServer::start().await;
-    endpoint()
-        .respond_with(ResponseTemplate::new(429).insert_header("Retry-After", "1"))
-        .up_to_n_times(1)
-        .mount(&server)
-        .await;
-    endpoint()
-        .respond_with(ResponseTemplate::new(200).set_body_json(completion(ANSWER)))
-        .mount(&server)
-        .await;
+    mount(
+        &server,
+        ResponseTemplate::new(429).insert_header("Retry-After", "1"),
+        Some(1),
+    )
+    .await;
+    mount(
+        &server,
+        ResponseTemplate::new(200).set_body_json(completion(ANSWER)),
+        None,
+    )
+    .await;
     let backend = OpenAiBackend::new(config(&server.uri())).unwrap();
     let started = Instant::now();
     assert!(backend.complete(&prompt(), &schema()).await.is_ok());
@@ -158,23 +176,28 @@ async fn retry_after_is_honoured_on_429() {
 #[tokio::test]
 async fn server_errors_are_retried_then_reported() {
     let server = MockServer::start().await;
-    endpoint()
-        .respond_with(ResponseTemplate::new(500).set_body_string("boom"))
-        .up_to_n_times(1)
-        .mount(&server)
-        .await;
-    endpoint()
-        .respond_with(ResponseTemplate::new(200).set_body_json(completion(ANSWER)))
-        .mount(&server)
-        .await;
+    mount(
+        &server,
+        ResponseTemplate::new(500).set_body_string("boom"),
+        Some(1),
+    )
+    .await;
+    mount(
+        &server,
+        ResponseTemplate::new(200).set_body_json(completion(ANSWER)),
+        None,
+    )
+    .await;
     let backend = OpenAiBackend::new(config(&server.uri())).unwrap();
     assert!(backend.complete(&prompt(), &schema()).await.is_ok());
 
     let always = MockServer::start().await;
-    endpoint()
-        .respond_with(ResponseTemplate::new(503).set_body_string("overloaded"))
-        .mount(&always)
-        .await;
+    mount(
+        &always,
+        ResponseTemplate::new(503).set_body_string("overloaded"),
+        None,
+    )
+    .await;
     let backend = OpenAiBackend::new(config(&always.uri())).unwrap();
     let e = backend.complete(&prompt(), &schema()).await.unwrap_err();
     assert_eq!(
@@ -187,10 +210,12 @@ async fn server_errors_are_retried_then_reported() {
 #[tokio::test]
 async fn other_client_errors_are_not_retried() {
     let server = MockServer::start().await;
-    endpoint()
-        .respond_with(ResponseTemplate::new(401).set_body_string("bad key"))
-        .mount(&server)
-        .await;
+    mount(
+        &server,
+        ResponseTemplate::new(401).set_body_string("bad key"),
+        None,
+    )
+    .await;
     let backend = OpenAiBackend::new(config(&server.uri())).unwrap();
     let e = backend.complete(&prompt(), &schema()).await.unwrap_err();
     assert_eq!(e, BackendError::Failed("HTTP 401: bad key".into()));
@@ -200,10 +225,12 @@ async fn other_client_errors_are_not_retried() {
 #[tokio::test]
 async fn garbage_bodies_are_reported() {
     let server = MockServer::start().await;
-    endpoint()
-        .respond_with(ResponseTemplate::new(200).set_body_string("<html>gateway</html>"))
-        .mount(&server)
-        .await;
+    mount(
+        &server,
+        ResponseTemplate::new(200).set_body_string("<html>gateway</html>"),
+        None,
+    )
+    .await;
     let backend = OpenAiBackend::new(config(&server.uri())).unwrap();
     let BackendError::Failed(message) = backend.complete(&prompt(), &schema()).await.unwrap_err() else {
         panic!()
@@ -213,10 +240,12 @@ async fn garbage_bodies_are_reported() {
         "{message}"
     );
     let empty = MockServer::start().await;
-    endpoint()
-        .respond_with(ResponseTemplate::new(200).set_body_json(json!({"choices": []})))
-        .mount(&empty)
-        .await;
+    mount(
+        &empty,
+        ResponseTemplate::new(200).set_body_json(json!({"choices": []})),
+        None,
+    )
+    .await;
     let backend = OpenAiBackend::new(config(&empty.uri())).unwrap();
     assert_eq!(
         backend.complete(&prompt(), &schema()).await.unwrap_err(),
@@ -230,15 +259,13 @@ async fn slow_answers_time_out_and_are_retried() {
     let slow = ResponseTemplate::new(200)
         .set_body_json(completion(ANSWER))
         .set_delay(Duration::from_millis(1500));
-    endpoint()
-        .respond_with(slow)
-        .up_to_n_times(1)
-        .mount(&server)
-        .await;
-    endpoint()
-        .respond_with(ResponseTemplate::new(200).set_body_json(completion(ANSWER)))
-        .mount(&server)
-        .await;
+    mount(&server, slow, Some(1)).await;
+    mount(
+        &server,
+        ResponseTemplate::new(200).set_body_json(completion(ANSWER)),
+        None,
+    )
+    .await;
     let backend = OpenAiBackend::new(OpenAiConfig {
         timeout_s: 0.3,
         ..config(&server.uri())
@@ -271,10 +298,12 @@ async fn dropped_connections_are_retried_then_reported() {
 #[tokio::test]
 async fn the_api_key_is_sent_but_never_shown() {
     let server = MockServer::start().await;
-    endpoint()
-        .respond_with(ResponseTemplate::new(200).set_body_json(completion(ANSWER)))
-        .mount(&server)
-        .await;
+    mount(
+        &server,
+        ResponseTemplate::new(200).set_body_json(completion(ANSWER)),
+        None,
+    )
+    .await;
     // The variable name is unique to this test, so no other test reads it.
     std::env::set_var("SEMNAV_TEST_KEY_SET", "sk-test-secret");
     let backend = OpenAiBackend::new(OpenAiConfig {
