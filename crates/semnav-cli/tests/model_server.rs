@@ -107,13 +107,15 @@ fn decide_through_a_real_server_on_every_example() {
     }
     let examples = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples");
     let base_url = format!("http://127.0.0.1:{port}/v1");
-    for name in [
-        "course-1",
-        "toxic-spill",
-        "low-battery",
-        "crowded-goal",
-        "two-stage",
-    ] {
+    let examples_dir = std::fs::read_dir(&examples).unwrap();
+    let mut names: Vec<String> = examples_dir
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|x| x == "yaml"))
+        .map(|p| p.file_stem().unwrap().to_string_lossy().into_owned())
+        .collect();
+    names.sort();
+    assert!(names.len() >= 7, "{names:?}");
+    for name in &names {
         let file = examples.join(format!("{name}.yaml"));
         let output = Command::new(env!("CARGO_BIN_EXE_semnav"))
             .args([
