@@ -2,7 +2,7 @@
 //!
 //! Accepted, because real models emit it: a Markdown code fence around the JSON, prose before it, text
 //! after the object, integers written as strings (`"1"`) or as integral floats (`1.0`), extra fields
-//! (ignored), and `reason`/`explanation` as the reason. Rejected with an [`AnswerError`] that says
+//! (ignored), `reason`/`explanation` as the reason, and an answer wrapped in the schema's own shape. Rejected with an [`AnswerError`] that says
 //! exactly what is wrong: no JSON object at all, JSON that does not parse, a missing field, an unknown
 //! mode, a value of the wrong type, an index out of range, a buffer that is not allowed, a waypoint that
 //! is not a pair of finite numbers. A decision that fails validation never leaves this module.
@@ -132,9 +132,24 @@ fn reason(map: &Map<String, Value>) -> Option<String> {
         .find_map(|k| map.get(*k)?.as_str().map(|s| s.trim().to_string()))
 }
 
+/// The answer object itself. Small models often echo the schema's shape with their values filled in,
+/// `{"type":"object","properties":{"mode":"candidate_selection",...}}` (seen from Qwen2.5-Coder-0.5B in
+/// plain-text mode): without a `mode` of its own, an object whose `properties` has one is unwrapped. Its
+/// values are validated like any others.
+fn answer_object(text: &str) -> Result<Map<String, Value>, AnswerError> {
+    let map = extract_object(text)?;
+    if map.contains_key("mode") {
+        return Ok(map);
+    }
+    match map.get("properties") {
+        Some(Value::Object(inner)) if inner.contains_key("mode") => Ok(inner.clone()),
+        _ => Ok(map),
+    }
+}
+
 /// A candidate selection from a model's answer, validated against `space`.
 pub fn parse_decision(text: &str, space: &DecisionSpace) -> Result<Decision, AnswerError> {
-    let map = extract_object(text)?;
+    let map = answer_object(text)?;
     check_mode(&map, MODE_CANDIDATE)?;
     let index = integer(&map, "selected_candidate")?;
     let buffer = integer(&map, "buffer")?;
@@ -162,7 +177,7 @@ pub fn parse_decision(text: &str, space: &DecisionSpace) -> Result<Decision, Ans
 /// A raw waypoint plan from a model's answer. Whether the waypoints are inside the arena, few enough and
 /// collision-free is for the caller (the raw mode's checks) to decide.
 pub fn parse_waypoints(text: &str) -> Result<WaypointPlan, AnswerError> {
-    let map = extract_object(text)?;
+    let map = answer_object(text)?;
     check_mode(&map, MODE_WAYPOINTS)?;
     let list = map
         .get("waypoints")
@@ -254,6 +269,8 @@ mod tests {
         let braces_in_prose =
             "Options {A, B}: {\"mode\":\"candidate_selection\",\"selected_candidate\":2,\"buffer\":0}";
         assert_eq!(ok(braces_in_prose).candidate, 2);
+        let wrapped = r#"{"type":"object","properties":{"mode":"candidate_selection","selected_candidate":"1","buffer":"0"},"required":["mode"]}"#;
+        assert_eq!(ok(wrapped).candidate, 1);
         let with_reason = r#"{"mode":"candidate_selection","selected_candidate":0,"buffer":0,"reason":" far from the spill ","confidence":0.9}"#;
         assert_eq!(ok(with_reason).reason.as_deref(), Some("far from the spill"));
     }

@@ -1,4 +1,5 @@
-//! The regression corpus of malformed answers (`tests/corpus/`, also the fuzz target's seed corpus):
+//! The regression corpus of malformed answers (`tests/corpus/`, also the fuzz target's seed corpus;
+//! `real-*` files are answers a real model gave):
 //! every file is rejected with a typed error or accepted only as an admissible decision, and never
 //! panics. The expected outcome of each file is pinned below, so a parser change that flips one shows.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
@@ -41,6 +42,20 @@ fn expected(name: &str) -> Option<fn(&AnswerError) -> bool> {
         "odd-zeros.txt" => |e| matches!(e, AnswerError::InvalidJson(_)),
         // Accepted: the first of two objects.
         "two-objects.txt" => return None,
+        // Real answers of Qwen2.5-Coder-0.5B-Instruct in plain-text mode (no response_format), which echoes
+        // the schema's shape: accepted when the values under `properties` are values...
+        "real-qwen05-course-1-1.txt"
+        | "real-qwen05-course-1-2.txt"
+        | "real-qwen05-crowded-goal-1.txt"
+        | "real-qwen05-crowded-goal-2.txt"
+        | "real-qwen05-two-stage-1.txt"
+        | "real-qwen05-two-stage-2.txt" => return None,
+        // ...rejected when they are schema fragments, or the answer was cut off.
+        "real-qwen05-course-2-1.txt" => |e| matches!(e, AnswerError::WrongType { field: "buffer", .. }),
+        "real-qwen05-course-2-2.txt" | "real-qwen05-low-battery-1.txt" | "real-qwen05-warehouse-1.txt" => {
+            |e| matches!(e, AnswerError::WrongType { field: "mode", .. })
+        }
+        "real-qwen05-warehouse-2.txt" => |e| matches!(e, AnswerError::InvalidJson(_)),
         other => panic!("corpus file {other} has no expected outcome: add one"),
     })
 }
@@ -50,7 +65,7 @@ fn every_corpus_answer_has_its_pinned_outcome() {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/corpus");
     let space = DecisionSpace {
         candidates: 4,
-        buffers_cells: vec![0, 20],
+        buffers_cells: vec![0, 10],
     };
     let mut seen = 0;
     for entry in std::fs::read_dir(&dir).unwrap() {
@@ -74,5 +89,5 @@ fn every_corpus_answer_has_its_pinned_outcome() {
         }
         seen += 1;
     }
-    assert!(seen >= 14, "corpus files read: {seen}");
+    assert!(seen >= 25, "corpus files read: {seen}");
 }
