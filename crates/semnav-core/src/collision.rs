@@ -6,13 +6,13 @@
 //! along it (a capsule for a circular footprint, a rectangle for a rectangular one). The tests are exact
 //! geometry, not a grid, so a rasterization's conservative cells never cause a false collision.
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use crate::geometry::{point_in_polygon, point_segment_distance, segments_intersect, Point2, Shape};
-use crate::scene::{Arena, Footprint, Scene};
+use crate::scene::{Arena, Footprint, Pose2, Scene};
 
 /// What a collision hit.
-#[derive(Debug, Clone, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(tag = "kind", rename_all = "snake_case")]
 pub enum Hit {
     /// An obstacle, by id.
@@ -154,6 +154,13 @@ pub fn first_collision(scene: &Scene, start: Point2, waypoints: &[Point2], step_
         from = to;
     }
     None
+}
+
+/// What the robot's footprint touches standing at `pose` (heading included), if anything: obstacles in
+/// scene order, then the arena edge. For simulators that move the robot step by step.
+pub fn footprint_hit(scene: &Scene, pose: Pose2) -> Option<Hit> {
+    let dir = Point2::new(pose.heading_rad.cos(), pose.heading_rad.sin());
+    hit_by(scene, &Swept::at(scene.robot.footprint, pose.position, dir))
 }
 
 /// Whether a swept region hits anything; obstacles in scene order, then the arena edge.
@@ -300,6 +307,28 @@ mod tests {
             first_collision(&s, Point2::new(0.1, 0.34), &[Point2::new(0.9, 0.34)], 0.01),
             None
         );
+    }
+
+    #[test]
+    fn footprint_at_a_pose() {
+        let s = scene(Footprint::Rect {
+            length_m: 0.20,
+            width_m: 0.11,
+        });
+        let pose = |x, y, heading_rad| Pose2 {
+            position: Point2::new(x, y),
+            heading_rad,
+        };
+        // 0.33 m from the box's left edge (x = 0.4): clear facing along y, touching facing along x.
+        assert_eq!(
+            footprint_hit(&s, pose(0.32, 0.5, std::f64::consts::FRAC_PI_2)),
+            None
+        );
+        assert_eq!(
+            footprint_hit(&s, pose(0.32, 0.5, 0.0)),
+            Some(Hit::Obstacle { id: "box".into() })
+        );
+        assert_eq!(footprint_hit(&s, pose(0.05, 0.8, 0.0)), Some(Hit::ArenaEdge));
     }
 
     #[test]

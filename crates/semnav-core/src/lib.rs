@@ -16,6 +16,7 @@ pub mod metrics;
 pub mod movingai;
 pub mod planner;
 pub mod raster;
+pub mod rng;
 pub mod scenario;
 pub mod scene;
 pub mod smooth;

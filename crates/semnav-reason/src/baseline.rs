@@ -4,10 +4,10 @@
 //! - `safest`: the candidate with the largest minimum clearance (ties: the shorter), at its own buffer.
 //! - `random`: a seeded uniform choice of candidate, at its own buffer.
 //!
-//! The random baseline uses SplitMix64 rather than the `rand` crate: its sequence is fixed by this code,
-//! so a seed gives the same choices in every build (`rand` does not promise that of its `StdRng`).
+//! The random baseline draws from [`semnav_core::rng`], so a seed gives the same choices in every build.
 
 use semnav_core::candidates::{Candidate, CandidateSet};
+use semnav_core::rng::splitmix64;
 
 use crate::decision::Decision;
 
@@ -87,14 +87,6 @@ impl Baseline {
             }
         }
     }
-}
-
-/// SplitMix64 (Steele, Lea and Flood 2014): one well-mixed 64-bit value per input.
-fn splitmix64(x: u64) -> u64 {
-    let mut z = x.wrapping_add(0x9E37_79B9_7F4A_7C15);
-    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-    z ^ (z >> 31)
 }
 
 #[cfg(test)]

@@ -1,0 +1,207 @@
+//! The simulated Bittle: discrete gait commands, a gait model, seeded motion noise, unicycle kinematics.
+//!
+//! Default speeds are calibrated to the paper, not measured on a robot here: its A* runs took 16-18 s on
+//! a ~1 m course with two or three turns, which a 0.07 m/s walk and a 45 deg/s step-turn reproduce
+//! (about 14 s walking plus 2-4 s turning). OpenCat's tokens for the commands: `kwkF`, `kvtL`, `kvtR`,
+//! `kbalance`.
+
+use serde::{Deserialize, Serialize};
+
+use semnav_core::geometry::Point2;
+use semnav_core::rng::SeededRng;
+use semnav_core::scene::Pose2;
+
+/// What a Bittle can be told to do.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Command {
+    /// Walk forward (`kwkF`).
+    WalkForward,
+    /// Step-turn in place to the left, counter-clockwise (`kvtL`).
+    TurnLeft,
+    /// Step-turn in place to the right, clockwise (`kvtR`).
+    TurnRight,
+    /// Stand still (`kbalance`).
+    Stop,
+}
+
+impl Command {
+    /// The OpenCat serial token.
+    pub fn token(&self) -> &'static str {
+        match self {
+            Command::WalkForward => "kwkF",
+            Command::TurnLeft => "kvtL",
+            Command::TurnRight => "kvtR",
+            Command::Stop => "kbalance",
+        }
+    }
+}
+
+/// How fast the gaits move the robot.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct GaitModel {
+    /// Forward speed of the walk, m/s.
+    pub walk_speed_mps: f64,
+    /// Turn rate of the step-turn, rad/s.
+    pub turn_rate_radps: f64,
+}
+
+impl Default for GaitModel {
+    fn default() -> Self {
+        GaitModel {
+            walk_speed_mps: 0.07,
+            turn_rate_radps: 45f64.to_radians(),
+        }
+    }
+}
+
+/// Motion noise, as standard deviations; all zero means exactly deterministic motion.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct MotionNoise {
+    /// Relative speed error, drawn once per second of motion (0.1 = 10 %).
+    pub speed_frac: f64,
+    /// Heading drift while walking, rad per second of walking (a random walk).
+    pub heading_drift_radps: f64,
+}
+
+impl MotionNoise {
+    /// Noise of a Bittle on a smooth floor: 10 % speed spread, 3 deg/s heading drift (assumed).
+    pub fn typical() -> Self {
+        MotionNoise {
+            speed_frac: 0.10,
+            heading_drift_radps: 3f64.to_radians(),
+        }
+    }
+}
+
+/// A simulated Bittle.
+#[derive(Debug, Clone)]
+pub struct SimBittle {
+    pose: Pose2,
+    gait: GaitModel,
+    noise: MotionNoise,
+    rng: SeededRng,
+    time_s: f64,
+}
+
+impl SimBittle {
+    /// A robot at `pose` with this gait and noise; `seed` fixes the noise.
+    pub fn new(pose: Pose2, gait: GaitModel, noise: MotionNoise, seed: u64) -> Self {
+        SimBittle {
+            pose,
+            gait,
+            noise,
+            rng: SeededRng::new(seed),
+            time_s: 0.0,
+        }
+    }
+
+    /// Where it is.
+    pub fn pose(&self) -> Pose2 {
+        self.pose
+    }
+
+    /// Simulated time so far, seconds.
+    pub fn time_s(&self) -> f64 {
+        self.time_s
+    }
+
+    /// Let time pass without motion (a reasoner thinking, say).
+    pub fn wait(&mut self, dt_s: f64) {
+        self.time_s += dt_s.max(0.0);
+    }
+
+    /// Carry out `command` for `dt_s` seconds and return the new pose.
+    pub fn step(&mut self, command: Command, dt_s: f64) -> Pose2 {
+        let speed_error = 1.0 + self.noise.speed_frac * dt_s.sqrt() * self.gaussian_if(self.noise.speed_frac);
+        let speed_error = speed_error.max(0.0);
+        match command {
+            Command::WalkForward => {
+                let drift = self.noise.heading_drift_radps
+                    * dt_s.sqrt()
+                    * self.gaussian_if(self.noise.heading_drift_radps);
+                let heading = self.pose.heading_rad + drift;
+                let distance = self.gait.walk_speed_mps * speed_error * dt_s;
+                let position = self
+                    .pose
+                    .position
+                    .plus(Point2::new(heading.cos(), heading.sin()).scale(distance));
+                self.pose = Pose2 {
+                    position,
+                    heading_rad: wrap(heading),
+                };
+            }
+            Command::TurnLeft | Command::TurnRight => {
+                let sign = if command == Command::TurnLeft { 1.0 } else { -1.0 };
+                let turn = sign * self.gait.turn_rate_radps * speed_error * dt_s;
+                self.pose.heading_rad = wrap(self.pose.heading_rad + turn);
+            }
+            Command::Stop => {}
+        }
+        self.time_s += dt_s;
+        self.pose
+    }
+
+    /// A standard normal draw when `scale` is not zero; nothing is drawn otherwise, so zero noise leaves
+    /// the stream untouched and the motion exact.
+    fn gaussian_if(&mut self, scale: f64) -> f64 {
+        if scale == 0.0 {
+            0.0
+        } else {
+            self.rng.normal()
+        }
+    }
+}
+
+/// An angle in `(-pi, pi]`.
+pub fn wrap(angle_rad: f64) -> f64 {
+    let a = angle_rad.rem_euclid(std::f64::consts::TAU);
+    if a > std::f64::consts::PI {
+        a - std::f64::consts::TAU
+    } else {
+        a
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn start() -> Pose2 {
+        Pose2 {
+            position: Point2::new(0.1, 0.1),
+            heading_rad: 0.0,
+        }
+    }
+
+    #[test]
+    fn noiseless_motion_is_exact() {
+        let mut b = SimBittle::new(start(), GaitModel::default(), MotionNoise::default(), 1);
+        for _ in 0..100 {
+            b.step(Command::WalkForward, 0.1);
+        }
+        assert!((b.pose().position.x - 0.8).abs() < 1e-12 && (b.pose().position.y - 0.1).abs() < 1e-12);
+        for _ in 0..20 {
+            b.step(Command::TurnLeft, 0.1);
+        }
+        assert!((b.pose().heading_rad - std::f64::consts::FRAC_PI_2).abs() < 1e-12);
+        assert!((b.time_s() - 12.0).abs() < 1e-9);
+        assert_eq!(Command::TurnRight.token(), "kvtR");
+    }
+
+    #[test]
+    fn seeded_noise_is_reproducible_and_real() {
+        let run = |seed| {
+            let mut b = SimBittle::new(start(), GaitModel::default(), MotionNoise::typical(), seed);
+            for _ in 0..100 {
+                b.step(Command::WalkForward, 0.1);
+            }
+            b.pose()
+        };
+        assert_eq!(run(5), run(5));
+        assert_ne!(run(5), run(6));
+        let p = run(5).position;
+        assert!(p.distance(Point2::new(0.8, 0.1)) > 1e-4, "noise moved it");
+        assert!(p.distance(Point2::new(0.8, 0.1)) < 0.2, "but not absurdly: {p:?}");
+    }
+}

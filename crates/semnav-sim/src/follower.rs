@@ -1,0 +1,277 @@
+//! The waypoint follower: turn in place toward the next waypoint until the heading error is within
+//! tolerance, walk, re-aim while walking if the error grows past twice the tolerance, and take the next
+//! waypoint once within the reached tolerance. Every step checks the footprint against the scene's real
+//! shapes; a collision ends the run.
+
+use serde::{Deserialize, Serialize};
+
+use semnav_core::collision::{footprint_hit, Hit};
+use semnav_core::geometry::Point2;
+use semnav_core::scene::{Pose2, Scene};
+
+use crate::bittle::{wrap, Command, SimBittle};
+
+/// How the follower drives.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct FollowParams {
+    /// A waypoint counts as reached this close, metres (the last one uses the scene's goal tolerance
+    /// if the caller passes it here).
+    pub reached_m: f64,
+    /// Heading error allowed before walking, radians.
+    pub heading_tolerance_rad: f64,
+    /// Simulation step, seconds.
+    pub dt_s: f64,
+    /// Give up after this much simulated time, seconds.
+    pub timeout_s: f64,
+    /// Record a track point every this many seconds.
+    pub sample_every_s: f64,
+}
+
+impl Default for FollowParams {
+    fn default() -> Self {
+        FollowParams {
+            reached_m: 0.02,
+            heading_tolerance_rad: 8f64.to_radians(),
+            dt_s: 0.05,
+            timeout_s: 120.0,
+            sample_every_s: 0.2,
+        }
+    }
+}
+
+/// A pose at a time.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct TrackPoint {
+    /// Simulated time, seconds.
+    pub t_s: f64,
+    /// x, metres.
+    pub x_m: f64,
+    /// y, metres.
+    pub y_m: f64,
+    /// Heading, radians.
+    pub heading_rad: f64,
+}
+
+/// How a follow ended.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "outcome", rename_all = "snake_case")]
+pub enum FollowOutcome {
+    /// The last waypoint was reached.
+    Reached,
+    /// The footprint touched something.
+    Collision {
+        /// What.
+        hit: Hit,
+        /// Where the robot was.
+        at: TrackPoint,
+    },
+    /// Out of time.
+    Timeout,
+}
+
+/// What a follow did.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct FollowResult {
+    /// How it ended.
+    pub outcome: FollowOutcome,
+    /// Poses sampled along the way, the first and last included.
+    pub track: Vec<TrackPoint>,
+    /// Distance walked, metres.
+    pub distance_m: f64,
+    /// Simulated time taken, seconds.
+    pub time_s: f64,
+    /// The commands sent, each only when it changed (what a real Bittle would receive).
+    pub commands: Vec<Command>,
+}
+
+fn point(t_s: f64, p: Pose2) -> TrackPoint {
+    TrackPoint {
+        t_s,
+        x_m: p.position.x,
+        y_m: p.position.y,
+        heading_rad: p.heading_rad,
+    }
+}
+
+/// Drive `robot` through `waypoints` in `scene`.
+pub fn follow(
+    robot: &mut SimBittle,
+    scene: &Scene,
+    waypoints: &[Point2],
+    params: &FollowParams,
+) -> FollowResult {
+    let started = robot.time_s();
+    let mut track = vec![point(started, robot.pose())];
+    let mut commands: Vec<Command> = Vec::new();
+    let mut distance_m = 0.0;
+    let mut next_sample = started + params.sample_every_s;
+    let mut target = 0;
+    let mut walking = false;
+    let outcome = loop {
+        let pose = robot.pose();
+        while target < waypoints.len() && pose.position.distance(waypoints[target]) <= params.reached_m {
+            target += 1;
+            walking = false;
+        }
+        if target == waypoints.len() {
+            break FollowOutcome::Reached;
+        }
+        if robot.time_s() - started >= params.timeout_s {
+            break FollowOutcome::Timeout;
+        }
+        let to = waypoints[target].minus(pose.position);
+        let error = wrap(to.y.atan2(to.x) - pose.heading_rad);
+        let limit = if walking {
+            2.0 * params.heading_tolerance_rad
+        } else {
+            params.heading_tolerance_rad
+        };
+        let command = if error.abs() > limit {
+            walking = false;
+            if error > 0.0 {
+                Command::TurnLeft
+            } else {
+                Command::TurnRight
+            }
+        } else {
+            walking = true;
+            Command::WalkForward
+        };
+        if commands.last() != Some(&command) {
+            commands.push(command);
+        }
+        let before = pose.position;
+        let after = robot.step(command, params.dt_s);
+        distance_m += before.distance(after.position);
+        if let Some(hit) = footprint_hit(scene, after) {
+            let at = point(robot.time_s(), after);
+            track.push(at);
+            break FollowOutcome::Collision { hit, at };
+        }
+        if robot.time_s() >= next_sample {
+            track.push(point(robot.time_s(), after));
+            next_sample += params.sample_every_s;
+        }
+    };
+    if !matches!(outcome, FollowOutcome::Collision { .. }) {
+        track.push(point(robot.time_s(), robot.pose()));
+        commands.push(Command::Stop);
+    }
+    FollowResult {
+        outcome,
+        track,
+        distance_m,
+        time_s: robot.time_s() - started,
+        commands,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::bittle::{GaitModel, MotionNoise};
+    use semnav_core::candidates::plan_from_start;
+    use semnav_core::planner::Planner;
+    use semnav_core::scenario::{self, ParseOptions};
+
+    fn example(name: &str) -> semnav_core::scene::Scenario {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("../../examples")
+            .join(name);
+        scenario::load(&path, &ParseOptions::default()).unwrap()
+    }
+
+    #[test]
+    fn follows_a_planned_path_to_the_goal_in_paper_time() {
+        let s = example("course-1.yaml");
+        let mut planner = Planner::new(&s.scene);
+        let set = plan_from_start(&mut planner, &s);
+        let path = &set.candidates[0].waypoints_m;
+        let mut robot = SimBittle::new(
+            s.scene.robot.pose,
+            GaitModel::default(),
+            MotionNoise::default(),
+            0,
+        );
+        let result = follow(&mut robot, &s.scene, &path[1..], &FollowParams::default());
+        assert_eq!(result.outcome, FollowOutcome::Reached, "{result:?}");
+        let goal = s.scene.goals[0].position;
+        assert!(robot.pose().position.distance(goal) <= s.planner.goal_tolerance_m);
+        // The paper's A* runs of a ~1 m course took 16-18 s.
+        assert!((10.0..25.0).contains(&result.time_s), "{} s", result.time_s);
+        assert!(
+            result.commands.windows(2).all(|w| w[0] != w[1]),
+            "commands only on change"
+        );
+        assert_eq!(result.commands.last(), Some(&Command::Stop));
+    }
+
+    #[test]
+    fn deterministic_without_noise_reproducible_with_a_seed() {
+        let s = example("course-2.yaml");
+        let mut planner = Planner::new(&s.scene);
+        let set = plan_from_start(&mut planner, &s);
+        let path = set.candidates[0].waypoints_m[1..].to_vec();
+        let run = |noise, seed| {
+            let mut robot = SimBittle::new(s.scene.robot.pose, GaitModel::default(), noise, seed);
+            follow(&mut robot, &s.scene, &path, &FollowParams::default())
+        };
+        assert_eq!(
+            run(MotionNoise::default(), 1),
+            run(MotionNoise::default(), 2),
+            "no noise: the seed is irrelevant"
+        );
+        assert_eq!(run(MotionNoise::typical(), 3), run(MotionNoise::typical(), 3));
+        assert_ne!(
+            run(MotionNoise::typical(), 3).track,
+            run(MotionNoise::typical(), 4).track
+        );
+    }
+
+    #[test]
+    fn driving_into_an_obstacle_is_a_collision() {
+        let s = example("course-1.yaml");
+        // Straight through the block in the middle.
+        let mut robot = SimBittle::new(
+            s.scene.robot.pose,
+            GaitModel::default(),
+            MotionNoise::default(),
+            0,
+        );
+        let result = follow(
+            &mut robot,
+            &s.scene,
+            &[Point2::new(0.9, 0.5)],
+            &FollowParams::default(),
+        );
+        match result.outcome {
+            FollowOutcome::Collision { hit, at } => {
+                assert_eq!(hit, Hit::Obstacle { id: "block".into() });
+                // The block's left edge is at x = 0.40; a 6 cm disc touches it when its centre is at 0.34.
+                assert!((at.x_m - 0.34).abs() < 0.01, "{at:?}");
+            }
+            other => panic!("expected a collision, got {other:?}"),
+        }
+    }
+
+    #[test]
+    fn unreachable_waypoint_times_out() {
+        let s = example("course-1.yaml");
+        let mut robot = SimBittle::new(
+            s.scene.robot.pose,
+            GaitModel::default(),
+            MotionNoise::default(),
+            0,
+        );
+        let params = FollowParams {
+            timeout_s: 2.0,
+            ..FollowParams::default()
+        };
+        let result = follow(&mut robot, &s.scene, &[Point2::new(0.3, 0.5)], &params);
+        assert_eq!(
+            result.outcome,
+            FollowOutcome::Timeout,
+            "0.2 m at 0.07 m/s takes ~3 s"
+        );
+    }
+}
