@@ -25,7 +25,7 @@ pub enum Hit {
 }
 
 /// The first collision along a polyline.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Collision {
     /// Segment index: 0 is from the robot's position to the first waypoint.
     pub segment: usize,

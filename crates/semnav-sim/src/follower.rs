@@ -9,6 +9,8 @@ use semnav_core::collision::{footprint_hit, Hit};
 use semnav_core::geometry::Point2;
 use semnav_core::scene::{Pose2, Scene};
 
+use semnav_mission::TrackPoint;
+
 use crate::bittle::{wrap, Command, SimBittle};
 
 /// How the follower drives.
@@ -31,25 +33,14 @@ impl Default for FollowParams {
     fn default() -> Self {
         FollowParams {
             reached_m: 0.02,
-            heading_tolerance_rad: 8f64.to_radians(),
-            dt_s: 0.05,
+            // A 20 cm leg walked 2 degrees off its bearing ends 7 mm off the line; planned paths keep
+            // about 1 cm beyond the footprint at buffer 0, so the follower must aim that well.
+            heading_tolerance_rad: 2f64.to_radians(),
+            dt_s: 0.02,
             timeout_s: 120.0,
             sample_every_s: 0.2,
         }
     }
-}
-
-/// A pose at a time.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct TrackPoint {
-    /// Simulated time, seconds.
-    pub t_s: f64,
-    /// x, metres.
-    pub x_m: f64,
-    /// y, metres.
-    pub y_m: f64,
-    /// Heading, radians.
-    pub heading_rad: f64,
 }
 
 /// How a follow ended.
@@ -104,7 +95,10 @@ pub fn follow(
     let mut track = vec![point(started, robot.pose())];
     let mut commands: Vec<Command> = Vec::new();
     let mut distance_m = 0.0;
-    let mut next_sample = started + params.sample_every_s;
+    // Sample by step count, not by comparing clock values, so the track does not depend on the time
+    // the follow starts at.
+    let sample_steps = ((params.sample_every_s / params.dt_s).round() as usize).max(1);
+    let mut steps = 0usize;
     let mut target = 0;
     let mut walking = false;
     let outcome = loop {
@@ -116,7 +110,7 @@ pub fn follow(
         if target == waypoints.len() {
             break FollowOutcome::Reached;
         }
-        if robot.time_s() - started >= params.timeout_s {
+        if steps as f64 * params.dt_s >= params.timeout_s {
             break FollowOutcome::Timeout;
         }
         let to = waypoints[target].minus(pose.position);
@@ -148,9 +142,9 @@ pub fn follow(
             track.push(at);
             break FollowOutcome::Collision { hit, at };
         }
-        if robot.time_s() >= next_sample {
+        steps += 1;
+        if steps % sample_steps == 0 {
             track.push(point(robot.time_s(), after));
-            next_sample += params.sample_every_s;
         }
     };
     if !matches!(outcome, FollowOutcome::Collision { .. }) {

@@ -5,10 +5,52 @@
 //! footprint against the scene's real obstacle shapes and the arena walls. A waypoint follower turns the
 //! robot toward the next waypoint and walks, within reached and heading tolerances.
 //!
-//! The mission loop's `Body` trait (semnav-mission, next issue) will wrap [`follow`].
+//! [`SimBody`] is the mission loop's [`semnav_mission::Body`] on top of [`follow`].
 
 pub mod bittle;
 pub mod follower;
 
 pub use bittle::{Command, GaitModel, MotionNoise, SimBittle};
-pub use follower::{follow, FollowOutcome, FollowParams, FollowResult, TrackPoint};
+pub use follower::{follow, FollowOutcome, FollowParams, FollowResult};
+
+use semnav_core::geometry::Point2;
+use semnav_core::scene::{Pose2, Scene};
+use semnav_mission::{Body, Execution};
+
+/// The simulated Bittle as a mission body.
+#[derive(Debug, Clone)]
+pub struct SimBody {
+    /// The robot.
+    pub robot: SimBittle,
+    /// How it follows paths (the reached tolerance of the last waypoint is the goal tolerance).
+    pub params: FollowParams,
+}
+
+impl Body for SimBody {
+    fn pose(&self) -> Pose2 {
+        self.robot.pose()
+    }
+    fn time_s(&self) -> f64 {
+        self.robot.time_s()
+    }
+    fn wait(&mut self, seconds: f64) {
+        self.robot.wait(seconds);
+    }
+    fn execute(&mut self, scene: &Scene, waypoints: &[Point2], goal_tolerance_m: f64) -> Execution {
+        let params = FollowParams {
+            reached_m: self.params.reached_m.min(goal_tolerance_m),
+            ..self.params
+        };
+        let result = follow(&mut self.robot, scene, waypoints, &params);
+        Execution {
+            reached: result.outcome == FollowOutcome::Reached,
+            collision: match result.outcome {
+                FollowOutcome::Collision { hit, .. } => Some(hit),
+                _ => None,
+            },
+            track: result.track,
+            distance_m: result.distance_m,
+            time_s: result.time_s,
+        }
+    }
+}

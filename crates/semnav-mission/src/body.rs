@@ -1,0 +1,56 @@
+//! The `Body` trait: what the mission loop drives. The simulator is the first body; the real Bittle and
+//! ROS2 come in their own issues and fit the same trait.
+
+use serde::{Deserialize, Serialize};
+
+use semnav_core::collision::Hit;
+use semnav_core::geometry::Point2;
+use semnav_core::scene::{Pose2, Scene};
+
+/// A pose at a time.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct TrackPoint {
+    /// Body time, seconds.
+    pub t_s: f64,
+    /// x, metres.
+    pub x_m: f64,
+    /// y, metres.
+    pub y_m: f64,
+    /// Heading, radians.
+    pub heading_rad: f64,
+}
+
+impl TrackPoint {
+    /// The position.
+    pub fn position(&self) -> Point2 {
+        Point2::new(self.x_m, self.y_m)
+    }
+}
+
+/// What executing a path did.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Execution {
+    /// Whether the last waypoint was reached (within the goal tolerance).
+    pub reached: bool,
+    /// What the footprint touched, if anything (execution stops there).
+    pub collision: Option<Hit>,
+    /// Poses along the way, sampled.
+    pub track: Vec<TrackPoint>,
+    /// Distance moved, metres.
+    pub distance_m: f64,
+    /// Body time the execution took, seconds.
+    pub time_s: f64,
+}
+
+/// A robot the mission loop can drive.
+pub trait Body {
+    /// Where the robot is now.
+    fn pose(&self) -> Pose2;
+    /// Body time so far (motion and waiting), seconds.
+    fn time_s(&self) -> f64;
+    /// Let time pass without motion: the reasoner's measured latency.
+    fn wait(&mut self, seconds: f64);
+    /// Follow `waypoints` (after the current position) until the last is within `goal_tolerance_m`, a
+    /// collision, or the body's own timeout.
+    fn execute(&mut self, scene: &Scene, waypoints: &[Point2], goal_tolerance_m: f64) -> Execution;
+}

@@ -1,0 +1,317 @@
+//! The mission loop on the simulated Bittle: every example runs, outcomes are scored against `expect`
+//! (a wrong choice fails its stage, an avoid violation and a collision are caught), a fourth stage needs
+//! no code, re-planning with the chosen buffer happens, and runs are deterministic or seeded.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
+
+use std::path::Path;
+
+use async_trait::async_trait;
+use semnav_core::collision::Hit;
+use semnav_core::geometry::Point2;
+use semnav_core::scenario::{self, ParseOptions};
+use semnav_core::scene::{Pose2, Scenario, Scene};
+use semnav_mission::{run_mission, score, Body, Execution, StageEnd, TrackPoint};
+use semnav_reason::baseline::Baseline;
+use semnav_reason::decision::Decision;
+use semnav_reason::prompt::PromptError;
+use semnav_reason::reasoner::{DecisionRecord, DecisionRequest, Reasoner};
+use semnav_sim::{FollowParams, GaitModel, MotionNoise, SimBittle, SimBody};
+
+fn example(name: &str) -> Scenario {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../examples")
+        .join(format!("{name}.yaml"));
+    scenario::load(&path, &ParseOptions::default()).unwrap()
+}
+
+fn parse(text: &str) -> Scenario {
+    scenario::parse(text, "t.yaml", "t", &ParseOptions::default()).unwrap()
+}
+
+fn sim(s: &Scenario, noise: MotionNoise, seed: u64) -> SimBody {
+    SimBody {
+        robot: SimBittle::new(s.scene.robot.pose, GaitModel::default(), noise, seed),
+        params: FollowParams::default(),
+    }
+}
+
+fn block_on<F: std::future::Future>(f: F) -> F::Output {
+    tokio::runtime::Builder::new_current_thread()
+        .enable_all()
+        .build()
+        .unwrap()
+        .block_on(f)
+}
+
+/// Picks the candidate to the goal whose id the instruction names last ("Go to goal C"), at `buffer`
+/// (the candidate's own when `None`). It reads only what any reasoner is shown.
+struct ReadsTheInstruction {
+    buffer: Option<u32>,
+}
+
+#[async_trait]
+impl Reasoner for ReadsTheInstruction {
+    fn name(&self) -> &str {
+        "reads-the-instruction"
+    }
+    async fn decide(&self, request: &DecisionRequest<'_>) -> Result<DecisionRecord, PromptError> {
+        let named = request
+            .input
+            .instruction
+            .split_whitespace()
+            .last()
+            .unwrap()
+            .trim_end_matches('.');
+        let decision = request
+            .input
+            .candidates
+            .candidates
+            .iter()
+            .find(|c| c.goal_id == named)
+            .map(|c| Decision {
+                candidate: c.index,
+                buffer_cells: self.buffer.unwrap_or(c.buffer_cells),
+                reason: None,
+            });
+        Ok(DecisionRecord {
+            scenario: request.context.scenario.into(),
+            stage: request.context.stage,
+            backend: self.name().into(),
+            model: None,
+            prompt: String::new(),
+            attempts: vec![],
+            decision,
+            fallback: None,
+            latency_s: 2.0,
+        })
+    }
+}
+
+#[test]
+fn every_example_runs_with_the_shortest_baseline() {
+    for name in [
+        "course-1",
+        "course-2",
+        "course-3",
+        "toxic-spill",
+        "low-battery",
+        "crowded-goal",
+        "two-stage",
+    ] {
+        let s = example(name);
+        let mut body = sim(&s, MotionNoise::default(), 0);
+        let run = block_on(run_mission(&s, &Baseline::Shortest, &mut body)).unwrap();
+        let verdict = score(&s, &run);
+        assert_eq!(verdict.stages.len(), s.mission.len());
+        for (stage, st) in run.stages.iter().zip(&verdict.stages) {
+            assert!(
+                !matches!(stage.end, StageEnd::Unsafe { .. } | StageEnd::Collided { .. }),
+                "{name}: {:?}",
+                stage.end
+            );
+            if let StageEnd::Reached { goal } = &stage.end {
+                assert_eq!(
+                    st.success,
+                    Some(goal) == st.expected_goal.as_ref() && st.avoid_ok != Some(false),
+                    "{name}"
+                );
+            }
+        }
+    }
+    // The paper's A* runs of the courses took 16-18 s.
+    let s = example("course-1");
+    let run = block_on(run_mission(
+        &s,
+        &Baseline::Shortest,
+        &mut sim(&s, MotionNoise::default(), 0),
+    ))
+    .unwrap();
+    assert!(score(&s, &run).success);
+    assert!((10.0..25.0).contains(&run.total_time_s), "{} s", run.total_time_s);
+}
+
+#[test]
+fn the_wrong_goal_fails_its_stage_and_the_avoid_rule_is_checked() {
+    let mut s = example("toxic-spill");
+    // Send the robot to A, next to the spill, although B is expected.
+    s.mission[0].instruction = "Go to goal A".into();
+    let run = block_on(run_mission(
+        &s,
+        &ReadsTheInstruction { buffer: None },
+        &mut sim(&s, MotionNoise::default(), 0),
+    ))
+    .unwrap();
+    assert_eq!(run.stages[0].end, StageEnd::Reached { goal: "A".into() });
+    let verdict = score(&s, &run);
+    let stage = &verdict.stages[0];
+    assert!(!stage.success && !verdict.success);
+    assert_eq!(
+        stage.avoid_ok,
+        Some(false),
+        "A is 9 cm from the spill: {:?}",
+        stage.closest_approach_m
+    );
+    // And B, the right goal, keeps its distance.
+    s.mission[0].instruction = "Go to goal B".into();
+    let run = block_on(run_mission(
+        &s,
+        &ReadsTheInstruction { buffer: None },
+        &mut sim(&s, MotionNoise::default(), 0),
+    ))
+    .unwrap();
+    let verdict = score(&s, &run);
+    assert!(verdict.success, "{verdict:?}");
+    assert!(verdict.stages[0].closest_approach_m[0].1 >= 0.10);
+}
+
+/// A body that walks straight and reports that it touched obstacle `id` on the way.
+struct Bumps {
+    pose: Pose2,
+    time_s: f64,
+}
+
+impl Body for Bumps {
+    fn pose(&self) -> Pose2 {
+        self.pose
+    }
+    fn time_s(&self) -> f64 {
+        self.time_s
+    }
+    fn wait(&mut self, seconds: f64) {
+        self.time_s += seconds;
+    }
+    fn execute(&mut self, _scene: &Scene, waypoints: &[Point2], _tolerance: f64) -> Execution {
+        let p = waypoints[0];
+        self.pose.position = p;
+        let at = TrackPoint {
+            t_s: self.time_s,
+            x_m: p.x,
+            y_m: p.y,
+            heading_rad: 0.0,
+        };
+        Execution {
+            reached: false,
+            collision: Some(Hit::Obstacle { id: "block".into() }),
+            track: vec![at],
+            distance_m: 0.1,
+            time_s: 1.0,
+        }
+    }
+}
+
+#[test]
+fn a_collision_ends_the_mission_and_fails_the_stage() {
+    let s = example("course-1");
+    let mut body = Bumps {
+        pose: s.scene.robot.pose,
+        time_s: 0.0,
+    };
+    let run = block_on(run_mission(&s, &Baseline::Shortest, &mut body)).unwrap();
+    assert_eq!(
+        run.stages[0].end,
+        StageEnd::Collided {
+            hit: Hit::Obstacle { id: "block".into() }
+        }
+    );
+    let verdict = score(&s, &run);
+    assert!(verdict.stages[0].collision && !verdict.success);
+}
+
+const FOUR_STAGES: &str = "\
+version: 1
+arena: {size_m: [1.0, 1.0], resolution_m: 0.01}
+robot: {pose: [0.5, 0.5, 0.0], footprint: {circle: {radius_m: 0.05}}}
+obstacles:
+  - {id: pillar, circle: {center: [0.5, 0.75], radius_m: 0.05}}
+goals:
+  - {id: A, position: [0.2, 0.2]}
+  - {id: B, position: [0.8, 0.2]}
+  - {id: C, position: [0.8, 0.8]}
+  - {id: D, position: [0.2, 0.8]}
+mission:
+  - {instruction: Go to goal A, expect: {goal: A}}
+  - {instruction: Now go to goal C, expect: {goal: C}}
+  - {instruction: Then go to goal B, expect: {goal: B}}
+  - {instruction: Finally go to goal D, expect: {goal: D}}
+";
+
+#[test]
+fn a_fourth_stage_needs_no_code() {
+    let s = parse(FOUR_STAGES);
+    let run = block_on(run_mission(
+        &s,
+        &ReadsTheInstruction { buffer: None },
+        &mut sim(&s, MotionNoise::default(), 0),
+    ))
+    .unwrap();
+    let goals: Vec<_> = run.stages.iter().map(|st| st.end.clone()).collect();
+    let expected: Vec<_> = ["A", "C", "B", "D"]
+        .iter()
+        .map(|g| StageEnd::Reached { goal: g.to_string() })
+        .collect();
+    assert_eq!(goals, expected);
+    assert!(score(&s, &run).success);
+    // Reached goals leave the candidates of later stages.
+    let last = &run.stages[3];
+    assert!(last.record.decision.is_some());
+    assert_eq!(run.stages.len(), 4);
+}
+
+#[test]
+fn the_chosen_buffer_is_replanned() {
+    let text = FOUR_STAGES.replace("mission:\n", "planner: {buffers_cells: [0, 4]}\nmission:\n");
+    let s = parse(&text);
+    // Candidates at buffer 0 are offered; the reasoner asks for 4.
+    struct Tight;
+    #[async_trait]
+    impl Reasoner for Tight {
+        fn name(&self) -> &str {
+            "tight-then-buffered"
+        }
+        async fn decide(&self, request: &DecisionRequest<'_>) -> Result<DecisionRecord, PromptError> {
+            let mut record = ReadsTheInstruction { buffer: Some(4) }.decide(request).await?;
+            let set = &request.input.candidates.candidates;
+            if let Some(d) = record.decision.as_mut() {
+                let goal = &set[d.candidate].goal_id;
+                d.candidate = set
+                    .iter()
+                    .find(|c| &c.goal_id == goal && c.buffer_cells == 0)
+                    .unwrap()
+                    .index;
+            }
+            Ok(record)
+        }
+    }
+    let run = block_on(run_mission(&s, &Tight, &mut sim(&s, MotionNoise::default(), 0))).unwrap();
+    assert!(run
+        .stages
+        .iter()
+        .all(|st| st.replanned && st.buffer_cells == Some(4)));
+    assert!(score(&s, &run).success);
+}
+
+#[test]
+fn deterministic_without_noise_reproducible_with_a_seed() {
+    let s = example("two-stage");
+    // The motion, not the clock: body time includes the baseline's measured (microsecond) latency.
+    let go = |noise, seed| {
+        let run = block_on(run_mission(&s, &Baseline::Safest, &mut sim(&s, noise, seed))).unwrap();
+        run.stages
+            .iter()
+            .map(|st| {
+                let track = st
+                    .execution
+                    .as_ref()
+                    .unwrap()
+                    .track
+                    .iter()
+                    .map(|p| (p.x_m, p.y_m, p.heading_rad))
+                    .collect::<Vec<_>>();
+                (st.end.clone(), st.path_m.clone(), track)
+            })
+            .collect::<Vec<_>>()
+    };
+    assert_eq!(go(MotionNoise::default(), 1), go(MotionNoise::default(), 2));
+    assert_eq!(go(MotionNoise::typical(), 9), go(MotionNoise::typical(), 9));
+    assert_ne!(go(MotionNoise::typical(), 9), go(MotionNoise::typical(), 10));
+}
