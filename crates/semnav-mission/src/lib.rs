@@ -7,6 +7,7 @@
 //! a scenario's `expect` is separate ([`score`]) and never visible to the reasoner.
 
 pub mod body;
+pub mod raw;
 pub mod score;
 
 use serde::{Deserialize, Serialize};

@@ -186,6 +186,96 @@ pub fn render(templates: &PromptTemplates, input: &PromptInput<'_>) -> Result<Pr
     })
 }
 
+/// The default template of the raw waypoint mode (one message: the model plans the motion itself).
+pub const DEFAULT_RAW_TEMPLATE: &str = include_str!("../templates/raw.j2");
+
+/// What the raw waypoint mode shows a model: the robot, the goal, the obstacles, the instruction.
+#[derive(Debug, Clone, Copy)]
+pub struct RawInput<'a> {
+    /// The world.
+    pub scene: &'a Scene,
+    /// Where the robot is.
+    pub from: semnav_core::scene::Pose2,
+    /// Where it must go.
+    pub goal: &'a semnav_core::scene::Goal,
+    /// The scenario's context.
+    pub context: Option<&'a str>,
+    /// This stage's instruction.
+    pub instruction: &'a str,
+    /// Most waypoints allowed.
+    pub max_waypoints: usize,
+}
+
+fn describe_shape(o: &semnav_core::scene::Obstacle) -> String {
+    use semnav_core::geometry::Shape;
+    let shape = match &o.shape {
+        Shape::Rect {
+            center,
+            size,
+            angle_rad,
+        } => format!(
+            "rectangle centred at ({:.3}, {:.3}), {:.3} x {:.3} m, rotated {:.1} degrees",
+            center.x,
+            center.y,
+            size[0],
+            size[1],
+            angle_rad.to_degrees()
+        ),
+        Shape::Circle { center, radius_m } => {
+            format!(
+                "disc centred at ({:.3}, {:.3}), radius {:.3} m",
+                center.x, center.y, radius_m
+            )
+        }
+        Shape::Polygon(v) => {
+            let pts: Vec<String> = v.iter().map(|p| format!("({:.3}, {:.3})", p.x, p.y)).collect();
+            format!("polygon {}", pts.join(", "))
+        }
+    };
+    match &o.label {
+        Some(l) => format!("{}: {shape} ({l})", o.id),
+        None => format!("{}: {shape}", o.id),
+    }
+}
+
+/// The raw waypoint mode's prompt (the whole instruction goes in the user message; the system message
+/// is empty).
+pub fn render_raw(template: &str, input: &RawInput<'_>) -> Result<Prompt, PromptError> {
+    let scene = input.scene;
+    let values = context! {
+        arena_width_m => scene.arena.size_m[0],
+        arena_height_m => scene.arena.size_m[1],
+        radius_m => round3(scene.robot.footprint.circumscribed_radius_m()),
+        x => round3(input.from.position.x),
+        y => round3(input.from.position.y),
+        heading_deg => (input.from.heading_rad.to_degrees()).round(),
+        goal => input.goal.id.clone(),
+        goal_x => round3(input.goal.position.x),
+        goal_y => round3(input.goal.position.y),
+        goal_label => input.goal.label.clone(),
+        obstacles => scene.obstacles.iter().map(describe_shape).collect::<Vec<_>>(),
+        context => input.context.map(str::trim),
+        instruction => input.instruction.trim(),
+        max_waypoints => input.max_waypoints,
+        schema => crate::decision::waypoint_schema(scene.arena.size_m, input.max_waypoints).to_string(),
+    };
+    let wrap = |source| PromptError::Template {
+        name: "raw".into(),
+        source,
+    };
+    let mut env = Environment::new();
+    env.set_trim_blocks(true);
+    env.add_template("raw", template).map_err(wrap)?;
+    let user = env
+        .get_template("raw")
+        .and_then(|t| t.render(&values))
+        .map_err(wrap)?;
+    Ok(Prompt {
+        system: String::new(),
+        user,
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -224,6 +314,23 @@ mod tests {
     fn two_stage_prompt() {
         let p = prompt_of(&example("two-stage.yaml"));
         insta::assert_snapshot!("two_stage_user", p.user);
+    }
+
+    #[test]
+    fn raw_prompt() {
+        let s = example("toxic-spill.yaml");
+        let input = RawInput {
+            scene: &s.scene,
+            from: s.scene.robot.pose,
+            goal: &s.scene.goals[1],
+            context: s.context.as_deref(),
+            instruction: &s.mission[0].instruction,
+            max_waypoints: 8,
+        };
+        insta::assert_snapshot!(
+            "toxic_spill_raw",
+            render_raw(DEFAULT_RAW_TEMPLATE, &input).unwrap().user
+        );
     }
 
     #[test]
