@@ -3,6 +3,7 @@
 mod decide;
 mod movingai;
 mod plan;
+mod run;
 
 use std::process::ExitCode;
 
@@ -24,6 +25,8 @@ enum Command {
     Decide(Box<decide::DecideArgs>),
     /// Run every query of a Moving AI scenario file and compare with the optimal lengths.
     Movingai(movingai::MovingAiArgs),
+    /// Run a whole mission on the simulated Bittle and score it against the scenario's expectations.
+    Run(run::RunArgs),
 }
 
 /// Exit status for bad input (a malformed scenario or map), as for usage errors.
@@ -47,6 +50,7 @@ fn main() -> ExitCode {
         Command::Plan(args) => plan::run(&args),
         Command::Decide(args) => decide::run(&args),
         Command::Movingai(args) => movingai::run(&args),
+        Command::Run(args) => run::run(&args),
     };
     match result {
         Ok(code) => code,

@@ -220,3 +220,23 @@ fn decide_replays_a_log_through_validation() {
         .unwrap()
         .contains("Go to the goal that is far from the toxic spill"));
 }
+
+#[test]
+fn run_scores_a_mission_on_the_simulator() {
+    let o = semnav(&["run", &example("course-1.yaml")]);
+    assert!(o.status.success(), "{}", stdout(&o));
+    assert!(stdout(&o).contains("stage 1: reached G"), "{}", stdout(&o));
+    // The classical baseline ignores the semantics: it takes the nearer, crowded goal and fails.
+    let o = semnav(&["run", &example("crowded-goal.yaml"), "--json"]);
+    assert_eq!(o.status.code(), Some(1));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["score"]["success"], false);
+    assert_eq!(v["score"]["stages"][0]["expected_goal"], "B");
+    assert!(
+        v["run"]["stages"][0]["execution"]["track"]
+            .as_array()
+            .unwrap()
+            .len()
+            > 10
+    );
+}

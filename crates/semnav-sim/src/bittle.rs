@@ -101,6 +101,11 @@ impl SimBittle {
         self.pose
     }
 
+    /// Its gait model.
+    pub fn gait(&self) -> GaitModel {
+        self.gait
+    }
+
     /// Simulated time so far, seconds.
     pub fn time_s(&self) -> f64 {
         self.time_s

@@ -1,7 +1,8 @@
 //! The waypoint follower: turn in place toward the next waypoint until the heading error is within
 //! tolerance, walk, re-aim while walking if the error grows past twice the tolerance, and take the next
-//! waypoint once within the reached tolerance. Every step checks the footprint against the scene's real
-//! shapes; a collision ends the run.
+//! waypoint once within the reached tolerance. The heading is aimed at a point a little ahead on the
+//! current leg, so drift across a long leg is corrected too. Every step checks the footprint against the
+//! scene's real shapes; a collision ends the run.
 
 use serde::{Deserialize, Serialize};
 
@@ -27,6 +28,9 @@ pub struct FollowParams {
     pub timeout_s: f64,
     /// Record a track point every this many seconds.
     pub sample_every_s: f64,
+    /// The robot aims at the point this far ahead of its projection on the current leg, metres, so that
+    /// drift across a long leg is corrected, not just the bearing to its end.
+    pub lookahead_m: f64,
 }
 
 impl Default for FollowParams {
@@ -39,6 +43,7 @@ impl Default for FollowParams {
             dt_s: 0.02,
             timeout_s: 120.0,
             sample_every_s: 0.2,
+            lookahead_m: 0.05,
         }
     }
 }
@@ -75,6 +80,17 @@ pub struct FollowResult {
     pub commands: Vec<Command>,
 }
 
+/// The point `lookahead_m` beyond `at`'s projection on the leg from `start` to `end`, not past `end`.
+fn aim_point(start: Point2, end: Point2, at: Point2, lookahead_m: f64) -> Point2 {
+    let leg = end.minus(start);
+    let len = leg.norm();
+    if len == 0.0 {
+        return end;
+    }
+    let along = (at.minus(start).dot(leg) / len + lookahead_m).clamp(0.0, len);
+    start.plus(leg.scale(along / len))
+}
+
 fn point(t_s: f64, p: Pose2) -> TrackPoint {
     TrackPoint {
         t_s,
@@ -100,11 +116,13 @@ pub fn follow(
     let sample_steps = ((params.sample_every_s / params.dt_s).round() as usize).max(1);
     let mut steps = 0usize;
     let mut target = 0;
+    let mut leg_start = robot.pose().position;
     let mut walking = false;
     let outcome = loop {
         let pose = robot.pose();
         while target < waypoints.len() && pose.position.distance(waypoints[target]) <= params.reached_m {
             target += 1;
+            leg_start = pose.position;
             walking = false;
         }
         if target == waypoints.len() {
@@ -113,7 +131,8 @@ pub fn follow(
         if steps as f64 * params.dt_s >= params.timeout_s {
             break FollowOutcome::Timeout;
         }
-        let to = waypoints[target].minus(pose.position);
+        let to =
+            aim_point(leg_start, waypoints[target], pose.position, params.lookahead_m).minus(pose.position);
         let error = wrap(to.y.atan2(to.x) - pose.heading_rad);
         let limit = if walking {
             2.0 * params.heading_tolerance_rad

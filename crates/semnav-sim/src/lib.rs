@@ -37,8 +37,18 @@ impl Body for SimBody {
         self.robot.wait(seconds);
     }
     fn execute(&mut self, scene: &Scene, waypoints: &[Point2], goal_tolerance_m: f64) -> Execution {
+        // Long paths get time in proportion: three times the walk at full speed, at least the configured
+        // timeout.
+        let mut length_m = 0.0;
+        let mut at = self.robot.pose().position;
+        for w in waypoints {
+            length_m += at.distance(*w);
+            at = *w;
+        }
+        let walk_s = length_m / self.robot.gait().walk_speed_mps;
         let params = FollowParams {
             reached_m: self.params.reached_m.min(goal_tolerance_m),
+            timeout_s: self.params.timeout_s.max(3.0 * walk_s),
             ..self.params
         };
         let result = follow(&mut self.robot, scene, waypoints, &params);
