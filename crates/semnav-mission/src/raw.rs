@@ -14,7 +14,7 @@ use semnav_core::scene::{Goal, Pose2, Scene};
 use semnav_reason::answer::parse_waypoints;
 use semnav_reason::decision::waypoint_schema;
 use semnav_reason::prompt::Prompt;
-use semnav_reason::reasoner::{correction, Backend, BackendError};
+use semnav_reason::reasoner::{correction, timed_call, Backend};
 
 /// Limits of the raw mode.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -135,11 +135,7 @@ pub async fn plan_raw(
     let mut attempts = Vec::new();
     let mut model = None;
     for _ in 0..policy.max_tries.max(1) {
-        let call_started = Instant::now();
-        let reply = tokio::time::timeout(policy.call_deadline, backend.complete(&current, &schema))
-            .await
-            .unwrap_or(Err(BackendError::Timeout(policy.call_deadline)));
-        let latency_s = call_started.elapsed().as_secs_f64();
+        let (reply, latency_s) = timed_call(backend, &current, &schema, policy.call_deadline).await;
         let reply = match reply {
             Ok(r) => r,
             Err(e) => {

@@ -163,6 +163,20 @@ fn prompt_text(prompt: &Prompt, hash: bool) -> String {
     }
 }
 
+/// One backend call under `deadline`, with its wall time in seconds.
+pub async fn timed_call(
+    backend: &dyn Backend,
+    prompt: &Prompt,
+    schema: &Value,
+    deadline: Duration,
+) -> (Result<Reply, BackendError>, f64) {
+    let started = Instant::now();
+    let reply = tokio::time::timeout(deadline, backend.complete(prompt, schema))
+        .await
+        .unwrap_or(Err(BackendError::Timeout(deadline)));
+    (reply, started.elapsed().as_secs_f64())
+}
+
 /// Identifies a decision in its record.
 #[derive(Debug, Clone, Copy)]
 pub struct DecisionContext<'a> {
@@ -188,11 +202,7 @@ pub async fn decide(
     let mut current = prompt.clone();
     let mut decision = None;
     for _ in 0..policy.max_attempts.max(1) {
-        let call_started = Instant::now();
-        let reply = tokio::time::timeout(policy.call_deadline, backend.complete(&current, &schema))
-            .await
-            .unwrap_or(Err(BackendError::Timeout(policy.call_deadline)));
-        let latency_s = call_started.elapsed().as_secs_f64();
+        let (reply, latency_s) = timed_call(backend, &current, &schema, policy.call_deadline).await;
         match reply {
             Ok(reply) => {
                 model = Some(reply.model.clone());
