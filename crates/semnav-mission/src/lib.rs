@@ -55,8 +55,8 @@ pub enum StageEnd {
 pub struct StageRun {
     /// Stage number, from 1.
     pub stage: usize,
-    /// The decision and how it came about.
-    pub record: DecisionRecord,
+    /// The decision and how it came about; `None` when there was nothing to decide.
+    pub record: Option<DecisionRecord>,
     /// The goal chosen, if any.
     pub goal: Option<String>,
     /// Buffer the executed path was planned with, cells.
@@ -120,29 +120,28 @@ pub async fn run_mission(
                 candidates: &set,
             },
         };
-        let record = reasoner.decide(&request).await?;
-        body.wait(record.latency_s);
         let mut run = StageRun {
             stage: number,
-            record: record.clone(),
+            record: None,
             goal: None,
             buffer_cells: None,
             replanned: false,
             path_m: Vec::new(),
             execution: None,
-            end: StageEnd::Stopped,
+            end: StageEnd::NoCandidate,
         };
-        let decision = match (&record.decision, set.candidates.is_empty()) {
-            (_, true) => {
-                run.end = StageEnd::NoCandidate;
-                stages.push(run);
-                break;
-            }
-            (None, false) => {
-                stages.push(run);
-                break;
-            }
-            (Some(d), false) => d.clone(),
+        if set.candidates.is_empty() {
+            // Nothing to choose from: the reasoner is not asked.
+            stages.push(run);
+            break;
+        }
+        let record = reasoner.decide(&request).await?;
+        body.wait(record.latency_s);
+        run.record = Some(record.clone());
+        let Some(decision) = record.decision else {
+            run.end = StageEnd::Stopped;
+            stages.push(run);
+            break;
         };
         let chosen = &set.candidates[decision.candidate];
         run.goal = Some(chosen.goal_id.clone());

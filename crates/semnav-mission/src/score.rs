@@ -80,7 +80,7 @@ pub fn score(scenario: &Scenario, run: &MissionRun) -> MissionScore {
                 .map(|a| !track.is_empty() && closest_approach_m.iter().all(|(_, d)| *d >= a.min_distance_m));
             let buffer_agreement = match (
                 expect.and_then(|e| e.buffer_cells),
-                ran.and_then(|r| r.record.decision.as_ref()),
+                ran.and_then(|r| r.record.as_ref()?.decision.as_ref()),
             ) {
                 (Some(want), Some(d)) => Some(d.buffer_cells == want),
                 _ => None,

@@ -251,10 +251,68 @@ fn a_fourth_stage_needs_no_code() {
         .collect();
     assert_eq!(goals, expected);
     assert!(score(&s, &run).success);
-    // Reached goals leave the candidates of later stages.
-    let last = &run.stages[3];
-    assert!(last.record.decision.is_some());
     assert_eq!(run.stages.len(), 4);
+}
+
+/// Remembers the goals each stage offered.
+struct Watches {
+    inner: ReadsTheInstruction,
+    seen: std::sync::Mutex<Vec<Vec<String>>>,
+}
+
+#[async_trait]
+impl Reasoner for Watches {
+    fn name(&self) -> &str {
+        "watches"
+    }
+    async fn decide(&self, request: &DecisionRequest<'_>) -> Result<DecisionRecord, PromptError> {
+        let mut goals: Vec<String> = request
+            .input
+            .candidates
+            .candidates
+            .iter()
+            .map(|c| c.goal_id.clone())
+            .collect();
+        goals.dedup();
+        self.seen.lock().unwrap().push(goals);
+        self.inner.decide(request).await
+    }
+}
+
+#[test]
+fn reached_goals_leave_later_stages_and_an_empty_list_asks_nobody() {
+    let s = parse(FOUR_STAGES);
+    let watcher = Watches {
+        inner: ReadsTheInstruction { buffer: None },
+        seen: Default::default(),
+    };
+    block_on(run_mission(&s, &watcher, &mut sim(&s, MotionNoise::default(), 0))).unwrap();
+    let seen = watcher.seen.lock().unwrap().clone();
+    assert_eq!(
+        seen,
+        vec![
+            vec!["A", "B", "C", "D"],
+            vec!["B", "C", "D"],
+            vec!["B", "D"],
+            vec!["D"]
+        ]
+    );
+
+    // A fifth stage after every goal is reached has no candidate: it ends typed, without a decision.
+    let five = FOUR_STAGES.to_string() + "  - {instruction: Go to goal A again}\n";
+    let s = parse(&five);
+    let watcher = Watches {
+        inner: ReadsTheInstruction { buffer: None },
+        seen: Default::default(),
+    };
+    let run = block_on(run_mission(&s, &watcher, &mut sim(&s, MotionNoise::default(), 0))).unwrap();
+    assert_eq!(run.stages[4].end, StageEnd::NoCandidate);
+    assert_eq!(run.stages[4].record, None);
+    assert_eq!(
+        watcher.seen.lock().unwrap().len(),
+        4,
+        "the reasoner was not asked at stage 5"
+    );
 }
 
 #[test]
