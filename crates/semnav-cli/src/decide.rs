@@ -6,31 +6,19 @@
 use std::io::Write as _;
 use std::path::PathBuf;
 use std::process::ExitCode;
-use std::time::Duration;
 
 use anyhow::Context as _;
-use clap::{Args, ValueEnum};
+use clap::Args;
 use semnav_core::candidates::{plan_candidates, CandidateSet};
 use semnav_core::descriptor::format_length;
 use semnav_core::planner::Planner;
 use semnav_core::scenario::{self, ParseOptions};
 use semnav_core::scene::{Goal, Scenario};
-use semnav_reason::baseline::Baseline;
-use semnav_reason::openai::{OpenAiBackend, OpenAiConfig};
-use semnav_reason::prompt::{PromptInput, PromptTemplates};
-use semnav_reason::reasoner::{
-    AskPolicy, Backend, DecisionContext, DecisionRecord, DecisionRequest, Fallback, ModelReasoner, Reasoner,
-};
-use semnav_reason::replay::ReplayBackend;
+use semnav_reason::prompt::PromptInput;
+use semnav_reason::reasoner::{DecisionContext, DecisionRecord, DecisionRequest};
 
+use crate::models::ModelArgs;
 use crate::BadInput;
-
-/// The fallback when no answer is valid.
-#[derive(Clone, Copy, ValueEnum)]
-enum FallbackArg {
-    Stop,
-    Safest,
-}
 
 /// Arguments of `semnav decide`.
 #[derive(Args)]
@@ -44,122 +32,20 @@ pub struct DecideArgs {
     /// The stage to decide, from 1.
     #[arg(long, default_value_t = 1)]
     stage: usize,
-    /// Seed of the `random` reasoner.
-    #[arg(long, default_value_t = 0)]
-    seed: u64,
-    /// Settings of the `openai` reasoner (YAML: base_url, model, temperature, max_tokens, timeout_s,
-    /// max_retries, backoff_s, backoff_max_s, api_key_env, api_key_header, output); SEMNAV_* variables and the flags below
-    /// override it. The API key is read from the variable named by api_key_env (OPENAI_API_KEY).
-    #[arg(long, value_name = "FILE")]
-    config: Option<PathBuf>,
-    /// Server base URL, up to `/v1`.
-    #[arg(long)]
-    base_url: Option<String>,
-    /// Model name.
-    #[arg(long)]
-    model: Option<String>,
-    /// Sampling temperature.
-    #[arg(long)]
-    temperature: Option<f32>,
-    /// Most tokens in an answer.
-    #[arg(long)]
-    max_tokens: Option<u32>,
-    /// Deadline of one HTTP request, seconds.
-    #[arg(long)]
-    timeout_s: Option<f64>,
-    /// HTTP retries on 429, 5xx, timeouts and dropped connections.
-    #[arg(long)]
-    retries: Option<u32>,
-    /// The decision log the `replay` reasoner answers from.
-    #[arg(long, value_name = "FILE")]
-    replay: Option<PathBuf>,
     /// Append every decision record to this JSON-lines file.
     #[arg(long, value_name = "FILE")]
     log: Option<PathBuf>,
-    /// Calls per decision at most, re-asks with the validation error included.
-    #[arg(long, default_value_t = 3)]
-    tries: u32,
-    /// Deadline of one call, seconds.
-    #[arg(long, default_value_t = 120.0)]
-    deadline_s: f64,
-    /// What to do when no answer is valid.
-    #[arg(long, value_enum, default_value = "safest")]
-    fallback: FallbackArg,
-    /// Record the prompt's SHA-256 instead of its text.
-    #[arg(long)]
-    hash_prompt: bool,
-    /// Own template for the system part of the prompt (minijinja).
-    #[arg(long, value_name = "FILE")]
-    system_template: Option<PathBuf>,
-    /// Own template for the user part of the prompt (minijinja).
-    #[arg(long, value_name = "FILE")]
-    user_template: Option<PathBuf>,
+    /// The reasoner's settings.
+    #[command(flatten)]
+    models: ModelArgs,
     /// Print the decision record and the chosen candidate as JSON.
     #[arg(long)]
     json: bool,
 }
 
-fn reasoner(
-    args: &DecideArgs,
-    templates: PromptTemplates,
-    policy: AskPolicy,
-) -> anyhow::Result<Box<dyn Reasoner>> {
-    if let Some(b) = Baseline::from_name(&args.reasoner, args.seed) {
-        return Ok(Box::new(b));
-    }
-    let backend: Box<dyn Backend> = match args.reasoner.as_str() {
-        "openai" => {
-            let mut config = match &args.config {
-                Some(path) => OpenAiConfig::from_file(path).map_err(|e| BadInput(e.into()))?,
-                None => OpenAiConfig::default(),
-            }
-            .with_env()
-            .map_err(|e| BadInput(e.into()))?;
-            if let Some(url) = &args.base_url {
-                config.base_url = url.clone();
-            }
-            if let Some(model) = &args.model {
-                config.model = model.clone();
-            }
-            config.temperature = args.temperature.unwrap_or(config.temperature);
-            config.max_tokens = args.max_tokens.unwrap_or(config.max_tokens);
-            config.timeout_s = args.timeout_s.unwrap_or(config.timeout_s);
-            config.max_retries = args.retries.unwrap_or(config.max_retries);
-            Box::new(OpenAiBackend::new(config)?)
-        }
-        "replay" => {
-            let path = args
-                .replay
-                .as_ref()
-                .ok_or_else(|| BadInput(anyhow::anyhow!("--reasoner replay needs --replay FILE")))?;
-            let records = ReplayBackend::read_log(path).map_err(|e| BadInput(e.into()))?;
-            Box::new(ReplayBackend::new(&records, None))
-        }
-        other => {
-            return Err(BadInput(anyhow::anyhow!(
-                "unknown reasoner `{other}`; available: shortest, safest, random, openai, replay"
-            ))
-            .into())
-        }
-    };
-    Ok(Box::new(ModelReasoner::new(backend, templates, policy)))
-}
-
 /// Run `semnav decide`.
 pub fn run(args: &DecideArgs) -> anyhow::Result<ExitCode> {
-    let templates =
-        PromptTemplates::from_files(args.system_template.as_deref(), args.user_template.as_deref())
-            .map_err(|e| BadInput(e.into()))?;
-    let policy = AskPolicy {
-        max_attempts: args.tries,
-        call_deadline: Duration::from_secs_f64(args.deadline_s),
-        fallback: match args.fallback {
-            FallbackArg::Stop => Fallback::Stop,
-            FallbackArg::Safest => Fallback::Safest,
-        },
-        hash_prompt: args.hash_prompt,
-    };
-    let reasoner = reasoner(args, templates, policy)?;
+    let reasoner = args.models.reasoner(&args.reasoner, None)?;
     let scenario =
         scenario::load(&args.scenario, &ParseOptions::default()).map_err(|e| BadInput(e.into()))?;
     if args.stage == 0 || args.stage > scenario.mission.len() {

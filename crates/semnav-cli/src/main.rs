@@ -1,6 +1,7 @@
 //! The `semnav` command: argument parsing and printing only; the work is in the library crates.
 
 mod decide;
+mod models;
 mod movingai;
 mod plan;
 mod run;

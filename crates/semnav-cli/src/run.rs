@@ -1,102 +1,304 @@
-//! `semnav run`: a whole mission on the simulated Bittle with a reasoner, each stage's outcome and the
-//! score against the scenario's `expect`.
+//! `semnav run`: a whole mission on the simulated Bittle in one of three modes (the planner alone, the
+//! hybrid candidate choice, a model's raw waypoints), each stage's decision and outcome, the score
+//! against the scenario's `expect`, and optionally the run log (JSON lines) and a picture of the run.
 
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use clap::Args;
+use anyhow::Context as _;
+use clap::{Args, ValueEnum};
+use semnav_core::candidates::CandidateSet;
 use semnav_core::descriptor::format_length;
+use semnav_core::planner::Planner;
 use semnav_core::scenario::{self, ParseOptions};
-use semnav_mission::{run_mission, score, StageEnd};
-use semnav_reason::baseline::Baseline;
+use semnav_core::scene::Scenario;
+use semnav_mission::log::{Event, EventSink};
+use semnav_mission::raw::{ModelWaypointer, RawPolicy, Waypointer};
+use semnav_mission::{run_mission, score, JsonLines, MissionRun, Mode, RunSummary, StageEnd};
+use semnav_reason::prompt::DEFAULT_RAW_TEMPLATE;
+use semnav_reason::reasoner::Reasoner;
 use semnav_sim::{FollowParams, GaitModel, MotionNoise, SimBittle, SimBody};
+use semnav_viz::{render_run, save_png, RenderOptions, StageTrace};
 
+use crate::models::{ModelArgs, Named};
 use crate::BadInput;
+
+/// How the run gets its paths.
+#[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
+enum ModeArg {
+    /// A reasoner chooses among the planner's candidates and sets the buffer (the paper's system).
+    Hybrid,
+    /// The reasoner plans the waypoints itself; every plan is collision-checked (the paper's first
+    /// experiment).
+    Raw,
+    /// The planner's shortest path; no reasoner is asked.
+    Astar,
+}
 
 /// Arguments of `semnav run`.
 #[derive(Args)]
 pub struct RunArgs {
     /// The scenario file.
     scenario: PathBuf,
-    /// Who decides: `shortest`, `safest` or `random` (the model reasoners come with `semnav decide`'s
-    /// options in a later change).
-    #[arg(long, default_value = "shortest")]
-    reasoner: String,
-    /// Seed of the motion noise and of the `random` reasoner.
-    #[arg(long, default_value_t = 0)]
-    seed: u64,
-    /// Simulate motion noise (10 % speed spread, 3 deg/s heading drift); without it motion is exact.
+    /// How paths are chosen.
+    #[arg(long, value_enum, default_value = "hybrid")]
+    mode: ModeArg,
+    /// Who decides: `shortest`, `safest`, `random` (no model), `openai` or `replay` (see --replay);
+    /// `shortest` by default. Not used in astar mode.
+    #[arg(long)]
+    reasoner: Option<String>,
+    /// Simulate motion noise (10 % speed spread, 3 deg/s heading drift, seeded by --seed); without it
+    /// motion is exact.
     #[arg(long)]
     noise: bool,
-    /// Print the whole run and its score as JSON.
+    /// Write every event of the run, one JSON object per line, to this file (replaced).
+    #[arg(long, value_name = "FILE")]
+    log: Option<PathBuf>,
+    /// Draw the run (scene, candidates, paths, tracks) to this PNG file.
+    #[arg(long, value_name = "FILE")]
+    png: Option<PathBuf>,
+    /// Most waypoints a raw-mode plan may have.
+    #[arg(long, default_value_t = 12)]
+    max_waypoints: usize,
+    /// Own template of the raw mode's prompt (minijinja).
+    #[arg(long, value_name = "FILE")]
+    raw_template: Option<PathBuf>,
+    /// The reasoner's settings.
+    #[command(flatten)]
+    models: ModelArgs,
+    /// Print the whole run and its summary as JSON.
     #[arg(long)]
     json: bool,
 }
 
+/// Collects the candidate sets for the picture while passing every event to the log.
+struct Recorder {
+    log: Option<JsonLines<std::io::BufWriter<std::fs::File>>>,
+    candidates: Vec<CandidateSet>,
+}
+
+impl EventSink for Recorder {
+    fn event(&mut self, event: &Event<'_>) -> std::io::Result<()> {
+        if let Event::Candidates { set, .. } = event {
+            self.candidates.push((*set).clone());
+        }
+        match &mut self.log {
+            Some(log) => log.event(event),
+            None => Ok(()),
+        }
+    }
+}
+
+/// The hybrid reasoner or raw waypointer `args` name.
+enum Decider {
+    Hybrid(Box<dyn Reasoner>),
+    Raw(Box<dyn Waypointer>),
+    Astar,
+}
+
+fn decider(args: &RunArgs, scenario: &Scenario) -> anyhow::Result<Decider> {
+    let name = args.reasoner.as_deref().unwrap_or("shortest");
+    Ok(match args.mode {
+        ModeArg::Astar => {
+            if args.reasoner.is_some() {
+                eprintln!("note: astar mode asks no reasoner; --reasoner {name} is not used");
+            }
+            Decider::Astar
+        }
+        ModeArg::Hybrid => Decider::Hybrid(args.models.reasoner(name, Some(&scenario.name))?),
+        ModeArg::Raw => Decider::Raw(match args.models.named(name, Some(&scenario.name))? {
+            Named::Baseline(b) => Box::new(b),
+            Named::Model(backend) => {
+                let template = match &args.raw_template {
+                    Some(path) => std::fs::read_to_string(path)
+                        .with_context(|| format!("reading {}", path.display()))
+                        .map_err(BadInput)?,
+                    None => DEFAULT_RAW_TEMPLATE.to_string(),
+                };
+                Box::new(ModelWaypointer {
+                    backend,
+                    template,
+                    policy: RawPolicy {
+                        max_waypoints: args.max_waypoints,
+                        max_tries: args.models.tries,
+                        call_deadline: std::time::Duration::from_secs_f64(args.models.deadline_s),
+                    },
+                })
+            }
+        }),
+    })
+}
+
 /// Run `semnav run`; exit status 1 when the mission does not succeed.
 pub fn run(args: &RunArgs) -> anyhow::Result<ExitCode> {
-    let baseline = Baseline::from_name(&args.reasoner, args.seed).ok_or_else(|| {
-        BadInput(anyhow::anyhow!(
-            "unknown reasoner `{}`; available: shortest, safest, random",
-            args.reasoner
-        ))
-    })?;
     let s = scenario::load(&args.scenario, &ParseOptions::default()).map_err(|e| BadInput(e.into()))?;
+    let decider = decider(args, &s)?;
+    let mode = match &decider {
+        Decider::Astar => Mode::Astar,
+        Decider::Hybrid(r) => Mode::Hybrid(r.as_ref()),
+        Decider::Raw(w) => Mode::Raw(w.as_ref()),
+    };
     let noise = if args.noise {
         MotionNoise::typical()
     } else {
         MotionNoise::default()
     };
     let mut body = SimBody {
-        robot: SimBittle::new(s.scene.robot.pose, GaitModel::default(), noise, args.seed),
+        robot: SimBittle::new(s.scene.robot.pose, GaitModel::default(), noise, args.models.seed),
         params: FollowParams::default(),
+    };
+    let log = match &args.log {
+        Some(path) => Some(JsonLines::new(std::io::BufWriter::new(
+            std::fs::File::create(path).with_context(|| format!("creating {}", path.display()))?,
+        ))),
+        None => None,
+    };
+    let mut recorder = Recorder {
+        log,
+        candidates: Vec::new(),
     };
     let runtime = tokio::runtime::Builder::new_current_thread()
         .enable_all()
         .build()?;
-    let mission = runtime.block_on(run_mission(&s, &baseline, &mut body))?;
+    let mission = runtime.block_on(run_mission(&s, mode, &mut body, &mut recorder))?;
     let verdict = score(&s, &mission);
+    let summary = RunSummary::new(&mission, &verdict);
+    recorder.event(&Event::Summary { summary: &summary })?;
+    if let Some(path) = &args.png {
+        picture(&s, &mission, &recorder.candidates, &summary, path)?;
+    }
     if args.json {
         println!(
             "{}",
-            serde_json::to_string_pretty(&serde_json::json!({ "run": mission, "score": verdict }))?
+            serde_json::to_string_pretty(&serde_json::json!({ "run": mission, "summary": summary }))?
         );
     } else {
-        println!(
-            "{} with {} on the simulated Bittle{}",
-            s.name,
-            baseline.name(),
-            if args.noise { " (noisy)" } else { "" }
-        );
-        for (stage, st) in mission.stages.iter().zip(&verdict.stages) {
-            let end = match &stage.end {
-                StageEnd::Reached { goal } => format!("reached {goal}"),
-                other => format!("{other:?}"),
-            };
-            let exec = stage.execution.as_ref();
-            println!(
-                "stage {}: {end}; buffer {}; walked {} in {:.1} s{}; expected {}: {}",
-                stage.stage,
-                stage.buffer_cells.map_or("-".into(), |b| b.to_string()),
-                exec.map_or("-".into(), |e| format_length(e.distance_m)),
-                exec.map_or(0.0, |e| e.time_s),
-                st.closest_approach_m
-                    .iter()
-                    .map(|(id, d)| format!(", {} from {id}", format_length(*d)))
-                    .collect::<String>(),
-                st.expected_goal.as_deref().unwrap_or("-"),
-                if st.success { "success" } else { "failure" },
-            );
-        }
-        println!(
-            "mission: {} in {:.1} s of robot time",
-            if verdict.success { "success" } else { "failure" },
-            mission.total_time_s
-        );
+        print(&s, &mission, &summary, args);
     }
     Ok(if verdict.success {
         ExitCode::SUCCESS
     } else {
         ExitCode::FAILURE
     })
+}
+
+fn describe_end(end: &StageEnd) -> String {
+    match end {
+        StageEnd::Reached { goal } => format!("reached {goal}"),
+        StageEnd::NoCandidate => "no goal could be planned".into(),
+        StageEnd::Stopped => "stopped: no valid decision".into(),
+        StageEnd::NoPlan { tries, problem } => format!("no safe plan in {tries} tries (last: {problem})"),
+        StageEnd::Unsafe { collision } => format!(
+            "not executed: the path would touch {:?} on segment {}",
+            collision.hit, collision.segment
+        ),
+        StageEnd::Collided { hit } => format!("collided with {hit:?}"),
+        StageEnd::Timeout => "timed out".into(),
+    }
+}
+
+fn print(s: &Scenario, mission: &MissionRun, summary: &RunSummary, args: &RunArgs) {
+    println!(
+        "{} in {} mode with {} on the simulated Bittle{}",
+        s.name,
+        mission.mode,
+        mission.decider,
+        if args.noise { " (noisy)" } else { "" }
+    );
+    for (stage, st) in mission.stages.iter().zip(&summary.stages) {
+        let decided = match (&stage.record, &stage.raw) {
+            (Some(r), _) => match &r.decision {
+                Some(d) => format!(
+                    "chose candidate {} at buffer {} in {:.2} s{}",
+                    d.candidate,
+                    d.buffer_cells,
+                    r.latency_s,
+                    if r.fallback.is_some() { " (fallback)" } else { "" }
+                ),
+                None => format!("no decision in {:.2} s", r.latency_s),
+            },
+            (None, Some(raw)) => format!(
+                "{} waypoints after {} call(s) in {:.2} s",
+                raw.waypoints_m.as_ref().map_or(0, Vec::len),
+                raw.attempts.len(),
+                raw.latency_s
+            ),
+            (None, None) => match stage.buffer_cells {
+                Some(b) => format!("planner's shortest path at buffer {b}"),
+                None => "nothing to decide".into(),
+            },
+        };
+        let walked = match (st.walked_m, st.path_length_m) {
+            (Some(w), _) => format!("; walked {} in {:.1} s", format_length(w), st.motion_time_s),
+            _ => String::new(),
+        };
+        let approach: String = st
+            .score
+            .closest_approach_m
+            .iter()
+            .map(|(id, d)| format!(", {} from {id}", format_length(*d)))
+            .collect();
+        println!(
+            "stage {}: {decided}; {}{walked}{approach}; expected {}: {}",
+            stage.stage,
+            describe_end(&stage.end),
+            st.score.expected_goal.as_deref().unwrap_or("any goal"),
+            if st.score.success { "held" } else { "failed" },
+        );
+    }
+    for st in summary.stages.iter().skip(mission.stages.len()) {
+        println!("stage {}: not run; failed", st.score.stage);
+    }
+    println!(
+        "mission: {} in {:.1} s of robot time",
+        if summary.success { "success" } else { "failure" },
+        mission.total_time_s
+    );
+    if let Some(log) = &args.log {
+        println!("log: {}", log.display());
+    }
+    if let Some(png) = &args.png {
+        println!("picture: {}", png.display());
+    }
+}
+
+fn picture(
+    s: &Scenario,
+    mission: &MissionRun,
+    candidates: &[CandidateSet],
+    summary: &RunSummary,
+    path: &std::path::Path,
+) -> anyhow::Result<()> {
+    let planner = Planner::new(&s.scene);
+    let stages: Vec<StageTrace<'_>> = mission
+        .stages
+        .iter()
+        .zip(candidates)
+        .map(|(stage, set)| {
+            let track = stage.execution.as_ref().map(|e| &e.track[..]).unwrap_or(&[]);
+            StageTrace {
+                candidates: set,
+                path_m: &stage.path_m,
+                track_m: track.iter().map(|p| p.position()).collect(),
+                collision_m: match stage.end {
+                    StageEnd::Collided { .. } => track.last().map(|p| p.position()),
+                    StageEnd::Unsafe { ref collision } => Some(collision.at_m),
+                    _ => None,
+                },
+                caption: format!("stage {}: {}", stage.stage, describe_end(&stage.end)),
+            }
+        })
+        .collect();
+    let options = RenderOptions {
+        title: Some(format!("{} ({}, {})", s.name, mission.mode, mission.decider)),
+        ..RenderOptions::default()
+    };
+    let verdict = format!(
+        "mission: {} in {:.1} s",
+        if summary.success { "success" } else { "failure" },
+        mission.total_time_s
+    );
+    let pixmap = render_run(&s.scene, &planner, &stages, &verdict, &options)?;
+    save_png(&pixmap, path)?;
+    Ok(())
 }

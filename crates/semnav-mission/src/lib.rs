@@ -1,27 +1,77 @@
 //! semnav-mission: one generic loop for every mission, no state machine.
 //!
-//! For each stage: take the robot's pose, plan the candidates to the goals not reached yet, ask the
-//! reasoner, re-plan the chosen candidate with the chosen buffer when it differs, check the path with the
-//! footprint against the real shapes, execute it on the [`Body`], and go on from where the robot actually
-//! stopped. A stage that cannot be completed ends the mission with a typed [`StageEnd`]. Scoring against
-//! a scenario's `expect` is separate ([`score`]) and never visible to the reasoner.
+//! For each stage: take the robot's pose, plan the candidates to the goals not reached yet, get a path
+//! by the run's [`Mode`] (the planner alone, a reasoner's choice re-planned with its buffer, or a
+//! model's own waypoints), check it with the footprint against the real shapes, execute it on the
+//! [`Body`], and go on from where the robot actually stopped. A stage that cannot be completed ends the
+//! mission with a typed [`StageEnd`]. Every step is an [`Event`] for the run log. Scoring against a
+//! scenario's `expect` is separate ([`score`]) and never visible to the reasoner.
 
 pub mod body;
+pub mod log;
 pub mod raw;
 pub mod score;
+pub mod summary;
 
 use serde::{Deserialize, Serialize};
 
-use semnav_core::candidates::plan_candidates;
+use semnav_core::candidates::{plan_candidates, CandidateSet};
 use semnav_core::collision::{first_collision, Collision, Hit};
 use semnav_core::geometry::Point2;
 use semnav_core::planner::Planner;
-use semnav_core::scene::{Goal, Scenario};
+use semnav_core::scene::{Goal, Pose2, Scenario};
+use semnav_reason::baseline::Baseline;
+use semnav_reason::decision::Decision;
 use semnav_reason::prompt::{PromptError, PromptInput};
 use semnav_reason::reasoner::{DecisionContext, DecisionRecord, DecisionRequest, Reasoner};
 
 pub use body::{Body, Execution, TrackPoint};
+pub use log::{Event, EventSink, JsonLines, NoLog, Recorded};
+pub use raw::{RawPlan, RawRequest, Waypointer};
 pub use score::{score, MissionScore, StageScore};
+pub use summary::{RunSummary, StageSummary};
+
+/// How a run gets its paths.
+#[derive(Clone, Copy)]
+pub enum Mode<'a> {
+    /// Classical A*: the planner's shortest candidate at the smallest buffer; nobody is asked.
+    Astar,
+    /// The paper's hybrid: a reasoner picks a candidate and a buffer; the planner re-plans with it.
+    Hybrid(&'a dyn Reasoner),
+    /// The paper's first experiment: the waypoints come from the waypointer (a model plans the motion).
+    Raw(&'a dyn Waypointer),
+}
+
+impl Mode<'_> {
+    /// `astar`, `hybrid` or `raw`.
+    pub fn name(&self) -> &'static str {
+        match self {
+            Mode::Astar => "astar",
+            Mode::Hybrid(_) => "hybrid",
+            Mode::Raw(_) => "raw",
+        }
+    }
+
+    /// Who decides: `astar`, or the reasoner's or waypointer's name.
+    pub fn decider(&self) -> &str {
+        match self {
+            Mode::Astar => "astar",
+            Mode::Hybrid(r) => r.name(),
+            Mode::Raw(w) => w.name(),
+        }
+    }
+}
+
+/// Why a run could not go on (as opposed to a stage that failed, which is a [`StageEnd`]).
+#[derive(Debug, thiserror::Error)]
+pub enum MissionError {
+    /// A prompt could not be built.
+    #[error(transparent)]
+    Prompt(#[from] PromptError),
+    /// The run log could not be written.
+    #[error("writing the run log: {0}")]
+    Log(#[from] std::io::Error),
+}
 
 /// How a stage ended.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -36,6 +86,13 @@ pub enum StageEnd {
     NoCandidate,
     /// The reasoner gave no decision (its fallback was to stop).
     Stopped,
+    /// The raw mode got no plan that passed the check.
+    NoPlan {
+        /// Calls made.
+        tries: usize,
+        /// Why the last one failed.
+        problem: String,
+    },
     /// The path to execute failed the safety check; it was not executed.
     Unsafe {
         /// The first collision the check found.
@@ -55,8 +112,11 @@ pub enum StageEnd {
 pub struct StageRun {
     /// Stage number, from 1.
     pub stage: usize,
-    /// The decision and how it came about; `None` when there was nothing to decide.
+    /// The hybrid mode's decision and how it came about (`None` in the other modes, or when there was
+    /// nothing to decide).
     pub record: Option<DecisionRecord>,
+    /// The raw mode's plan and how it came about.
+    pub raw: Option<RawPlan>,
     /// The goal chosen, if any.
     pub goal: Option<String>,
     /// Buffer the executed path was planned with, cells.
@@ -76,6 +136,10 @@ pub struct StageRun {
 pub struct MissionRun {
     /// Scenario name.
     pub scenario: String,
+    /// [`Mode::name`].
+    pub mode: String,
+    /// [`Mode::decider`].
+    pub decider: String,
     /// The stages run, in order; the last one may have ended the mission early.
     pub stages: Vec<StageRun>,
     /// Body time at the end (motion plus reasoning), seconds.
@@ -93,36 +157,189 @@ impl MissionRun {
     }
 }
 
-/// Run every stage of `scenario` with `reasoner` on `body`.
+/// A path to execute and how it was chosen.
+struct Chosen {
+    goal: String,
+    path_m: Vec<Point2>,
+    buffer_cells: Option<u32>,
+}
+
+/// The candidate `decision` names, re-planned with the decision's buffer when it differs (if that
+/// buffer leaves no way, the candidate's own path stands).
+fn replanned(
+    planner: &mut Planner,
+    scenario: &Scenario,
+    set: &CandidateSet,
+    decision: &Decision,
+    run: &mut StageRun,
+    log: &mut dyn EventSink,
+) -> std::io::Result<Chosen> {
+    let chosen = &set.candidates[decision.candidate];
+    let mut result = Chosen {
+        goal: chosen.goal_id.clone(),
+        path_m: chosen.waypoints_m.clone(),
+        buffer_cells: Some(chosen.buffer_cells),
+    };
+    if decision.buffer_cells != chosen.buffer_cells {
+        let goal = scenario
+            .scene
+            .goal(&chosen.goal_id)
+            .map_or(set.from_m, |g| g.position);
+        let planned = planner.plan(set.from_m, goal, decision.buffer_cells).ok();
+        log.event(&Event::Replan {
+            stage: run.stage,
+            goal: &chosen.goal_id,
+            from_buffer_cells: chosen.buffer_cells,
+            buffer_cells: decision.buffer_cells,
+            planned: planned.is_some(),
+        })?;
+        if let Some(p) = planned {
+            run.replanned = true;
+            result.path_m = p.waypoints_m;
+            result.buffer_cells = Some(decision.buffer_cells);
+        }
+    }
+    Ok(result)
+}
+
+/// The path of one stage by `mode`, or how the stage ends without one.
+#[allow(clippy::too_many_arguments)]
+async fn choose(
+    mode: Mode<'_>,
+    planner: &mut Planner,
+    scenario: &Scenario,
+    set: &CandidateSet,
+    goals: &[&Goal],
+    pose: Pose2,
+    body: &mut dyn Body,
+    run: &mut StageRun,
+    log: &mut dyn EventSink,
+) -> Result<Result<Chosen, StageEnd>, MissionError> {
+    let stage = &scenario.mission[run.stage - 1];
+    let context = DecisionContext {
+        scenario: &scenario.name,
+        stage: run.stage,
+    };
+    match mode {
+        Mode::Astar => match Baseline::Shortest.decide(set, run.stage as u64) {
+            Some(d) => Ok(Ok(replanned(planner, scenario, set, &d, run, log)?)),
+            None => Ok(Err(StageEnd::NoCandidate)),
+        },
+        Mode::Hybrid(reasoner) => {
+            if set.candidates.is_empty() {
+                // Nothing to choose from: the reasoner is not asked.
+                return Ok(Err(StageEnd::NoCandidate));
+            }
+            let request = DecisionRequest {
+                context,
+                input: PromptInput {
+                    scene: &scenario.scene,
+                    context: scenario.context.as_deref(),
+                    instruction: &stage.instruction,
+                    candidates: set,
+                },
+            };
+            let record = reasoner.decide(&request).await?;
+            body.wait(record.latency_s);
+            log.event(&Event::Decision {
+                stage: run.stage,
+                record: &record,
+            })?;
+            let decision = record.decision.clone();
+            run.record = Some(record);
+            match decision {
+                Some(d) => Ok(Ok(replanned(planner, scenario, set, &d, run, log)?)),
+                None => Ok(Err(StageEnd::Stopped)),
+            }
+        }
+        Mode::Raw(waypointer) => {
+            if goals.is_empty() {
+                return Ok(Err(StageEnd::NoCandidate));
+            }
+            let request = RawRequest {
+                context,
+                scene: &scenario.scene,
+                from: pose,
+                goals,
+                scenario_context: scenario.context.as_deref(),
+                instruction: &stage.instruction,
+                goal_tolerance_m: scenario.planner.goal_tolerance_m,
+                candidates: set,
+            };
+            let plan = waypointer.plan(&request).await?;
+            body.wait(plan.latency_s);
+            log.event(&Event::RawPlan {
+                stage: run.stage,
+                record: &plan,
+            })?;
+            let chosen = match (&plan.waypoints_m, &plan.goal) {
+                (Some(w), Some(goal)) => Ok(Chosen {
+                    goal: goal.clone(),
+                    path_m: std::iter::once(pose.position).chain(w.iter().copied()).collect(),
+                    buffer_cells: None,
+                }),
+                _ => Err(StageEnd::NoPlan {
+                    tries: plan.attempts.len(),
+                    problem: plan.last_error().unwrap_or("no plan was proposed").to_string(),
+                }),
+            };
+            run.raw = Some(plan);
+            Ok(chosen)
+        }
+    }
+}
+
+fn track_point(pose: Pose2, t_s: f64) -> TrackPoint {
+    TrackPoint {
+        t_s,
+        x_m: pose.position.x,
+        y_m: pose.position.y,
+        heading_rad: pose.heading_rad,
+    }
+}
+
+/// Run every stage of `scenario` on `body`, getting paths by `mode` and writing every step to `log`.
 pub async fn run_mission(
     scenario: &Scenario,
-    reasoner: &dyn Reasoner,
+    mode: Mode<'_>,
     body: &mut dyn Body,
-) -> Result<MissionRun, PromptError> {
+    log: &mut dyn EventSink,
+) -> Result<MissionRun, MissionError> {
     let scene = &scenario.scene;
     let mut planner = Planner::new(scene);
     let mut reached: Vec<String> = Vec::new();
     let mut stages = Vec::new();
+    log.event(&Event::RunStart {
+        scenario: &scenario.name,
+        mode: mode.name(),
+        decider: mode.decider(),
+        stages: scenario.mission.len(),
+    })?;
     for (k, stage) in scenario.mission.iter().enumerate() {
         let number = k + 1;
-        let from = body.pose().position;
+        let pose = body.pose();
+        log.event(&Event::StageStart {
+            stage: number,
+            t_s: body.time_s(),
+            instruction: &stage.instruction,
+            pose: track_point(pose, body.time_s()),
+        })?;
         let goals: Vec<&Goal> = scene.goals.iter().filter(|g| !reached.contains(&g.id)).collect();
-        let set = plan_candidates(&mut planner, scene, &scenario.planner, from, goals);
-        let request = DecisionRequest {
-            context: DecisionContext {
-                scenario: &scenario.name,
-                stage: number,
-            },
-            input: PromptInput {
-                scene,
-                context: scenario.context.as_deref(),
-                instruction: &stage.instruction,
-                candidates: &set,
-            },
-        };
+        let set = plan_candidates(
+            &mut planner,
+            scene,
+            &scenario.planner,
+            pose.position,
+            goals.clone(),
+        );
+        log.event(&Event::Candidates {
+            stage: number,
+            set: &set,
+        })?;
         let mut run = StageRun {
             stage: number,
             record: None,
+            raw: None,
             goal: None,
             buffer_cells: None,
             replanned: false,
@@ -130,50 +347,32 @@ pub async fn run_mission(
             execution: None,
             end: StageEnd::NoCandidate,
         };
-        if set.candidates.is_empty() {
-            // Nothing to choose from: the reasoner is not asked.
-            stages.push(run);
-            break;
-        }
-        let record = reasoner.decide(&request).await?;
-        body.wait(record.latency_s);
-        run.record = Some(record.clone());
-        let Some(decision) = record.decision else {
-            run.end = StageEnd::Stopped;
-            stages.push(run);
-            break;
-        };
-        let chosen = &set.candidates[decision.candidate];
-        run.goal = Some(chosen.goal_id.clone());
-        let goal_position = scene.goal(&chosen.goal_id).map_or(from, |g| g.position);
-        // Re-plan with the chosen buffer; if that buffer leaves no way, the candidate's own path stands.
-        let (path, buffer) = if decision.buffer_cells != chosen.buffer_cells {
-            match planner.plan(from, goal_position, decision.buffer_cells) {
-                Ok(p) => {
-                    run.replanned = true;
-                    (p.waypoints_m, decision.buffer_cells)
-                }
-                Err(_) => (chosen.waypoints_m.clone(), chosen.buffer_cells),
+        let chosen = choose(
+            mode,
+            &mut planner,
+            scenario,
+            &set,
+            &goals,
+            pose,
+            body,
+            &mut run,
+            log,
+        )
+        .await?;
+        run.end = match chosen {
+            Err(end) => end,
+            Ok(chosen) => {
+                run.goal = Some(chosen.goal.clone());
+                run.buffer_cells = chosen.buffer_cells;
+                run.path_m = chosen.path_m;
+                execute(scenario, body, &mut run, &chosen.goal, log)?
             }
-        } else {
-            (chosen.waypoints_m.clone(), chosen.buffer_cells)
         };
-        run.buffer_cells = Some(buffer);
-        run.path_m = path.clone();
-        if let Some(collision) = first_collision(scene, from, &path[1..], scene.arena.resolution_m) {
-            run.end = StageEnd::Unsafe { collision };
-            stages.push(run);
-            break;
-        }
-        let execution = body.execute(scene, &path[1..], scenario.planner.goal_tolerance_m);
-        run.end = match (&execution.collision, execution.reached) {
-            (Some(hit), _) => StageEnd::Collided { hit: hit.clone() },
-            (None, true) => StageEnd::Reached {
-                goal: chosen.goal_id.clone(),
-            },
-            (None, false) => StageEnd::Timeout,
-        };
-        run.execution = Some(execution);
+        log.event(&Event::StageEnd {
+            stage: number,
+            t_s: body.time_s(),
+            end: &run.end,
+        })?;
         let ended = !matches!(run.end, StageEnd::Reached { .. });
         if let StageEnd::Reached { goal } = &run.end {
             reached.push(goal.clone());
@@ -185,7 +384,54 @@ pub async fn run_mission(
     }
     Ok(MissionRun {
         scenario: scenario.name.clone(),
+        mode: mode.name().to_string(),
+        decider: mode.decider().to_string(),
         stages,
         total_time_s: body.time_s(),
     })
+}
+
+/// Check `run.path_m` and execute it: how the stage ends.
+fn execute(
+    scenario: &Scenario,
+    body: &mut dyn Body,
+    run: &mut StageRun,
+    goal: &str,
+    log: &mut dyn EventSink,
+) -> std::io::Result<StageEnd> {
+    let scene = &scenario.scene;
+    let from = run.path_m[0];
+    let path = &run.path_m[1..];
+    if let Some(collision) = first_collision(scene, from, path, scene.arena.resolution_m) {
+        log.event(&Event::Unsafe {
+            stage: run.stage,
+            collision: &collision,
+        })?;
+        return Ok(StageEnd::Unsafe { collision });
+    }
+    let execution = body.execute(scene, path, scenario.planner.goal_tolerance_m);
+    for pose in &execution.track {
+        log.event(&Event::Pose {
+            stage: run.stage,
+            pose: *pose,
+        })?;
+    }
+    let end = match (&execution.collision, execution.reached) {
+        (Some(hit), _) => {
+            let at = execution.track.last().copied();
+            log.event(&Event::Collision {
+                stage: run.stage,
+                t_s: at.map_or(body.time_s(), |p| p.t_s),
+                hit,
+                at_m: at.map_or(from, |p| p.position()),
+            })?;
+            StageEnd::Collided { hit: hit.clone() }
+        }
+        (None, true) => StageEnd::Reached {
+            goal: goal.to_string(),
+        },
+        (None, false) => StageEnd::Timeout,
+    };
+    run.execution = Some(execution);
+    Ok(end)
 }

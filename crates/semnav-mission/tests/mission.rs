@@ -10,7 +10,7 @@ use semnav_core::collision::Hit;
 use semnav_core::geometry::Point2;
 use semnav_core::scenario::{self, ParseOptions};
 use semnav_core::scene::{Pose2, Scenario, Scene};
-use semnav_mission::{run_mission, score, Body, Execution, StageEnd, TrackPoint};
+use semnav_mission::{run_mission, score, Body, Execution, MissionRun, Mode, NoLog, StageEnd, TrackPoint};
 use semnav_reason::baseline::Baseline;
 use semnav_reason::decision::Decision;
 use semnav_reason::prompt::PromptError;
@@ -41,6 +41,11 @@ fn block_on<F: std::future::Future>(f: F) -> F::Output {
         .build()
         .unwrap()
         .block_on(f)
+}
+
+/// A hybrid-mode run without a log.
+fn hybrid(s: &Scenario, reasoner: &dyn Reasoner, body: &mut dyn Body) -> MissionRun {
+    block_on(run_mission(s, Mode::Hybrid(reasoner), body, &mut NoLog)).unwrap()
 }
 
 /// Picks the candidate to the goal whose id the instruction names last ("Go to goal C"), at `buffer`
@@ -100,7 +105,7 @@ fn every_example_runs_with_the_shortest_baseline() {
     ] {
         let s = example(name);
         let mut body = sim(&s, MotionNoise::default(), 0);
-        let run = block_on(run_mission(&s, &Baseline::Shortest, &mut body)).unwrap();
+        let run = hybrid(&s, &Baseline::Shortest, &mut body);
         let verdict = score(&s, &run);
         assert_eq!(verdict.stages.len(), s.mission.len());
         for (stage, st) in run.stages.iter().zip(&verdict.stages) {
@@ -120,12 +125,7 @@ fn every_example_runs_with_the_shortest_baseline() {
     }
     // The paper's A* runs of the courses took 16-18 s.
     let s = example("course-1");
-    let run = block_on(run_mission(
-        &s,
-        &Baseline::Shortest,
-        &mut sim(&s, MotionNoise::default(), 0),
-    ))
-    .unwrap();
+    let run = hybrid(&s, &Baseline::Shortest, &mut sim(&s, MotionNoise::default(), 0));
     assert!(score(&s, &run).success);
     assert!((10.0..25.0).contains(&run.total_time_s), "{} s", run.total_time_s);
 }
@@ -135,12 +135,11 @@ fn the_wrong_goal_fails_its_stage_and_the_avoid_rule_is_checked() {
     let mut s = example("toxic-spill");
     // Send the robot to A, next to the spill, although B is expected.
     s.mission[0].instruction = "Go to goal A".into();
-    let run = block_on(run_mission(
+    let run = hybrid(
         &s,
         &ReadsTheInstruction { buffer: None },
         &mut sim(&s, MotionNoise::default(), 0),
-    ))
-    .unwrap();
+    );
     assert_eq!(run.stages[0].end, StageEnd::Reached { goal: "A".into() });
     let verdict = score(&s, &run);
     let stage = &verdict.stages[0];
@@ -153,12 +152,11 @@ fn the_wrong_goal_fails_its_stage_and_the_avoid_rule_is_checked() {
     );
     // And B, the right goal, keeps its distance.
     s.mission[0].instruction = "Go to goal B".into();
-    let run = block_on(run_mission(
+    let run = hybrid(
         &s,
         &ReadsTheInstruction { buffer: None },
         &mut sim(&s, MotionNoise::default(), 0),
-    ))
-    .unwrap();
+    );
     let verdict = score(&s, &run);
     assert!(verdict.success, "{verdict:?}");
     assert!(verdict.stages[0].closest_approach_m[0].1 >= 0.10);
@@ -206,7 +204,7 @@ fn a_collision_ends_the_mission_and_fails_the_stage() {
         pose: s.scene.robot.pose,
         time_s: 0.0,
     };
-    let run = block_on(run_mission(&s, &Baseline::Shortest, &mut body)).unwrap();
+    let run = hybrid(&s, &Baseline::Shortest, &mut body);
     assert_eq!(
         run.stages[0].end,
         StageEnd::Collided {
@@ -238,12 +236,11 @@ mission:
 #[test]
 fn a_fourth_stage_needs_no_code() {
     let s = parse(FOUR_STAGES);
-    let run = block_on(run_mission(
+    let run = hybrid(
         &s,
         &ReadsTheInstruction { buffer: None },
         &mut sim(&s, MotionNoise::default(), 0),
-    ))
-    .unwrap();
+    );
     let goals: Vec<_> = run.stages.iter().map(|st| st.end.clone()).collect();
     let expected: Vec<_> = ["A", "C", "B", "D"]
         .iter()
@@ -286,7 +283,7 @@ fn reached_goals_leave_later_stages_and_an_empty_list_asks_nobody() {
         inner: ReadsTheInstruction { buffer: None },
         seen: Default::default(),
     };
-    block_on(run_mission(&s, &watcher, &mut sim(&s, MotionNoise::default(), 0))).unwrap();
+    hybrid(&s, &watcher, &mut sim(&s, MotionNoise::default(), 0));
     let seen = watcher.seen.lock().unwrap().clone();
     assert_eq!(
         seen,
@@ -305,7 +302,7 @@ fn reached_goals_leave_later_stages_and_an_empty_list_asks_nobody() {
         inner: ReadsTheInstruction { buffer: None },
         seen: Default::default(),
     };
-    let run = block_on(run_mission(&s, &watcher, &mut sim(&s, MotionNoise::default(), 0))).unwrap();
+    let run = hybrid(&s, &watcher, &mut sim(&s, MotionNoise::default(), 0));
     assert_eq!(run.stages[4].end, StageEnd::NoCandidate);
     assert_eq!(run.stages[4].record, None);
     assert_eq!(
@@ -340,7 +337,7 @@ fn the_chosen_buffer_is_replanned() {
             Ok(record)
         }
     }
-    let run = block_on(run_mission(&s, &Tight, &mut sim(&s, MotionNoise::default(), 0))).unwrap();
+    let run = hybrid(&s, &Tight, &mut sim(&s, MotionNoise::default(), 0));
     assert!(run
         .stages
         .iter()
@@ -353,7 +350,7 @@ fn deterministic_without_noise_reproducible_with_a_seed() {
     let s = example("two-stage");
     // The motion, not the clock: body time includes the baseline's measured (microsecond) latency.
     let go = |noise, seed| {
-        let run = block_on(run_mission(&s, &Baseline::Safest, &mut sim(&s, noise, seed))).unwrap();
+        let run = hybrid(&s, &Baseline::Safest, &mut sim(&s, noise, seed));
         run.stages
             .iter()
             .map(|st| {

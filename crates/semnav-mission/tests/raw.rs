@@ -6,11 +6,13 @@ use std::path::Path;
 use std::sync::Mutex;
 
 use async_trait::async_trait;
+use semnav_core::candidates::plan_from_start;
+use semnav_core::planner::Planner;
 use semnav_core::scenario::{self, ParseOptions};
-use semnav_core::scene::Scenario;
-use semnav_mission::raw::{plan_raw, RawPolicy};
-use semnav_reason::prompt::{render_raw, Prompt, RawInput, DEFAULT_RAW_TEMPLATE};
-use semnav_reason::reasoner::{Backend, BackendError, Reply};
+use semnav_core::scene::{Goal, Scenario};
+use semnav_mission::raw::{plan_raw, RawPolicy, RawRequest};
+use semnav_reason::prompt::{Prompt, DEFAULT_RAW_TEMPLATE};
+use semnav_reason::reasoner::{Backend, BackendError, DecisionContext, Reply};
 use serde_json::Value;
 
 struct Scripted {
@@ -55,30 +57,35 @@ fn course() -> Scenario {
 
 fn plan(replies: &[&str]) -> (semnav_mission::raw::RawPlan, Vec<String>) {
     let s = course();
-    let goal = &s.scene.goals[0];
-    let input = RawInput {
+    let mut planner = Planner::new(&s.scene);
+    let set = plan_from_start(&mut planner, &s);
+    let goals: Vec<&Goal> = s.scene.goals.iter().collect();
+    let request = RawRequest {
+        context: DecisionContext {
+            scenario: &s.name,
+            stage: 1,
+        },
         scene: &s.scene,
         from: s.scene.robot.pose,
-        goal,
-        context: None,
+        goals: &goals,
+        scenario_context: None,
         instruction: &s.mission[0].instruction,
-        max_waypoints: 12,
+        goal_tolerance_m: s.planner.goal_tolerance_m,
+        candidates: &set,
     };
-    let prompt = render_raw(DEFAULT_RAW_TEMPLATE, &input).unwrap();
     let backend = Scripted::new(replies);
     let runtime = tokio::runtime::Builder::new_current_thread()
         .enable_all()
         .build()
         .unwrap();
-    let plan = runtime.block_on(plan_raw(
-        &backend,
-        &prompt,
-        &s.scene,
-        s.scene.robot.pose,
-        goal,
-        s.planner.goal_tolerance_m,
-        &RawPolicy::default(),
-    ));
+    let plan = runtime
+        .block_on(plan_raw(
+            &backend,
+            DEFAULT_RAW_TEMPLATE,
+            &request,
+            &RawPolicy::default(),
+        ))
+        .unwrap();
     let prompts = backend.prompts.lock().unwrap().clone();
     (plan, prompts)
 }
@@ -90,6 +97,7 @@ const THROUGH: &str = r#"{"mode":"waypoint_plan","waypoints":[[0.9,0.5]]}"#;
 fn a_valid_plan_is_returned() {
     let (p, prompts) = plan(&[AROUND]);
     assert_eq!(p.waypoints_m.unwrap().len(), 3);
+    assert_eq!(p.goal.as_deref(), Some("G"));
     assert_eq!((p.attempts.len(), prompts.len()), (1, 1));
     assert!(
         prompts[0].contains("block: rectangle centred at (0.500, 0.500)"),
@@ -143,7 +151,7 @@ fn too_many_waypoints_outside_the_arena_and_short_of_the_goal() {
         errors[1].contains("waypoint 0 (1.200, 0.500) is outside the arena"),
         "{errors:?}"
     );
-    assert!(errors[2].contains("from goal G"), "{errors:?}");
+    assert!(errors[2].contains("m from goal G, the nearest"), "{errors:?}");
 }
 
 #[test]

@@ -189,15 +189,15 @@ pub fn render(templates: &PromptTemplates, input: &PromptInput<'_>) -> Result<Pr
 /// The default template of the raw waypoint mode (one message: the model plans the motion itself).
 pub const DEFAULT_RAW_TEMPLATE: &str = include_str!("../templates/raw.j2");
 
-/// What the raw waypoint mode shows a model: the robot, the goal, the obstacles, the instruction.
+/// What the raw waypoint mode shows a model: the robot, the goals, the obstacles, the instruction.
 #[derive(Debug, Clone, Copy)]
 pub struct RawInput<'a> {
     /// The world.
     pub scene: &'a Scene,
     /// Where the robot is.
     pub from: semnav_core::scene::Pose2,
-    /// Where it must go.
-    pub goal: &'a semnav_core::scene::Goal,
+    /// The goals it may go to (the instruction says which).
+    pub goals: &'a [&'a semnav_core::scene::Goal],
     /// The scenario's context.
     pub context: Option<&'a str>,
     /// This stage's instruction.
@@ -249,10 +249,12 @@ pub fn render_raw(template: &str, input: &RawInput<'_>) -> Result<Prompt, Prompt
         x => round3(input.from.position.x),
         y => round3(input.from.position.y),
         heading_deg => (input.from.heading_rad.to_degrees()).round(),
-        goal => input.goal.id.clone(),
-        goal_x => round3(input.goal.position.x),
-        goal_y => round3(input.goal.position.y),
-        goal_label => input.goal.label.clone(),
+        goals => input.goals.iter().map(|g| context! {
+            id => g.id.clone(),
+            x => round3(g.position.x),
+            y => round3(g.position.y),
+            label => g.label.clone(),
+        }).collect::<Vec<_>>(),
         obstacles => scene.obstacles.iter().map(describe_shape).collect::<Vec<_>>(),
         context => input.context.map(str::trim),
         instruction => input.instruction.trim(),
@@ -322,7 +324,7 @@ mod tests {
         let input = RawInput {
             scene: &s.scene,
             from: s.scene.robot.pose,
-            goal: &s.scene.goals[1],
+            goals: &[&s.scene.goals[0], &s.scene.goals[1]],
             context: s.context.as_deref(),
             instruction: &s.mission[0].instruction,
             max_waypoints: 8,
@@ -331,6 +333,18 @@ mod tests {
             "toxic_spill_raw",
             render_raw(DEFAULT_RAW_TEMPLATE, &input).unwrap().user
         );
+        // With one goal the prompt names it alone.
+        let one = render_raw(
+            DEFAULT_RAW_TEMPLATE,
+            &RawInput {
+                goals: &[&s.scene.goals[1]],
+                ..input
+            },
+        )
+        .unwrap()
+        .user;
+        assert!(one.contains("\n\nGoal: B at (0.75, 0.28)\n\nObstacles:"), "{one}");
+        assert!(!one.contains("Goals"), "{one}");
     }
 
     #[test]

@@ -186,6 +186,68 @@ pub struct DecisionContext<'a> {
     pub stage: usize,
 }
 
+/// What [`ask_until_valid`] got: the accepted value, if any, and every call made for it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Asked<T> {
+    /// The first answer `validate` accepted.
+    pub value: Option<T>,
+    /// The calls, in order.
+    pub attempts: Vec<Attempt>,
+    /// Model that answered last, if any did.
+    pub model: Option<String>,
+}
+
+/// Ask `backend` with `prompt` until `validate` accepts an answer, at most `max_attempts` calls (at least
+/// one), each under `deadline`. A rejected answer is followed by a [`correction`] naming the problem; a
+/// failed call is simply tried again.
+pub async fn ask_until_valid<T>(
+    backend: &dyn Backend,
+    prompt: &Prompt,
+    schema: &Value,
+    max_attempts: u32,
+    deadline: Duration,
+    mut validate: impl FnMut(&str) -> Result<T, String>,
+) -> Asked<T> {
+    let mut asked = Asked {
+        value: None,
+        attempts: Vec::new(),
+        model: None,
+    };
+    let mut current = prompt.clone();
+    for _ in 0..max_attempts.max(1) {
+        let (reply, latency_s) = timed_call(backend, &current, schema, deadline).await;
+        let reply = match reply {
+            Ok(reply) => reply,
+            Err(e) => {
+                asked.attempts.push(Attempt {
+                    raw_answer: None,
+                    error: Some(e.to_string()),
+                    latency_s,
+                    tokens: None,
+                });
+                continue;
+            }
+        };
+        asked.model = Some(reply.model.clone());
+        let verdict = validate(&reply.text);
+        let error = verdict.as_ref().err().cloned();
+        if let Some(problem) = &error {
+            current = correction(prompt, &reply.text, problem);
+        }
+        asked.attempts.push(Attempt {
+            raw_answer: Some(reply.text),
+            error,
+            latency_s,
+            tokens: reply.tokens,
+        });
+        if let Ok(value) = verdict {
+            asked.value = Some(value);
+            break;
+        }
+    }
+    asked
+}
+
 /// Ask `backend` to choose among `set` with `prompt`, under `policy`.
 pub async fn decide(
     backend: &dyn Backend,
@@ -197,46 +259,19 @@ pub async fn decide(
     let started = Instant::now();
     let space = DecisionSpace::of(set);
     let schema = decision_schema(&space);
-    let mut attempts = Vec::new();
-    let mut model = None;
-    let mut current = prompt.clone();
-    let mut decision = None;
-    for _ in 0..policy.max_attempts.max(1) {
-        let (reply, latency_s) = timed_call(backend, &current, &schema, policy.call_deadline).await;
-        match reply {
-            Ok(reply) => {
-                model = Some(reply.model.clone());
-                match parse_decision(&reply.text, &space) {
-                    Ok(d) => {
-                        attempts.push(Attempt {
-                            raw_answer: Some(reply.text),
-                            error: None,
-                            latency_s,
-                            tokens: reply.tokens,
-                        });
-                        decision = Some(d);
-                        break;
-                    }
-                    Err(e) => {
-                        current = correction(prompt, &reply.text, &e.to_string());
-                        let error = Some(e.to_string());
-                        attempts.push(Attempt {
-                            raw_answer: Some(reply.text),
-                            error,
-                            latency_s,
-                            tokens: reply.tokens,
-                        });
-                    }
-                }
-            }
-            Err(e) => attempts.push(Attempt {
-                raw_answer: None,
-                error: Some(e.to_string()),
-                latency_s,
-                tokens: None,
-            }),
-        }
-    }
+    let Asked {
+        value: mut decision,
+        attempts,
+        model,
+    } = ask_until_valid(
+        backend,
+        prompt,
+        &schema,
+        policy.max_attempts,
+        policy.call_deadline,
+        |text| parse_decision(text, &space).map_err(|e| e.to_string()),
+    )
+    .await;
     let fallback = decision.is_none().then_some(policy.fallback);
     if fallback == Some(Fallback::Safest) {
         decision = Baseline::Safest.decide(set, 0);

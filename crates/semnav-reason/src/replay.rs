@@ -1,5 +1,7 @@
-//! The `replay` backend: answers a decision log recorded earlier, in order, for regression tests and
-//! demos without a model. Each record's raw answers are replayed as they came (invalid ones included, so
+//! The `replay` backend: answers a log recorded earlier, in order, for regression tests and demos
+//! without a model. The log is either a decision log (one [`DecisionRecord`](crate::reasoner::DecisionRecord) per line, as `semnav decide
+//! --log` writes) or a run log (`semnav run --log`: its `decision` and `raw_plan` events carry the calls;
+//! its other events are skipped). Each recorded answer is replayed as it came (invalid ones included, so
 //! the re-ask path replays too); a failed call replays as a failure.
 
 use std::collections::VecDeque;
@@ -7,10 +9,11 @@ use std::path::Path;
 use std::sync::Mutex;
 
 use async_trait::async_trait;
+use serde::Deserialize;
 use serde_json::Value;
 
 use crate::prompt::Prompt;
-use crate::reasoner::{Backend, BackendError, DecisionRecord, Reply};
+use crate::reasoner::{Attempt, Backend, BackendError, Reply};
 
 /// Why a decision log could not be read.
 #[derive(Debug, thiserror::Error)]
@@ -23,8 +26,8 @@ pub enum ReplayError {
         /// The cause.
         source: std::io::Error,
     },
-    /// A line is not a decision record.
-    #[error("{file}:{line}: not a decision record: {message}")]
+    /// A line is neither a decision record nor a run log event.
+    #[error("{file}:{line}: not a decision record or run log event: {message}")]
     BadRecord {
         /// The file.
         file: String,
@@ -35,7 +38,16 @@ pub enum ReplayError {
     },
 }
 
-/// Replays the answers of a decision log.
+/// The calls of one decision or raw plan, as a log holds them.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+pub struct RecordedCalls {
+    /// Scenario name.
+    pub scenario: String,
+    /// The calls, in order.
+    pub attempts: Vec<Attempt>,
+}
+
+/// Replays the answers of a log.
 #[derive(Debug)]
 pub struct ReplayBackend {
     answers: Mutex<VecDeque<(Option<String>, Option<String>)>>,
@@ -43,7 +55,7 @@ pub struct ReplayBackend {
 
 impl ReplayBackend {
     /// The answers of `records` for `scenario` (all scenarios if `None`), in order.
-    pub fn new(records: &[DecisionRecord], scenario: Option<&str>) -> Self {
+    pub fn new(records: &[RecordedCalls], scenario: Option<&str>) -> Self {
         let answers = records
             .iter()
             .filter(|r| scenario.is_none_or(|s| r.scenario == s))
@@ -54,24 +66,32 @@ impl ReplayBackend {
         }
     }
 
-    /// Read a decision log (one JSON record per line; blank lines skipped).
-    pub fn read_log(path: &Path) -> Result<Vec<DecisionRecord>, ReplayError> {
+    /// Read a decision log or a run log (blank lines skipped).
+    pub fn read_log(path: &Path) -> Result<Vec<RecordedCalls>, ReplayError> {
         let file = path.display().to_string();
         let text = std::fs::read_to_string(path).map_err(|source| ReplayError::Io {
             file: file.clone(),
             source,
         })?;
-        text.lines()
-            .enumerate()
-            .filter(|(_, l)| !l.trim().is_empty())
-            .map(|(i, l)| {
-                serde_json::from_str(l).map_err(|e| ReplayError::BadRecord {
-                    file: file.clone(),
-                    line: i + 1,
-                    message: e.to_string(),
-                })
-            })
-            .collect()
+        let mut records = Vec::new();
+        for (i, line) in text.lines().enumerate().filter(|(_, l)| !l.trim().is_empty()) {
+            let bad = |message: String| ReplayError::BadRecord {
+                file: file.clone(),
+                line: i + 1,
+                message,
+            };
+            let mut value: Value = serde_json::from_str(line).map_err(|e| bad(e.to_string()))?;
+            let calls = match value.get_mut("event") {
+                // A run log event: only the ones with a record hold calls.
+                Some(_) => match value.get_mut("record") {
+                    Some(record) => record.take(),
+                    None => continue,
+                },
+                None => value,
+            };
+            records.push(serde_json::from_value(calls).map_err(|e| bad(e.to_string()))?);
+        }
+        Ok(records)
     }
 }
 
@@ -104,7 +124,7 @@ impl Backend for ReplayBackend {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::reasoner::{decide, AskPolicy, DecisionContext, Fallback};
+    use crate::reasoner::{decide, AskPolicy, DecisionContext, DecisionRecord, Fallback};
     use semnav_core::candidates::plan_from_start;
     use semnav_core::planner::Planner;
     use semnav_core::scenario::{self, ParseOptions};
@@ -172,5 +192,41 @@ mod tests {
         std::fs::write(&file, "{not json}\n").unwrap();
         let e = ReplayBackend::read_log(&file).unwrap_err();
         assert!(e.to_string().contains(":1: not a decision record"), "{e}");
+        std::fs::write(&file, "{\"scenario\": \"x\"}\n").unwrap();
+        let e = ReplayBackend::read_log(&file).unwrap_err();
+        assert!(
+            e.to_string().contains(":1: not a decision record") && e.to_string().contains("attempts"),
+            "{e}"
+        );
+    }
+
+    #[test]
+    fn a_run_log_replays_its_decision_and_raw_plan_calls_and_skips_the_rest() {
+        let call = |answer: &str| {
+            format!(r#"{{"raw_answer":"{answer}","error":null,"latency_s":1.0,"tokens":null}}"#)
+        };
+        let log = [
+            r#"{"event":"stage_start","stage":1}"#.to_string(),
+            format!(
+                r#"{{"event":"decision","stage":1,"record":{{"scenario":"s","attempts":[{}]}}}}"#,
+                call("a")
+            ),
+            r#"{"event":"pose","t_s":0.2,"x_m":0.1,"y_m":0.1,"heading_rad":0.0}"#.to_string(),
+            format!(
+                r#"{{"event":"raw_plan","stage":2,"record":{{"scenario":"s","attempts":[{},{}]}}}}"#,
+                call("b"),
+                call("c")
+            ),
+        ]
+        .join("\n");
+        let dir = tempfile::tempdir().unwrap();
+        let file = dir.path().join("run.jsonl");
+        std::fs::write(&file, log).unwrap();
+        let records = ReplayBackend::read_log(&file).unwrap();
+        let answers: Vec<_> = records
+            .iter()
+            .flat_map(|r| r.attempts.iter().map(|a| a.raw_answer.clone().unwrap()))
+            .collect();
+        assert_eq!(answers, ["a", "b", "c"]);
     }
 }

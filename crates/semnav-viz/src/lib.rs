@@ -27,6 +27,7 @@
 pub mod canvas;
 pub mod legend;
 pub mod plan;
+pub mod run;
 pub mod style;
 pub mod text;
 
@@ -34,7 +35,8 @@ use std::path::{Path, PathBuf};
 
 pub use canvas::{Canvas, PxRect};
 pub use legend::{Legend, LegendRow, Swatch};
-pub use plan::{draw_planner_grid, plan_legend, render_plan, RenderOptions};
+pub use plan::{draw_planner_grid, finish_scene, map_legend, plan_legend, render_plan, scene_canvas, RenderOptions};
+pub use run::{render_run, StageTrace};
 pub use style::{candidate_color, Style};
 
 /// Why a picture could not be made or written.

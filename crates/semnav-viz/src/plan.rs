@@ -70,6 +70,31 @@ pub fn render_plan(
 ) -> Result<Pixmap, RenderError> {
     let style = Style::default();
     let legend = plan_legend(scene, planner, set, options, &style);
+    let mut canvas = scene_canvas(scene, planner, largest_buffer(set), &legend, options)?;
+    let mut dashed = 0usize;
+    for c in &set.candidates {
+        // Alternate dash phases so that two dashed paths sharing a route show both colours.
+        let phase = (c.buffer_cells > 0).then(|| {
+            dashed += 1;
+            (dashed % 2) as f32 * 2.5 * style.path_px
+        });
+        canvas.stroke_polyline_with(&c.waypoints_m, candidate_color(c.index), style.path_px, phase);
+    }
+    finish_scene(&mut canvas, scene);
+    canvas.draw_legend(&legend);
+    Ok(canvas.into_pixmap())
+}
+
+/// A canvas with room for `legend`, showing the planner's grid (zones up to `largest_buffer_cells`), the
+/// arena's frame and the obstacles' outlines: the background of every scene picture.
+pub fn scene_canvas(
+    scene: &Scene,
+    planner: &Planner,
+    largest_buffer_cells: u32,
+    legend: &Legend,
+    options: &RenderOptions,
+) -> Result<Canvas, RenderError> {
+    let style = Style::default();
     let world = Aabb {
         min: Point2::new(0.0, 0.0),
         max: Point2::new(scene.arena.size_m[0], scene.arena.size_m[1]),
@@ -81,20 +106,18 @@ pub fn render_plan(
         legend.size_px(&style),
         style,
     )?;
-    draw_planner_grid(&mut canvas, planner, largest_buffer(set));
+    draw_planner_grid(&mut canvas, planner, largest_buffer_cells);
     canvas.stroke_frame(style.frame, 1.5);
     for o in &scene.obstacles {
         canvas.draw_shape(&o.shape, None, Some((style.outline, style.outline_px)));
     }
-    let mut dashed = 0usize;
-    for c in &set.candidates {
-        // Alternate dash phases so that two dashed paths sharing a route show both colours.
-        let phase = (c.buffer_cells > 0).then(|| {
-            dashed += 1;
-            (dashed % 2) as f32 * 2.5 * style.path_px
-        });
-        canvas.stroke_polyline_with(&c.waypoints_m, candidate_color(c.index), style.path_px, phase);
-    }
+    Ok(canvas)
+}
+
+/// Draw what goes over the paths: the goals, the robot at its start, and the goals' and obstacles'
+/// labels (placed where they overlap nothing already labelled).
+pub fn finish_scene(canvas: &mut Canvas, scene: &Scene) {
+    let style = *canvas.style();
     for g in &scene.goals {
         canvas.draw_goal(g.position);
     }
@@ -114,8 +137,6 @@ pub fn render_plan(
         let near = canvas.aabb_px(o.shape.aabb());
         canvas.label(near, &named(&o.id, o.label.as_deref()), style.text);
     }
-    canvas.draw_legend(&legend);
-    Ok(canvas.into_pixmap())
 }
 
 /// Paint the planner's grid: occupied (and unknown) cells, the inflated zone of the footprint at buffer 0
@@ -201,35 +222,7 @@ pub fn plan_legend(
             style.muted_text,
         ));
     }
-    rows.push(LegendRow::heading("map"));
-    rows.push(LegendRow::new(
-        Swatch::Area {
-            fill: style.occupied,
-            outline: Some(style.outline),
-        },
-        "obstacle (occupied cells, outline)",
-    ));
-    rows.push(LegendRow::new(
-        Swatch::Area {
-            fill: style.inflated,
-            outline: None,
-        },
-        format!("inflated for the footprint ({:.3} m)", r),
-    ));
-    let largest = largest_buffer(set);
-    if largest > 0 {
-        rows.push(LegendRow::new(
-            Swatch::Area {
-                fill: style.inflated_buffer,
-                outline: None,
-            },
-            format!(
-                "inflated at buffer {} (+{:.2} m)",
-                largest,
-                f64::from(largest) * res
-            ),
-        ));
-    }
+    rows.extend(map_legend(planner, largest_buffer(set), style));
     rows.push(LegendRow::new(Swatch::Goal, "goal"));
     rows.push(LegendRow::new(Swatch::Robot, "robot start, heading"));
     rows.push(LegendRow::new(
@@ -255,6 +248,43 @@ pub fn plan_legend(
         ),
         rows,
     }
+}
+
+/// The legend rows of the map's background: obstacles, the footprint's inflated zone and, when
+/// `largest_buffer_cells > 0`, the zone at that buffer.
+pub fn map_legend(planner: &Planner, largest_buffer_cells: u32, style: &Style) -> Vec<LegendRow> {
+    let res = planner.grid().resolution_m();
+    let mut rows = vec![
+        LegendRow::heading("map"),
+        LegendRow::new(
+            Swatch::Area {
+                fill: style.occupied,
+                outline: Some(style.outline),
+            },
+            "obstacle (occupied cells, outline)",
+        ),
+        LegendRow::new(
+            Swatch::Area {
+                fill: style.inflated,
+                outline: None,
+            },
+            format!("inflated for the footprint ({:.3} m)", planner.footprint_radius_m()),
+        ),
+    ];
+    if largest_buffer_cells > 0 {
+        rows.push(LegendRow::new(
+            Swatch::Area {
+                fill: style.inflated_buffer,
+                outline: None,
+            },
+            format!(
+                "inflated at buffer {} (+{:.2} m)",
+                largest_buffer_cells,
+                f64::from(largest_buffer_cells) * res
+            ),
+        ));
+    }
+    rows
 }
 
 fn largest_buffer(set: &CandidateSet) -> u32 {
