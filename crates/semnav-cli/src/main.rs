@@ -22,12 +22,13 @@ struct Cli {
 enum Command {
     /// Plan the candidate paths of a scenario's first stage and print their metrics.
     Plan(plan::PlanArgs),
-    /// Decide on a scenario's first stage with a model-free reasoner and print the choice.
+    /// Decide one stage of a scenario with a named reasoner (a baseline or a model) and print the choice.
     Decide(Box<decide::DecideArgs>),
     /// Run every query of a Moving AI scenario file and compare with the optimal lengths.
     Movingai(movingai::MovingAiArgs),
-    /// Run a whole mission on the simulated Bittle and score it against the scenario's expectations.
-    Run(run::RunArgs),
+    /// Run a whole mission on the simulated Bittle (astar, hybrid or raw mode) and score it against the
+    /// scenario's expectations.
+    Run(Box<run::RunArgs>),
 }
 
 /// Exit status for bad input (a malformed scenario or map), as for usage errors.

@@ -225,13 +225,14 @@ fn decide_replays_a_log_through_validation() {
 fn run_scores_a_mission_on_the_simulator() {
     let o = semnav(&["run", &example("course-1.yaml")]);
     assert!(o.status.success(), "{}", stdout(&o));
-    assert!(stdout(&o).contains("stage 1: reached G"), "{}", stdout(&o));
+    assert!(stdout(&o).contains("; reached G; walked 88 cm"), "{}", stdout(&o));
     // The classical baseline ignores the semantics: it takes the nearer, crowded goal and fails.
     let o = semnav(&["run", &example("crowded-goal.yaml"), "--json"]);
     assert_eq!(o.status.code(), Some(1));
     let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
-    assert_eq!(v["score"]["success"], false);
-    assert_eq!(v["score"]["stages"][0]["expected_goal"], "B");
+    assert_eq!(v["summary"]["success"], false);
+    assert_eq!(v["summary"]["stages"][0]["expected_goal"], "B");
+    assert_eq!(v["summary"]["stages"][0]["reached_goal"], "A");
     assert!(
         v["run"]["stages"][0]["execution"]["track"]
             .as_array()
@@ -239,4 +240,146 @@ fn run_scores_a_mission_on_the_simulator() {
             .len()
             > 10
     );
+}
+
+/// A model's decision log for crowded-goal: one answer out of range, then the uncrowded goal B.
+fn crowded_goal_log(dir: &Path) -> PathBuf {
+    let log = dir.join("decisions.jsonl");
+    let record = serde_json::json!({
+        "scenario": "crowded-goal", "stage": 1, "backend": "openai", "model": "m", "prompt": "",
+        "attempts": [
+            {"raw_answer": "{\"mode\":\"candidate_selection\",\"selected_candidate\":7,\"buffer\":0}", "error": "out of range", "latency_s": 2.0, "tokens": null},
+            {"raw_answer": "{\"mode\":\"candidate_selection\",\"selected_candidate\":2,\"buffer\":10}", "error": null, "latency_s": 3.0, "tokens": null}
+        ],
+        "decision": null, "fallback": null, "latency_s": 5.0
+    });
+    std::fs::write(&log, format!("{record}\n")).unwrap();
+    log
+}
+
+#[test]
+fn run_replays_a_model_log_and_its_own_run_log_with_the_same_outcome() {
+    let dir = tempfile::tempdir().unwrap();
+    let decisions = crowded_goal_log(dir.path());
+    let run_log = dir.path().join("run.jsonl");
+    let png = dir.path().join("run.png");
+    let o = semnav(&[
+        "run",
+        &example("crowded-goal.yaml"),
+        "--reasoner",
+        "replay",
+        "--replay",
+        decisions.to_str().unwrap(),
+        "--log",
+        run_log.to_str().unwrap(),
+        "--png",
+        png.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}{}", stdout(&o), stderr(&o));
+    let first = stdout(&o);
+    assert!(
+        first.contains("stage 1: chose candidate 2 at buffer 10"),
+        "{first}"
+    );
+    assert!(first.contains("reached B"), "{first}");
+    assert!(first.contains("expected B: held"), "{first}");
+    assert_eq!(&std::fs::read(&png).unwrap()[1..4], b"PNG");
+
+    // The run log: one JSON object per line, in order, ending with the summary.
+    let text = std::fs::read_to_string(&run_log).unwrap();
+    let events: Vec<serde_json::Value> = text.lines().map(|l| serde_json::from_str(l).unwrap()).collect();
+    let kinds: Vec<&str> = events.iter().map(|e| e["event"].as_str().unwrap()).collect();
+    assert_eq!(
+        &kinds[..4],
+        ["run_start", "stage_start", "candidates", "decision"]
+    );
+    assert!(kinds.iter().filter(|k| **k == "pose").count() > 10, "{kinds:?}");
+    assert_eq!(kinds[kinds.len() - 2..], ["stage_end", "summary"]);
+    let summary = events.last().unwrap();
+    assert_eq!(summary["success"], true);
+    assert_eq!(summary["stages"][0]["calls"], 2);
+
+    // Replaying the run log gives the same run.
+    let o = semnav(&[
+        "run",
+        &example("crowded-goal.yaml"),
+        "--reasoner",
+        "replay",
+        "--replay",
+        run_log.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let strip_times = |s: &str| -> String {
+        s.lines()
+            .filter(|l| !l.starts_with("log:") && !l.starts_with("picture:"))
+            .map(|l| l.split(" in ").next().unwrap().to_string())
+            .collect::<Vec<_>>()
+            .join("\n")
+    };
+    assert_eq!(strip_times(&stdout(&o)), strip_times(&first));
+}
+
+#[test]
+fn run_in_raw_and_astar_modes() {
+    let o = semnav(&["run", &example("course-2.yaml"), "--mode", "raw", "--json"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["run"]["mode"], "raw");
+    assert_eq!(v["run"]["stages"][0]["raw"]["source"], "shortest");
+    assert_eq!(v["summary"]["success"], true);
+
+    // Astar mode asks nobody: a replay log that would fail is never read past its first line.
+    let dir = tempfile::tempdir().unwrap();
+    let decisions = crowded_goal_log(dir.path());
+    let o = semnav(&[
+        "run",
+        &example("crowded-goal.yaml"),
+        "--mode",
+        "astar",
+        "--reasoner",
+        "replay",
+        "--replay",
+        decisions.to_str().unwrap(),
+    ]);
+    assert_eq!(
+        o.status.code(),
+        Some(1),
+        "the planner alone takes the crowded goal"
+    );
+    assert!(
+        stderr(&o).contains("astar mode asks no reasoner"),
+        "{}",
+        stderr(&o)
+    );
+    assert!(
+        stdout(&o).contains("planner's shortest path at buffer 0; reached A"),
+        "{}",
+        stdout(&o)
+    );
+
+    // A raw-mode model whose every plan collides ends the stage typed, having executed nothing.
+    let through = dir.path().join("through.jsonl");
+    let line = r#"{"scenario":"course-1","attempts":[{"raw_answer":"{\"mode\":\"waypoint_plan\",\"waypoints\":[[0.9,0.5]]}","error":null,"latency_s":1.0,"tokens":null}]}"#;
+    std::fs::write(&through, [line, line, line].join("\n")).unwrap();
+    let o = semnav(&[
+        "run",
+        &example("course-1.yaml"),
+        "--mode",
+        "raw",
+        "--reasoner",
+        "replay",
+        "--replay",
+        through.to_str().unwrap(),
+        "--json",
+    ]);
+    assert_eq!(o.status.code(), Some(1));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let stage = &v["run"]["stages"][0];
+    assert_eq!(stage["end"]["end"], "no_plan");
+    assert_eq!(stage["end"]["tries"], 3);
+    assert!(stage["end"]["problem"]
+        .as_str()
+        .unwrap()
+        .contains("touch obstacle block"));
+    assert!(stage["execution"].is_null(), "nothing was executed");
 }

@@ -35,7 +35,9 @@ use std::path::{Path, PathBuf};
 
 pub use canvas::{Canvas, PxRect};
 pub use legend::{Legend, LegendRow, Swatch};
-pub use plan::{draw_planner_grid, finish_scene, map_legend, plan_legend, render_plan, scene_canvas, RenderOptions};
+pub use plan::{
+    draw_planner_grid, finish_scene, map_legend, plan_legend, render_plan, scene_canvas, RenderOptions,
+};
 pub use run::{render_run, StageTrace};
 pub use style::{candidate_color, Style};
 

@@ -268,7 +268,10 @@ pub fn map_legend(planner: &Planner, largest_buffer_cells: u32, style: &Style) -
                 fill: style.inflated,
                 outline: None,
             },
-            format!("inflated for the footprint ({:.3} m)", planner.footprint_radius_m()),
+            format!(
+                "inflated for the footprint ({:.3} m)",
+                planner.footprint_radius_m()
+            ),
         ),
     ];
     if largest_buffer_cells > 0 {

@@ -152,7 +152,11 @@ mod tests {
         let s = parse(text, "t.yaml", "t", &ParseOptions::default()).unwrap();
         let mut planner = Planner::new(&s.scene);
         let set = plan_from_start(&mut planner, &s);
-        let track = vec![Point2::new(0.1, 0.3), Point2::new(0.5, 0.3), Point2::new(0.9, 0.3)];
+        let track = vec![
+            Point2::new(0.1, 0.3),
+            Point2::new(0.5, 0.3),
+            Point2::new(0.9, 0.3),
+        ];
         let stage = StageTrace {
             candidates: &set,
             path_m: &set.candidates[0].waypoints_m,
@@ -172,7 +176,15 @@ mod tests {
             let c = pixmap.pixel(x.round() as u32, y.round() as u32).unwrap();
             (c.red(), c.green(), c.blue())
         };
-        assert_eq!(at(Point2::new(0.3, 0.3)), (31, 119, 180), "stage 1's track is blue");
-        assert_eq!(at(Point2::new(0.5, 0.65)), (220, 0, 0), "the collision is a red cross");
+        assert_eq!(
+            at(Point2::new(0.3, 0.3)),
+            (31, 119, 180),
+            "stage 1's track is blue"
+        );
+        assert_eq!(
+            at(Point2::new(0.5, 0.65)),
+            (220, 0, 0),
+            "the collision is a red cross"
+        );
     }
 }
