@@ -194,6 +194,7 @@ fn describe_end(end: &StageEnd) -> String {
         ),
         StageEnd::Collided { hit } => format!("collided with {hit:?}"),
         StageEnd::Timeout => "timed out".into(),
+        StageEnd::Halted => "stopped on request".into(),
     }
 }
 

@@ -1,5 +1,6 @@
-//! The `Body` trait: what the mission loop drives. The simulator is the first body; the real Bittle and
-//! ROS2 come in their own issues and fit the same trait.
+//! The `Body` trait: what the mission loop drives. It executes a path, reports each pose sample as it
+//! goes to a watcher, and stops when the watcher asks. The simulator is the first body; the real Bittle
+//! and ROS2 come in their own issues and fit the same trait.
 
 use serde::{Deserialize, Serialize};
 
@@ -27,6 +28,15 @@ impl TrackPoint {
     }
 }
 
+/// What the watcher of an execution wants after a pose sample.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Control {
+    /// Go on.
+    Continue,
+    /// Stop the robot now.
+    Stop,
+}
+
 /// What executing a path did.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Execution {
@@ -34,6 +44,8 @@ pub struct Execution {
     pub reached: bool,
     /// What the footprint touched, if anything (execution stops there).
     pub collision: Option<Hit>,
+    /// Whether the watcher stopped it.
+    pub stopped: bool,
     /// Poses along the way, sampled.
     pub track: Vec<TrackPoint>,
     /// Distance moved, metres.
@@ -51,6 +63,13 @@ pub trait Body {
     /// Let time pass without motion: the reasoner's measured latency.
     fn wait(&mut self, seconds: f64);
     /// Follow `waypoints` (after the current position) until the last is within `goal_tolerance_m`, a
-    /// collision, or the body's own timeout.
-    fn execute(&mut self, scene: &Scene, waypoints: &[Point2], goal_tolerance_m: f64) -> Execution;
+    /// collision, the body's own timeout, or `watch`, which sees every pose sample as it is taken,
+    /// returns [`Control::Stop`].
+    fn execute(
+        &mut self,
+        scene: &Scene,
+        waypoints: &[Point2],
+        goal_tolerance_m: f64,
+        watch: &mut dyn FnMut(&TrackPoint) -> Control,
+    ) -> Execution;
 }

@@ -25,7 +25,7 @@ use semnav_reason::decision::Decision;
 use semnav_reason::prompt::{PromptError, PromptInput};
 use semnav_reason::reasoner::{DecisionContext, DecisionRecord, DecisionRequest, Reasoner};
 
-pub use body::{Body, Execution, TrackPoint};
+pub use body::{Body, Control, Execution, TrackPoint};
 pub use log::{Event, EventSink, JsonLines, NoLog, Recorded};
 pub use raw::{RawPlan, RawRequest, Waypointer};
 pub use score::{score, MissionScore, StageScore};
@@ -105,6 +105,8 @@ pub enum StageEnd {
     },
     /// The body did not get there in time.
     Timeout,
+    /// Stopped on request (the run's observer asked, see [`EventSink::stop_requested`]).
+    Halted,
 }
 
 /// One stage of a run.
@@ -409,12 +411,21 @@ fn execute(
         })?;
         return Ok(StageEnd::Unsafe { collision });
     }
-    let execution = body.execute(scene, path, scenario.planner.goal_tolerance_m);
-    for pose in &execution.track {
-        log.event(&Event::Pose {
-            stage: run.stage,
-            pose: *pose,
-        })?;
+    // Pose samples go to the log as they are taken; a log error or a stop request stops the robot.
+    let mut failed: Option<std::io::Error> = None;
+    let stage = run.stage;
+    let execution = body.execute(scene, path, scenario.planner.goal_tolerance_m, &mut |pose| {
+        if failed.is_none() {
+            failed = log.event(&Event::Pose { stage, pose: *pose }).err();
+        }
+        if failed.is_some() || log.stop_requested() {
+            Control::Stop
+        } else {
+            Control::Continue
+        }
+    });
+    if let Some(e) = failed {
+        return Err(e);
     }
     let end = match (&execution.collision, execution.reached) {
         (Some(hit), _) => {
@@ -430,6 +441,7 @@ fn execute(
         (None, true) => StageEnd::Reached {
             goal: goal.to_string(),
         },
+        (None, false) if execution.stopped => StageEnd::Halted,
         (None, false) => StageEnd::Timeout,
     };
     run.execution = Some(execution);

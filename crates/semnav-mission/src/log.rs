@@ -2,8 +2,8 @@
 //! followed, plotted and replayed (`semnav run --reasoner replay --replay LOG` answers from its
 //! `decision` and `raw_plan` events). Every line has an `event` field naming its kind.
 //!
-//! Pose samples come from the body's track, at the body's sampling rate (the simulator: every 0.2 s of
-//! robot time), written after each execution.
+//! Pose samples are written as the body takes them, at its sampling rate (the simulator: every 0.2 s of
+//! robot time). The sink is also the run's observer: [`EventSink::stop_requested`] stops the robot.
 
 use std::io::Write;
 
@@ -126,6 +126,11 @@ pub enum Event<'a> {
 pub trait EventSink {
     /// Take one event.
     fn event(&mut self, event: &Event<'_>) -> std::io::Result<()>;
+    /// Asked after every pose sample: `true` stops the robot where it is and ends the stage
+    /// [`crate::StageEnd::Halted`].
+    fn stop_requested(&mut self) -> bool {
+        false
+    }
 }
 
 /// No log.

@@ -111,6 +111,7 @@ mod tests {
                 execution: Some(Execution {
                     reached: true,
                     collision: None,
+                    stopped: false,
                     track: Vec::new(),
                     distance_m: 7.25,
                     time_s: 100.0,

@@ -10,7 +10,10 @@ use semnav_core::collision::Hit;
 use semnav_core::geometry::Point2;
 use semnav_core::scenario::{self, ParseOptions};
 use semnav_core::scene::{Pose2, Scenario, Scene};
-use semnav_mission::{run_mission, score, Body, Execution, MissionRun, Mode, NoLog, StageEnd, TrackPoint};
+use semnav_mission::{
+    run_mission, score, Body, Control, Event, EventSink, Execution, MissionRun, Mode, NoLog, Recorded,
+    StageEnd, TrackPoint,
+};
 use semnav_reason::baseline::Baseline;
 use semnav_reason::decision::Decision;
 use semnav_reason::prompt::PromptError;
@@ -178,7 +181,13 @@ impl Body for Bumps {
     fn wait(&mut self, seconds: f64) {
         self.time_s += seconds;
     }
-    fn execute(&mut self, _scene: &Scene, waypoints: &[Point2], _tolerance: f64) -> Execution {
+    fn execute(
+        &mut self,
+        _scene: &Scene,
+        waypoints: &[Point2],
+        _tolerance: f64,
+        watch: &mut dyn FnMut(&TrackPoint) -> Control,
+    ) -> Execution {
         let p = waypoints[0];
         self.pose.position = p;
         let at = TrackPoint {
@@ -187,8 +196,10 @@ impl Body for Bumps {
             y_m: p.y,
             heading_rad: 0.0,
         };
+        watch(&at);
         Execution {
             reached: false,
+            stopped: false,
             collision: Some(Hit::Obstacle { id: "block".into() }),
             track: vec![at],
             distance_m: 0.1,
@@ -369,4 +380,49 @@ fn deterministic_without_noise_reproducible_with_a_seed() {
     assert_eq!(go(MotionNoise::default(), 1), go(MotionNoise::default(), 2));
     assert_eq!(go(MotionNoise::typical(), 9), go(MotionNoise::typical(), 9));
     assert_ne!(go(MotionNoise::typical(), 9), go(MotionNoise::typical(), 10));
+}
+
+/// Records events and asks the robot to stop after `poses` pose samples.
+struct StopsAfter {
+    poses: usize,
+    log: Recorded,
+}
+
+impl EventSink for StopsAfter {
+    fn event(&mut self, event: &Event<'_>) -> std::io::Result<()> {
+        self.log.event(event)
+    }
+    fn stop_requested(&mut self) -> bool {
+        self.log.events.iter().filter(|e| e["event"] == "pose").count() >= self.poses
+    }
+}
+
+#[test]
+fn poses_are_reported_as_they_come_and_a_stop_request_halts_the_robot() {
+    let s = example("course-1");
+    let mut body = sim(&s, MotionNoise::default(), 0);
+    let mut sink = StopsAfter {
+        poses: 20,
+        log: Recorded::default(),
+    };
+    let run = block_on(run_mission(&s, Mode::Astar, &mut body, &mut sink)).unwrap();
+    let stage = &run.stages[0];
+    assert_eq!(stage.end, StageEnd::Halted);
+    let execution = stage.execution.as_ref().unwrap();
+    assert!(execution.stopped && !execution.reached);
+    // The start and 19 samples 0.2 s apart; the robot stops at the sample the request came with.
+    assert_eq!(execution.track.len(), 20, "{:?}", execution.track);
+    let poses: Vec<_> = sink.log.events.iter().filter(|e| e["event"] == "pose").collect();
+    assert_eq!(poses.len(), 20, "every sample was logged");
+    assert_eq!(poses[19]["x_m"], execution.track[19].x_m);
+    assert!((run.total_time_s - 3.8).abs() < 0.05, "{} s", run.total_time_s);
+    assert!(!score(&s, &run).success);
+    let kinds: Vec<&str> = sink
+        .log
+        .events
+        .iter()
+        .map(|e| e["event"].as_str().unwrap())
+        .collect();
+    assert_eq!(kinds.last(), Some(&"stage_end"));
+    assert_eq!(sink.log.events.last().unwrap()["end"], "halted");
 }

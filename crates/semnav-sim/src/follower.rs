@@ -10,7 +10,7 @@ use semnav_core::collision::{footprint_hit, Hit};
 use semnav_core::geometry::Point2;
 use semnav_core::scene::{Pose2, Scene};
 
-use semnav_mission::TrackPoint;
+use semnav_mission::{Control, TrackPoint};
 
 use crate::bittle::{wrap, Command, SimBittle};
 
@@ -63,6 +63,8 @@ pub enum FollowOutcome {
     },
     /// Out of time.
     Timeout,
+    /// The watcher asked to stop.
+    Stopped,
 }
 
 /// What a follow did.
@@ -100,15 +102,19 @@ fn point(t_s: f64, p: Pose2) -> TrackPoint {
     }
 }
 
-/// Drive `robot` through `waypoints` in `scene`.
+/// Drive `robot` through `waypoints` in `scene`, showing `watch` every pose sample as it is taken (the
+/// first included) and stopping when it returns [`Control::Stop`].
 pub fn follow(
     robot: &mut SimBittle,
     scene: &Scene,
     waypoints: &[Point2],
     params: &FollowParams,
+    watch: &mut dyn FnMut(&TrackPoint) -> Control,
 ) -> FollowResult {
     let started = robot.time_s();
-    let mut track = vec![point(started, robot.pose())];
+    let first = point(started, robot.pose());
+    let mut stop = watch(&first) == Control::Stop;
+    let mut track = vec![first];
     let mut commands: Vec<Command> = Vec::new();
     let mut distance_m = 0.0;
     // Sample by step count, not by comparing clock values, so the track does not depend on the time
@@ -127,6 +133,9 @@ pub fn follow(
         }
         if target == waypoints.len() {
             break FollowOutcome::Reached;
+        }
+        if stop {
+            break FollowOutcome::Stopped;
         }
         if steps as f64 * params.dt_s >= params.timeout_s {
             break FollowOutcome::Timeout;
@@ -158,16 +167,23 @@ pub fn follow(
         distance_m += before.distance(after.position);
         if let Some(hit) = footprint_hit(scene, after) {
             let at = point(robot.time_s(), after);
+            watch(&at);
             track.push(at);
             break FollowOutcome::Collision { hit, at };
         }
         steps += 1;
         if steps % sample_steps == 0 {
-            track.push(point(robot.time_s(), after));
+            let sample = point(robot.time_s(), after);
+            stop = watch(&sample) == Control::Stop;
+            track.push(sample);
         }
     };
     if !matches!(outcome, FollowOutcome::Collision { .. }) {
-        track.push(point(robot.time_s(), robot.pose()));
+        let last = point(robot.time_s(), robot.pose());
+        if track.last() != Some(&last) {
+            watch(&last);
+            track.push(last);
+        }
         commands.push(Command::Stop);
     }
     FollowResult {
@@ -206,7 +222,13 @@ mod tests {
             MotionNoise::default(),
             0,
         );
-        let result = follow(&mut robot, &s.scene, &path[1..], &FollowParams::default());
+        let result = follow(
+            &mut robot,
+            &s.scene,
+            &path[1..],
+            &FollowParams::default(),
+            &mut |_| Control::Continue,
+        );
         assert_eq!(result.outcome, FollowOutcome::Reached, "{result:?}");
         let goal = s.scene.goals[0].position;
         assert!(robot.pose().position.distance(goal) <= s.planner.goal_tolerance_m);
@@ -227,7 +249,9 @@ mod tests {
         let path = set.candidates[0].waypoints_m[1..].to_vec();
         let run = |noise, seed| {
             let mut robot = SimBittle::new(s.scene.robot.pose, GaitModel::default(), noise, seed);
-            follow(&mut robot, &s.scene, &path, &FollowParams::default())
+            follow(&mut robot, &s.scene, &path, &FollowParams::default(), &mut |_| {
+                Control::Continue
+            })
         };
         assert_eq!(
             run(MotionNoise::default(), 1),
@@ -256,6 +280,7 @@ mod tests {
             &s.scene,
             &[Point2::new(0.9, 0.5)],
             &FollowParams::default(),
+            &mut |_| Control::Continue,
         );
         match result.outcome {
             FollowOutcome::Collision { hit, at } => {
@@ -280,7 +305,13 @@ mod tests {
             timeout_s: 2.0,
             ..FollowParams::default()
         };
-        let result = follow(&mut robot, &s.scene, &[Point2::new(0.3, 0.5)], &params);
+        let result = follow(
+            &mut robot,
+            &s.scene,
+            &[Point2::new(0.3, 0.5)],
+            &params,
+            &mut |_| Control::Continue,
+        );
         assert_eq!(
             result.outcome,
             FollowOutcome::Timeout,

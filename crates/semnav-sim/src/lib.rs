@@ -15,7 +15,7 @@ pub use follower::{follow, FollowOutcome, FollowParams, FollowResult};
 
 use semnav_core::geometry::Point2;
 use semnav_core::scene::{Pose2, Scene};
-use semnav_mission::{Body, Execution};
+use semnav_mission::{Body, Control, Execution, TrackPoint};
 
 /// The simulated Bittle as a mission body.
 #[derive(Debug, Clone)]
@@ -36,7 +36,13 @@ impl Body for SimBody {
     fn wait(&mut self, seconds: f64) {
         self.robot.wait(seconds);
     }
-    fn execute(&mut self, scene: &Scene, waypoints: &[Point2], goal_tolerance_m: f64) -> Execution {
+    fn execute(
+        &mut self,
+        scene: &Scene,
+        waypoints: &[Point2],
+        goal_tolerance_m: f64,
+        watch: &mut dyn FnMut(&TrackPoint) -> Control,
+    ) -> Execution {
         // Long paths get time in proportion: three times the walk at full speed, at least the configured
         // timeout.
         let mut length_m = 0.0;
@@ -51,9 +57,10 @@ impl Body for SimBody {
             timeout_s: self.params.timeout_s.max(3.0 * walk_s),
             ..self.params
         };
-        let result = follow(&mut self.robot, scene, waypoints, &params);
+        let result = follow(&mut self.robot, scene, waypoints, &params, watch);
         Execution {
             reached: result.outcome == FollowOutcome::Reached,
+            stopped: result.outcome == FollowOutcome::Stopped,
             collision: match result.outcome {
                 FollowOutcome::Collision { hit, .. } => Some(hit),
                 _ => None,
