@@ -117,7 +117,8 @@ impl Planner {
         let in_cells = |p: Point2| [(p.x - origin.x) / res, (p.y - origin.y) / res];
         let mut waypoints_m = Vec::with_capacity(corners.len() + 2);
         waypoints_m.push(from);
-        let inner = &corners[1..corners.len().saturating_sub(1)];
+        // Start and goal in one cell leave a single corner and no inner ones.
+        let inner = corners.get(1..corners.len().saturating_sub(1)).unwrap_or(&[]);
         let first_inner = inner.first().map_or(to, |&i| centre(i));
         if !segment_clear(&map, in_cells(from), in_cells(first_inner)) {
             waypoints_m.push(centre(corners[0]));

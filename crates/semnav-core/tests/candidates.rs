@@ -202,3 +202,16 @@ fn empty_arena_has_finite_metrics() {
     assert_eq!(set.candidates[0].metrics.turns, 0, "a straight diagonal");
     assert!(set.candidates[0].descriptor.contains("no obstacle within 20 cm"));
 }
+
+#[test]
+fn a_goal_in_the_start_cell_plans_a_path_of_its_two_points() {
+    // The robot stands on goal A (a later stage may start where an earlier one ended).
+    let s = parse(
+        "version: 1\narena: {size_m: [1.0, 1.0], resolution_m: 0.01}\nrobot: {pose: [0.502, 0.503, 0], footprint: {circle: {radius_m: 0.05}}}\ngoals: [{id: A, position: [0.505, 0.505]}, {id: B, position: [0.8, 0.8]}]\n",
+    );
+    let (planner, set) = plan(&s);
+    assert_sound(&s, &planner, &set);
+    let a = set.candidates.iter().find(|c| c.goal_id == "A").unwrap();
+    assert_eq!(a.waypoints_m.len(), 2, "{:?}", a.waypoints_m);
+    assert!(a.metrics.length_m < 0.01);
+}

@@ -25,6 +25,7 @@
 //! ```
 
 pub mod canvas;
+pub mod chart;
 pub mod legend;
 pub mod plan;
 pub mod run;
@@ -34,6 +35,7 @@ pub mod text;
 use std::path::{Path, PathBuf};
 
 pub use canvas::{Canvas, PxRect};
+pub use chart::{histogram_chart, interval_chart, RateBar};
 pub use legend::{Legend, LegendRow, Swatch};
 pub use plan::{
     draw_planner_grid, finish_scene, map_legend, plan_legend, render_plan, scene_canvas, RenderOptions,
