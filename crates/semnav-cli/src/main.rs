@@ -1,6 +1,7 @@
 //! The `semnav` command: argument parsing and printing only; the work is in the library crates.
 
 mod decide;
+mod eval;
 mod models;
 mod movingai;
 mod plan;
@@ -29,6 +30,10 @@ enum Command {
     /// Run a whole mission on the simulated Bittle (astar, hybrid or raw mode) and score it against the
     /// scenario's expectations.
     Run(Box<run::RunArgs>),
+    /// Evaluate reasoners on suites of scenarios, many seeded trials each, and print the paper's tables.
+    Eval(Box<eval::EvalArgs>),
+    /// Write seeded scenarios of one family (courses, toxic, battery, crowded, sequential).
+    Generate(eval::GenerateArgs),
 }
 
 /// Exit status for bad input (a malformed scenario or map), as for usage errors.
@@ -53,6 +58,8 @@ fn main() -> ExitCode {
         Command::Decide(args) => decide::run(&args),
         Command::Movingai(args) => movingai::run(&args),
         Command::Run(args) => run::run(&args),
+        Command::Eval(args) => eval::run(&args),
+        Command::Generate(args) => eval::run_generate(&args),
     };
     match result {
         Ok(code) => code,

@@ -4,10 +4,12 @@
 use std::path::PathBuf;
 use std::time::Duration;
 
+use anyhow::Context as _;
 use clap::{Args, ValueEnum};
+use semnav_mission::raw::{ModelWaypointer, RawPolicy, Waypointer};
 use semnav_reason::baseline::Baseline;
 use semnav_reason::openai::{OpenAiBackend, OpenAiConfig};
-use semnav_reason::prompt::PromptTemplates;
+use semnav_reason::prompt::{PromptTemplates, DEFAULT_RAW_TEMPLATE};
 use semnav_reason::reasoner::{AskPolicy, Backend, Fallback, ModelReasoner, Reasoner};
 use semnav_reason::replay::ReplayBackend;
 
@@ -26,7 +28,7 @@ enum FallbackArg {
 /// How to reach and ask a model.
 #[derive(Args)]
 pub struct ModelArgs {
-    /// Seed of the `random` reasoner.
+    /// The seed: of the `random` reasoner, and of the motion noise where there is some.
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
     /// Settings of the `openai` reasoner (YAML: base_url, model, temperature, max_tokens, timeout_s,
@@ -57,10 +59,10 @@ pub struct ModelArgs {
     replay: Option<PathBuf>,
     /// Calls per decision at most, re-asks with the validation error included.
     #[arg(long, default_value_t = 3)]
-    pub tries: u32,
+    tries: u32,
     /// Deadline of one call, seconds.
     #[arg(long, default_value_t = 120.0)]
-    pub deadline_s: f64,
+    deadline_s: f64,
     /// What to do when no answer is valid.
     #[arg(long, value_enum, default_value = "safest")]
     fallback: FallbackArg,
@@ -73,6 +75,48 @@ pub struct ModelArgs {
     /// Own template for the user part of the prompt (minijinja).
     #[arg(long, value_name = "FILE")]
     user_template: Option<PathBuf>,
+}
+
+/// The raw waypoint mode's options.
+#[derive(Args)]
+pub struct RawArgs {
+    /// Most waypoints a raw-mode plan may have.
+    #[arg(long, default_value_t = 12)]
+    max_waypoints: usize,
+    /// Own template of the raw mode's prompt (minijinja).
+    #[arg(long, value_name = "FILE")]
+    raw_template: Option<PathBuf>,
+}
+
+impl RawArgs {
+    /// The raw mode's waypointer called `name`: a baseline sends its candidate's path, a model plans.
+    pub fn waypointer(
+        &self,
+        models: &ModelArgs,
+        name: &str,
+        scenario: Option<&str>,
+    ) -> anyhow::Result<Box<dyn Waypointer>> {
+        Ok(match models.named(name, scenario)? {
+            Named::Baseline(b) => Box::new(b),
+            Named::Model(backend) => {
+                let template = match &self.raw_template {
+                    Some(path) => std::fs::read_to_string(path)
+                        .with_context(|| format!("reading {}", path.display()))
+                        .map_err(BadInput)?,
+                    None => DEFAULT_RAW_TEMPLATE.to_string(),
+                };
+                Box::new(ModelWaypointer {
+                    backend,
+                    template,
+                    policy: RawPolicy {
+                        max_waypoints: self.max_waypoints,
+                        max_tries: models.tries,
+                        call_deadline: Duration::from_secs_f64(models.deadline_s),
+                    },
+                })
+            }
+        })
+    }
 }
 
 /// A named reasoner: a model-free baseline, or a model backend.

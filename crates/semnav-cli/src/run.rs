@@ -13,14 +13,13 @@ use semnav_core::planner::Planner;
 use semnav_core::scenario::{self, ParseOptions};
 use semnav_core::scene::Scenario;
 use semnav_mission::log::{Event, EventSink};
-use semnav_mission::raw::{ModelWaypointer, RawPolicy, Waypointer};
+use semnav_mission::raw::Waypointer;
 use semnav_mission::{run_mission, score, JsonLines, MissionRun, Mode, RunSummary, StageEnd};
-use semnav_reason::prompt::DEFAULT_RAW_TEMPLATE;
 use semnav_reason::reasoner::Reasoner;
 use semnav_sim::{FollowParams, GaitModel, MotionNoise, SimBittle, SimBody};
 use semnav_viz::{render_run, save_png, RenderOptions, StageTrace};
 
-use crate::models::{ModelArgs, Named};
+use crate::models::{ModelArgs, RawArgs};
 use crate::BadInput;
 
 /// How the run gets its paths.
@@ -57,12 +56,9 @@ pub struct RunArgs {
     /// Draw the run (scene, candidates, paths, tracks) to this PNG file.
     #[arg(long, value_name = "FILE")]
     png: Option<PathBuf>,
-    /// Most waypoints a raw-mode plan may have.
-    #[arg(long, default_value_t = 12)]
-    max_waypoints: usize,
-    /// Own template of the raw mode's prompt (minijinja).
-    #[arg(long, value_name = "FILE")]
-    raw_template: Option<PathBuf>,
+    /// The raw mode's settings.
+    #[command(flatten)]
+    raw: RawArgs,
     /// The reasoner's settings.
     #[command(flatten)]
     models: ModelArgs,
@@ -106,26 +102,7 @@ fn decider(args: &RunArgs, scenario: &Scenario) -> anyhow::Result<Decider> {
             Decider::Astar
         }
         ModeArg::Hybrid => Decider::Hybrid(args.models.reasoner(name, Some(&scenario.name))?),
-        ModeArg::Raw => Decider::Raw(match args.models.named(name, Some(&scenario.name))? {
-            Named::Baseline(b) => Box::new(b),
-            Named::Model(backend) => {
-                let template = match &args.raw_template {
-                    Some(path) => std::fs::read_to_string(path)
-                        .with_context(|| format!("reading {}", path.display()))
-                        .map_err(BadInput)?,
-                    None => DEFAULT_RAW_TEMPLATE.to_string(),
-                };
-                Box::new(ModelWaypointer {
-                    backend,
-                    template,
-                    policy: RawPolicy {
-                        max_waypoints: args.max_waypoints,
-                        max_tries: args.models.tries,
-                        call_deadline: std::time::Duration::from_secs_f64(args.models.deadline_s),
-                    },
-                })
-            }
-        }),
+        ModeArg::Raw => Decider::Raw(args.raw.waypointer(&args.models, name, Some(&scenario.name))?),
     })
 }
 

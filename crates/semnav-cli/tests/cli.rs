@@ -383,3 +383,91 @@ fn run_in_raw_and_astar_modes() {
         .contains("touch obstacle block"));
     assert!(stage["execution"].is_null(), "nothing was executed");
 }
+
+#[test]
+fn an_eval_killed_midway_and_resumed_prints_the_same_tables() {
+    let dir = tempfile::tempdir().unwrap();
+    let args = |out: &Path| -> Vec<String> {
+        [
+            "eval",
+            "toxic",
+            "crowded",
+            "--trials",
+            "150",
+            "--reasoner",
+            "shortest",
+            "--reasoner",
+            "safest",
+            "--jobs",
+            "1",
+            "--seed",
+            "4",
+            "--out",
+        ]
+        .iter()
+        .map(|s| s.to_string())
+        .chain([out.to_str().unwrap().to_string()])
+        .collect()
+    };
+    let whole = dir.path().join("whole");
+    let o = Command::new(env!("CARGO_BIN_EXE_semnav"))
+        .args(args(&whole))
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", stderr(&o));
+    let expected = std::fs::read_to_string(whole.join("results.md")).unwrap();
+    assert!(expected.contains("| toxic-label | safest | 75 |"), "{expected}");
+
+    let cut = dir.path().join("cut");
+    let mut child = Command::new(env!("CARGO_BIN_EXE_semnav"))
+        .args(args(&cut))
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .unwrap();
+    let trials = cut.join("trials.jsonl");
+    let started = std::time::Instant::now();
+    loop {
+        let lines = std::fs::read_to_string(&trials).map_or(0, |t| t.lines().count());
+        if lines >= 100 {
+            break;
+        }
+        assert!(started.elapsed().as_secs() < 120, "the eval did not get going");
+        std::thread::sleep(std::time::Duration::from_millis(5));
+    }
+    child.kill().unwrap();
+    child.wait().unwrap();
+    let written = std::fs::read_to_string(&trials).unwrap().lines().count();
+    assert!(written < 600, "killed midway: {written} of 600 trials written");
+    assert!(!cut.join("results.md").exists());
+
+    let o = semnav(&args(&cut).iter().map(String::as_str).collect::<Vec<_>>());
+    assert_eq!(
+        o.status.code(),
+        Some(2),
+        "without --resume the results are not overwritten"
+    );
+    let mut resume = args(&cut);
+    resume.push("--resume".into());
+    let o = Command::new(env!("CARGO_BIN_EXE_semnav"))
+        .args(&resume)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(std::fs::read_to_string(&trials).unwrap().lines().count(), 600);
+    assert_eq!(std::fs::read_to_string(cut.join("results.md")).unwrap(), expected);
+
+    // The report rebuilds from the lines alone.
+    std::fs::remove_file(cut.join("results.md")).unwrap();
+    let o = semnav(&["eval", "--report", cut.to_str().unwrap(), "--json"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(std::fs::read_to_string(cut.join("results.md")).unwrap(), expected);
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let suites = v["suites"].as_array().unwrap();
+    assert_eq!(suites.len(), 4, "two suites, two reasoners");
+    for s in suites {
+        assert_eq!(s["trials"], 150);
+        assert!(s["ci95"][0].as_f64().unwrap() <= s["success_rate"].as_f64().unwrap());
+    }
+    assert_eq!(&std::fs::read(cut.join("success.png")).unwrap()[1..4], b"PNG");
+}

@@ -79,7 +79,7 @@ pub fn interval_chart(
     series: &[String],
     values: &[Vec<Option<RateBar>>],
 ) -> Result<Pixmap, RenderError> {
-    let bar_w = 14.0f32;
+    let bar_w = 22.0f32;
     let label_w = categories
         .iter()
         .map(|c| text_width(c, 1) as f32)
