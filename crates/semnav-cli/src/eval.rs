@@ -225,7 +225,8 @@ fn contenders(args: &EvalArgs) -> anyhow::Result<Vec<Contender>> {
     if args.suites.iter().any(|s| s == "paper") && !names.iter().any(|n| n == "astar") {
         names.insert(0, "astar".into());
     }
-    names.dedup();
+    let mut seen = std::collections::HashSet::new();
+    names.retain(|n| seen.insert(n.clone()));
     names
         .iter()
         .map(|name| match name.as_str() {
@@ -341,6 +342,7 @@ pub fn run(args: &EvalArgs) -> anyhow::Result<ExitCode> {
         ))
         .into());
     }
+    std::fs::create_dir_all(&args.out).with_context(|| format!("creating {}", args.out.display()))?;
     let contenders = contenders(args)?;
     let suites = suites(args)?;
     let options = EvalOptions {

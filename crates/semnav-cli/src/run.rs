@@ -195,21 +195,26 @@ fn print(s: &Scenario, mission: &MissionRun, summary: &RunSummary, args: &RunArg
                 ),
                 None => format!("no decision in {:.2} s", r.latency_s),
             },
-            (None, Some(raw)) => format!(
-                "{} waypoints after {} call(s) in {:.2} s",
-                raw.waypoints_m.as_ref().map_or(0, Vec::len),
-                raw.attempts.len(),
-                raw.latency_s
-            ),
+            (None, Some(raw)) => {
+                let n = raw.waypoints_m.as_ref().map_or(0, Vec::len);
+                if raw.attempts.is_empty() {
+                    format!("{}'s path, {n} waypoint(s)", raw.source)
+                } else {
+                    format!(
+                        "{n} waypoint(s) after {} call(s) in {:.2} s",
+                        raw.attempts.len(),
+                        raw.latency_s
+                    )
+                }
+            }
             (None, None) => match stage.buffer_cells {
                 Some(b) => format!("planner's shortest path at buffer {b}"),
                 None => "nothing to decide".into(),
             },
         };
-        let walked = match (st.walked_m, st.path_length_m) {
-            (Some(w), _) => format!("; walked {} in {:.1} s", format_length(w), st.motion_time_s),
-            _ => String::new(),
-        };
+        let walked = st.walked_m.map_or(String::new(), |w| {
+            format!("; walked {} in {:.1} s", format_length(w), st.motion_time_s)
+        });
         let approach: String = st
             .score
             .closest_approach_m

@@ -471,3 +471,53 @@ fn an_eval_killed_midway_and_resumed_prints_the_same_tables() {
     }
     assert_eq!(&std::fs::read(cut.join("success.png")).unwrap()[1..4], b"PNG");
 }
+
+#[test]
+fn eval_runs_a_directory_of_scenarios_and_the_papers_protocol() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("examples");
+    let o = semnav(&[
+        "eval",
+        repo().join("examples").to_str().unwrap(),
+        "--trials",
+        "2",
+        "--reasoner",
+        "shortest",
+        "--reasoner",
+        "safest",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let md = stdout(&o);
+    // Every example, twice, with each reasoner: the classical baseline fails the two semantic traps.
+    assert!(md.contains("| examples | shortest | 16 | 75 % |"), "{md}");
+    assert!(md.contains("| crowded-goal | shortest | 2 | 0 % |"), "{md}");
+    assert!(md.contains("| crowded-goal | safest | 2 | 100 % |"), "{md}");
+
+    let out = dir.path().join("paper");
+    let o = semnav(&["eval", "paper", "--out", out.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let md = stdout(&o);
+    assert!(md.contains("## Ours next to the paper's"), "{md}");
+    assert!(md.contains("| course-1 | astar | 5 |"), "{md}");
+    assert!(md.contains("| course-3 | shortest | 5 |"), "{md}");
+    assert!(md.contains("| toxic | shortest | 10 |"), "{md}");
+    assert!(md.contains("| sequential | shortest | 10 |"), "{md}");
+
+    // A scenario without expect cannot be scored: rejected before anything runs.
+    let bare = dir.path().join("bare");
+    std::fs::create_dir(&bare).unwrap();
+    let text = std::fs::read_to_string(repo().join("examples/course-1.yaml")).unwrap();
+    let text = text.replace("    expect: {goal: G}\n", "");
+    assert!(!text.contains("expect"), "{text}");
+    std::fs::write(bare.join("c.yaml"), text).unwrap();
+    let o = semnav(&[
+        "eval",
+        bare.to_str().unwrap(),
+        "--out",
+        dir.path().join("x").to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("stage 1 has no expect"), "{}", stderr(&o));
+}

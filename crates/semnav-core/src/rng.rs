@@ -12,6 +12,11 @@ pub fn splitmix64(x: u64) -> u64 {
     z ^ (z >> 31)
 }
 
+/// A well-mixed 64-bit value for `text`, starting from `start`: for seeds derived from names.
+pub fn mix_str(start: u64, text: &str) -> u64 {
+    text.bytes().fold(start, |h, b| splitmix64(h ^ u64::from(b)))
+}
+
 /// A seeded stream of random numbers.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct SeededRng {

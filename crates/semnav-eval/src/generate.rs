@@ -530,10 +530,8 @@ fn check(s: &Scenario) -> Result<(), String> {
                     return Err("the buffer-0 path does not squeeze through a gap".into());
                 }
             }
-            Some(0) => {
-                if tight.metrics.min_clearance_m.is_some_and(|c| c < 0.10) {
-                    return Err("an obstacle is within 10 cm of the open way".into());
-                }
+            Some(0) if tight.metrics.min_clearance_m.is_some_and(|c| c < 0.10) => {
+                return Err("an obstacle is within 10 cm of the open way".into());
             }
             _ => {}
         }

@@ -12,7 +12,7 @@ use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::sync::mpsc;
 
-use semnav_core::rng::splitmix64;
+use semnav_core::rng::{mix_str, splitmix64};
 use semnav_core::scene::Scenario;
 use semnav_mission::MissionError;
 use semnav_sim::MotionNoise;
@@ -96,10 +96,7 @@ struct Job {
 
 /// The noise seed of trial `trial` of the scenario called `name`.
 pub fn trial_seed(seed: u64, name: &str, trial: usize) -> u64 {
-    let named = name
-        .bytes()
-        .fold(0xC0FF_EEu64, |h, b| splitmix64(h ^ u64::from(b)));
-    splitmix64(seed ^ named ^ splitmix64(trial as u64))
+    splitmix64(seed ^ mix_str(0x00C0_FFEE, name) ^ splitmix64(trial as u64))
 }
 
 /// The trials of an existing results file. A last line cut short (the run was killed while writing it)

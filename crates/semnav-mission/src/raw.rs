@@ -18,7 +18,7 @@ use semnav_core::collision::{first_collision, Hit};
 use semnav_core::geometry::Point2;
 use semnav_core::scene::{Goal, Pose2, Scene};
 use semnav_reason::answer::parse_waypoints;
-use semnav_reason::baseline::Baseline;
+use semnav_reason::baseline::{call_of, Baseline};
 use semnav_reason::decision::waypoint_schema;
 use semnav_reason::prompt::{render_raw, PromptError, RawInput};
 use semnav_reason::reasoner::{ask_until_valid, Asked, Attempt, Backend, DecisionContext};
@@ -251,7 +251,8 @@ impl Waypointer for Baseline {
 
     async fn plan(&self, request: &RawRequest<'_>) -> Result<RawPlan, PromptError> {
         let started = Instant::now();
-        let checked = Baseline::decide(self, request.candidates, request.context.stage as u64)
+        let call = call_of(request.context.scenario, request.context.stage);
+        let checked = Baseline::decide(self, request.candidates, call)
             .map(|d| request.candidates.candidates[d.candidate].waypoints_m[1..].to_vec())
             .and_then(|w| {
                 check_plan(

@@ -7,9 +7,16 @@
 //! The random baseline draws from [`semnav_core::rng`], so a seed gives the same choices in every build.
 
 use semnav_core::candidates::{Candidate, CandidateSet};
-use semnav_core::rng::splitmix64;
+use semnav_core::rng::{mix_str, splitmix64};
 
 use crate::decision::Decision;
+
+/// The `call` number of stage `stage` of the scenario called `scenario`, for [`Baseline::decide`]: the
+/// random baseline's draws are then reproducible, and differ from one stage and one scenario of a suite
+/// to the next.
+pub fn call_of(scenario: &str, stage: usize) -> u64 {
+    mix_str(stage as u64, scenario)
+}
 
 /// A model-free way to decide.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

@@ -18,7 +18,7 @@ use sha2::{Digest, Sha256};
 use semnav_core::candidates::CandidateSet;
 
 use crate::answer::parse_decision;
-use crate::baseline::Baseline;
+use crate::baseline::{call_of, Baseline};
 use crate::decision::{decision_schema, Decision, DecisionSpace};
 use crate::prompt::{render, Prompt, PromptError, PromptInput, PromptTemplates};
 
@@ -353,7 +353,8 @@ impl Reasoner for Baseline {
 
     async fn decide(&self, request: &DecisionRequest<'_>) -> Result<DecisionRecord, PromptError> {
         let started = Instant::now();
-        let decision = Baseline::decide(self, request.input.candidates, request.context.stage as u64);
+        let call = call_of(request.context.scenario, request.context.stage);
+        let decision = Baseline::decide(self, request.input.candidates, call);
         Ok(DecisionRecord {
             scenario: request.context.scenario.to_string(),
             stage: request.context.stage,
