@@ -5,7 +5,7 @@
 //! `SEMNAV_TEST_MODEL` (the GGUF that `scripts/fetch-model qwen2.5-coder-0.5b` prints). Without them the
 //! test says so and passes, unless `SEMNAV_REQUIRE_MODEL_SERVER=1` (set by `.ci/run`), which makes their
 //! absence a failure.
-#![allow(clippy::unwrap_used, clippy::expect_used)]
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};
@@ -158,4 +158,49 @@ fn decide_through_a_real_server_on_every_example() {
             record["latency_s"].as_f64().unwrap()
         );
     }
+
+    // The raw waypoint mode with the real model: every answer goes through the checker; whatever the
+    // model proposes, the stage ends typed and nothing unchecked is executed.
+    let file = examples.join("course-1.yaml");
+    let output = Command::new(env!("CARGO_BIN_EXE_semnav"))
+        .args([
+            "run",
+            file.to_str().unwrap(),
+            "--mode",
+            "raw",
+            "--reasoner",
+            "openai",
+        ])
+        .args([
+            "--base-url",
+            &base_url,
+            "--model",
+            "qwen-test",
+            "--tries",
+            "2",
+            "--json",
+        ])
+        .env("OPENAI_API_KEY", "")
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert!(matches!(output.status.code(), Some(0 | 1)), "raw run: {stderr}");
+    let v: serde_json::Value = serde_json::from_slice(&output.stdout).unwrap();
+    let stage = &v["run"]["stages"][0];
+    let calls = stage["raw"]["attempts"].as_array().unwrap();
+    assert!(!calls.is_empty() && calls.len() <= 2, "{stage}");
+    assert!(
+        calls.iter().all(|c| c["raw_answer"].is_string()),
+        "the server answered: {stage}"
+    );
+    match stage["end"]["end"].as_str().unwrap() {
+        "no_plan" => assert!(stage["execution"].is_null(), "{stage}"),
+        "reached" | "collided" | "timeout" => assert!(stage["raw"]["waypoints_m"].is_array(), "{stage}"),
+        other => panic!("raw run ended {other}: {stage}"),
+    }
+    eprintln!(
+        "raw course-1: {} after {} call(s)",
+        stage["end"]["end"],
+        calls.len()
+    );
 }
