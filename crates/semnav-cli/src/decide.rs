@@ -25,8 +25,8 @@ use crate::BadInput;
 pub struct DecideArgs {
     /// The scenario file.
     scenario: PathBuf,
-    /// Who decides: `shortest`, `safest`, `random` (no model), `openai` (any OpenAI-compatible server) or
-    /// `replay` (answers from a decision log, see --replay).
+    /// Who decides: `shortest`, `safest`, `random` (no model), `openai` (any OpenAI-compatible server),
+    /// `yesno` (the same server, one yes/no question per goal scored by likelihood) or `replay` (answers from a decision log, see --replay).
     #[arg(long, default_value = "shortest")]
     reasoner: String,
     /// The stage to decide, from 1.

@@ -12,11 +12,12 @@ use semnav_reason::openai::{OpenAiBackend, OpenAiConfig};
 use semnav_reason::prompt::{PromptTemplates, DEFAULT_RAW_TEMPLATE};
 use semnav_reason::reasoner::{AskPolicy, Backend, Fallback, ModelReasoner, Reasoner};
 use semnav_reason::replay::ReplayBackend;
+use semnav_reason::yesno::YesNoReasoner;
 
 use crate::BadInput;
 
 /// Every reasoner name, for messages.
-pub const REASONERS: &str = "shortest, safest, random, openai, replay";
+pub const REASONERS: &str = "shortest, safest, random, openai, yesno, replay";
 
 /// The fallback when no answer is valid.
 #[derive(Clone, Copy, ValueEnum)]
@@ -134,25 +135,7 @@ impl ModelArgs {
             return Ok(Named::Baseline(b));
         }
         let backend: Box<dyn Backend> = match name {
-            "openai" => {
-                let mut config = match &self.config {
-                    Some(path) => OpenAiConfig::from_file(path).map_err(|e| BadInput(e.into()))?,
-                    None => OpenAiConfig::default(),
-                }
-                .with_env()
-                .map_err(|e| BadInput(e.into()))?;
-                if let Some(url) = &self.base_url {
-                    config.base_url = url.clone();
-                }
-                if let Some(model) = &self.model {
-                    config.model = model.clone();
-                }
-                config.temperature = self.temperature.unwrap_or(config.temperature);
-                config.max_tokens = self.max_tokens.unwrap_or(config.max_tokens);
-                config.timeout_s = self.timeout_s.unwrap_or(config.timeout_s);
-                config.max_retries = self.retries.unwrap_or(config.max_retries);
-                Box::new(OpenAiBackend::new(config)?)
-            }
+            "openai" | "yesno" => Box::new(self.openai()?),
             "replay" => {
                 let path = self
                     .replay
@@ -171,8 +154,35 @@ impl ModelArgs {
         Ok(Named::Model(backend))
     }
 
+    /// The OpenAI-compatible backend these settings describe.
+    fn openai(&self) -> anyhow::Result<OpenAiBackend> {
+        let mut config = match &self.config {
+            Some(path) => OpenAiConfig::from_file(path).map_err(|e| BadInput(e.into()))?,
+            None => OpenAiConfig::default(),
+        }
+        .with_env()
+        .map_err(|e| BadInput(e.into()))?;
+        if let Some(url) = &self.base_url {
+            config.base_url = url.clone();
+        }
+        if let Some(model) = &self.model {
+            config.model = model.clone();
+        }
+        config.temperature = self.temperature.unwrap_or(config.temperature);
+        config.max_tokens = self.max_tokens.unwrap_or(config.max_tokens);
+        config.timeout_s = self.timeout_s.unwrap_or(config.timeout_s);
+        config.max_retries = self.retries.unwrap_or(config.max_retries);
+        Ok(OpenAiBackend::new(config)?)
+    }
+
     /// The hybrid mode's reasoner called `name`.
     pub fn reasoner(&self, name: &str, scenario: Option<&str>) -> anyhow::Result<Box<dyn Reasoner>> {
+        if name == "yesno" {
+            return Ok(Box::new(YesNoReasoner::new(
+                Box::new(self.openai()?),
+                self.policy(),
+            )));
+        }
         Ok(match self.named(name, scenario)? {
             Named::Baseline(b) => Box::new(b),
             Named::Model(backend) => Box::new(ModelReasoner::new(backend, self.templates()?, self.policy())),

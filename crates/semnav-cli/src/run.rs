@@ -42,7 +42,8 @@ pub struct RunArgs {
     /// How paths are chosen.
     #[arg(long, value_enum, default_value = "hybrid")]
     mode: ModeArg,
-    /// Who decides: `shortest`, `safest`, `random` (no model), `openai` or `replay` (see --replay);
+    /// Who decides: `shortest`, `safest`, `random` (no model), `openai`, `yesno` (one yes/no question
+    /// per goal, scored by likelihood; in raw mode the model plans as `openai`) or `replay` (see --replay);
     /// `shortest` by default. Not used in astar mode.
     #[arg(long)]
     reasoner: Option<String>,

@@ -15,3 +15,4 @@ pub mod openai;
 pub mod prompt;
 pub mod reasoner;
 pub mod replay;
+pub mod yesno;

@@ -21,6 +21,7 @@ use serde_json::Value;
 
 use crate::prompt::Prompt;
 use crate::reasoner::{Backend, BackendError, Reply, TokenUsage};
+use crate::yesno::{FirstTokenScorer, FirstTokens};
 
 /// How the answer's format is requested.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -126,6 +127,26 @@ struct Completion {
 #[derive(Deserialize)]
 struct Choice {
     message: AnswerMessage,
+    #[serde(default)]
+    logprobs: Option<ChoiceLogprobs>,
+}
+
+#[derive(Deserialize)]
+struct ChoiceLogprobs {
+    #[serde(default)]
+    content: Vec<TokenLogprobs>,
+}
+
+#[derive(Deserialize)]
+struct TokenLogprobs {
+    #[serde(default)]
+    top_logprobs: Vec<TokenLogprob>,
+}
+
+#[derive(Deserialize)]
+struct TokenLogprob {
+    token: String,
+    logprob: f64,
 }
 
 #[derive(Deserialize)]
@@ -144,7 +165,8 @@ struct Usage {
 
 /// What one HTTP request came to.
 enum Outcome {
-    Answer(Reply),
+    /// A successful response's parsed body.
+    Answer(Completion),
     /// Worth another try, after at least this long (from `Retry-After`) if given.
     Retry(String, Option<Duration>),
     /// The server refused the output mode.
@@ -234,17 +256,7 @@ impl OpenAiBackend {
         let excerpt: String = text.chars().take(300).collect();
         if status.is_success() {
             return match serde_json::from_str::<Completion>(&text) {
-                Ok(c) => match c.choices.into_iter().next().and_then(|ch| ch.message.content) {
-                    Some(content) => Outcome::Answer(Reply {
-                        text: content,
-                        model: c.model.unwrap_or_else(|| self.config.model.clone()),
-                        tokens: c.usage.map(|u| TokenUsage {
-                            prompt: u.prompt_tokens,
-                            completion: u.completion_tokens,
-                        }),
-                    }),
-                    None => Outcome::Fail("the response has no message content".into()),
-                },
+                Ok(c) => Outcome::Answer(c),
                 Err(e) => Outcome::Fail(format!("unreadable response ({e}): {excerpt}")),
             };
         }
@@ -286,11 +298,75 @@ impl Backend for OpenAiBackend {
     }
 
     async fn complete(&self, prompt: &Prompt, schema: &Value) -> Result<Reply, BackendError> {
+        let c = self.send(|mode| self.body(prompt, schema, mode)).await?;
+        let model = c.model.unwrap_or_else(|| self.config.model.clone());
+        let tokens = c.usage.map(|u| TokenUsage {
+            prompt: u.prompt_tokens,
+            completion: u.completion_tokens,
+        });
+        match c.choices.into_iter().next().and_then(|ch| ch.message.content) {
+            Some(text) => Ok(Reply { text, model, tokens }),
+            None => Err(BackendError::Failed("the response has no message content".into())),
+        }
+    }
+}
+
+impl OpenAiBackend {
+    /// The `top` most likely first tokens of the answer to `prompt` (one token generated, at temperature
+    /// 0, with the server's `logprobs`), with the same retries as [`Backend::complete`].
+    pub async fn first_tokens(&self, prompt: &Prompt, top: u32) -> Result<FirstTokens, BackendError> {
+        let c = self
+            .send(|_| {
+                serde_json::json!({
+                    "model": self.config.model,
+                    "messages": [
+                        Message { role: "system", content: &prompt.system },
+                        Message { role: "user", content: &prompt.user },
+                    ],
+                    "temperature": 0.0,
+                    "max_tokens": 1,
+                    "logprobs": true,
+                    "top_logprobs": top,
+                })
+            })
+            .await?;
+        let top = c
+            .choices
+            .into_iter()
+            .next()
+            .and_then(|ch| ch.logprobs)
+            .and_then(|l| l.content.into_iter().next())
+            .map(|t| {
+                t.top_logprobs
+                    .into_iter()
+                    .map(|p| (p.token, p.logprob))
+                    .collect::<Vec<_>>()
+            })
+            .filter(|t| !t.is_empty())
+            .ok_or_else(|| {
+                BackendError::Failed(
+                    "the response has no top_logprobs (does the server support logprobs?)".into(),
+                )
+            })?;
+        Ok(FirstTokens {
+            top,
+            model: c.model.unwrap_or_else(|| self.config.model.clone()),
+            tokens: c.usage.map(|u| TokenUsage {
+                prompt: u.prompt_tokens,
+                completion: u.completion_tokens,
+            }),
+        })
+    }
+
+    /// Send the body `make_body` builds for the current output mode, retrying on 429, 5xx, timeouts and
+    /// dropped connections with backoff, and falling back to a weaker output mode when the server refuses
+    /// one.
+    async fn send(&self, make_body: impl Fn(OutputMode) -> Value) -> Result<Completion, BackendError> {
         let mut retries = 0;
         loop {
             let mode = self.output_mode();
-            match self.request(&self.body(prompt, schema, mode)).await {
-                Outcome::Answer(reply) => return Ok(reply),
+            match self.request(&make_body(mode)).await {
+                Outcome::Answer(completion) => return Ok(completion),
                 Outcome::Fail(message) => return Err(BackendError::Failed(message)),
                 Outcome::ModeRejected(message) => match mode.weaker() {
                     Some(weaker) => {
@@ -313,6 +389,17 @@ impl Backend for OpenAiBackend {
                 }
             }
         }
+    }
+}
+
+#[async_trait]
+impl FirstTokenScorer for OpenAiBackend {
+    fn name(&self) -> &str {
+        "openai"
+    }
+
+    async fn first_tokens(&self, prompt: &Prompt) -> Result<FirstTokens, BackendError> {
+        OpenAiBackend::first_tokens(self, prompt, 10).await
     }
 }
 

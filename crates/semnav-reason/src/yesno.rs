@@ -1,0 +1,289 @@
+//! The decomposed yes/no reasoner: instead of asking a small model to pick an index from a list, ask one
+//! short question per goal ("does going to goal B satisfy the mission?") with that goal's surroundings in
+//! plain words, and compare the likelihoods of "yes"; then one question on the buffer for the chosen goal.
+//! Measured on this machine's notes as both the most accurate and the fastest way for 0.5-1.5B models;
+//! the decision is valid by construction (only existing candidates can come out), and one question per
+//! goal cannot favour a list position.
+//!
+//! Any [`FirstTokenScorer`] can answer (the OpenAI-compatible backend with `logprobs`; an embedded model
+//! later). Each question is one [`Attempt`] in the record, its raw answer the yes and no log
+//! probabilities.
+
+use std::time::Instant;
+
+use async_trait::async_trait;
+use minijinja::{context, Environment};
+
+use semnav_core::candidates::{Candidate, CandidateSet};
+
+use crate::baseline::Baseline;
+use crate::decision::Decision;
+use crate::prompt::{Prompt, PromptError};
+use crate::reasoner::{
+    AskPolicy, Attempt, BackendError, DecisionRecord, DecisionRequest, Fallback, Reasoner, TokenUsage,
+};
+
+/// The goal question's template.
+pub const GOAL_TEMPLATE: &str = include_str!("../templates/yesno_goal.j2");
+/// The buffer question's template.
+pub const BUFFER_TEMPLATE: &str = include_str!("../templates/yesno_buffer.j2");
+/// The system message of every question.
+pub const SYSTEM: &str =
+    "You are the decision module of a small four-legged robot. Answer with one word: yes or no.";
+
+/// The most likely first tokens of an answer.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FirstTokens {
+    /// `(token, log probability)`, most likely first.
+    pub top: Vec<(String, f64)>,
+    /// The model that answered.
+    pub model: String,
+    /// Token usage, if reported.
+    pub tokens: Option<TokenUsage>,
+}
+
+impl FirstTokens {
+    /// Log-odds of yes against no: the log-sum of the listed tokens that read `yes` (any case, spaces
+    /// trimmed) less that of `no`. A word not listed counts as one nat below the least likely listed token.
+    pub fn yes_log_odds(&self) -> f64 {
+        let floor = self.top.iter().map(|(_, lp)| *lp).fold(f64::INFINITY, f64::min) - 1.0;
+        let word = |w: &str| {
+            let lps: Vec<f64> = self
+                .top
+                .iter()
+                .filter(|(t, _)| t.trim().eq_ignore_ascii_case(w))
+                .map(|(_, lp)| *lp)
+                .collect();
+            if lps.is_empty() {
+                floor
+            } else {
+                let max = lps.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+                max + lps.iter().map(|lp| (lp - max).exp()).sum::<f64>().ln()
+            }
+        };
+        word("yes") - word("no")
+    }
+}
+
+/// Anything that can report the likeliest first tokens of its answer to a prompt.
+#[async_trait]
+pub trait FirstTokenScorer: Send + Sync {
+    /// Short name for records.
+    fn name(&self) -> &str;
+    /// The likeliest first tokens of the answer to `prompt`.
+    async fn first_tokens(&self, prompt: &Prompt) -> Result<FirstTokens, BackendError>;
+}
+
+/// The yes/no reasoner.
+pub struct YesNoReasoner {
+    scorer: Box<dyn FirstTokenScorer>,
+    policy: AskPolicy,
+}
+
+impl YesNoReasoner {
+    /// A reasoner asking `scorer`, each question tried up to `policy.max_attempts` times.
+    pub fn new(scorer: Box<dyn FirstTokenScorer>, policy: AskPolicy) -> Self {
+        YesNoReasoner { scorer, policy }
+    }
+
+    /// Ask one question (with retries on failed calls): its log-odds of yes, and the attempts.
+    async fn ask(
+        &self,
+        label: &str,
+        prompt: &Prompt,
+        attempts: &mut Vec<Attempt>,
+        model: &mut Option<String>,
+    ) -> Option<f64> {
+        for _ in 0..self.policy.max_attempts.max(1) {
+            let started = Instant::now();
+            let answer = tokio::time::timeout(self.policy.call_deadline, self.scorer.first_tokens(prompt))
+                .await
+                .unwrap_or(Err(BackendError::Timeout(self.policy.call_deadline)));
+            let latency_s = started.elapsed().as_secs_f64();
+            match answer {
+                Ok(first) => {
+                    let odds = first.yes_log_odds();
+                    *model = Some(first.model.clone());
+                    attempts.push(Attempt {
+                        raw_answer: Some(format!("{label}: yes/no log-odds {odds:.3}")),
+                        error: None,
+                        latency_s,
+                        tokens: first.tokens,
+                    });
+                    return Some(odds);
+                }
+                Err(e) => attempts.push(Attempt {
+                    raw_answer: None,
+                    error: Some(format!("{label}: {e}")),
+                    latency_s,
+                    tokens: None,
+                }),
+            }
+        }
+        None
+    }
+}
+
+fn render(template: &str, values: minijinja::Value) -> Result<Prompt, PromptError> {
+    let wrap = |source| PromptError::Template {
+        name: "yesno".into(),
+        source,
+    };
+    let mut env = Environment::new();
+    env.set_trim_blocks(true);
+    env.add_template("q", template).map_err(wrap)?;
+    let user = env
+        .get_template("q")
+        .and_then(|t| t.render(values))
+        .map_err(wrap)?;
+    Ok(Prompt {
+        system: SYSTEM.to_string(),
+        user,
+    })
+}
+
+fn cm(metres: f64) -> i64 {
+    (metres * 100.0).round() as i64
+}
+
+/// The buffer question for the goal's tightest candidate against its widest one, if they differ.
+fn buffer_question(instruction: &str, tight: &Candidate, wide: &Candidate) -> Result<Prompt, PromptError> {
+    let (t, w) = (&tight.metrics, &wide.metrics);
+    render(
+        BUFFER_TEMPLATE,
+        context! {
+            instruction => instruction.trim(),
+            goal => tight.goal_id.clone(),
+            clearance_cm => t.min_clearance_m.map_or(100, cm),
+            gap_cm => t.narrowest_passage.map(|p| cm(p.width_m)),
+            buffer_cm => cm(wide.buffer_m - tight.buffer_m),
+            longer_cm => cm((w.length_m - t.length_m).max(0.0)),
+            wide_clearance_cm => w.min_clearance_m.map(cm),
+        },
+    )
+}
+
+fn surroundings(c: &Candidate) -> &str {
+    c.descriptor
+        .split_once(": ")
+        .map_or(c.descriptor.as_str(), |(_, rest)| rest)
+}
+
+#[async_trait]
+impl Reasoner for YesNoReasoner {
+    fn name(&self) -> &str {
+        "yesno"
+    }
+
+    async fn decide(&self, request: &DecisionRequest<'_>) -> Result<DecisionRecord, PromptError> {
+        let started = Instant::now();
+        let set: &CandidateSet = request.input.candidates;
+        let instruction = request.input.instruction;
+        let mut attempts = Vec::new();
+        let mut model = None;
+        let mut prompts = Vec::new();
+        // One question per goal, asked of its tightest (first) candidate.
+        let mut goals: Vec<&Candidate> = Vec::new();
+        for c in &set.candidates {
+            if !goals.iter().any(|g| g.goal_id == c.goal_id) {
+                goals.push(c);
+            }
+        }
+        let mut best: Option<(&Candidate, f64)> = None;
+        let mut failed = false;
+        for c in &goals {
+            let prompt = render(
+                GOAL_TEMPLATE,
+                context! {
+                    context => request.input.context.map(str::trim),
+                    instruction => instruction.trim(),
+                    goal => c.goal_id.clone(),
+                    label => c.goal_label.clone(),
+                    surroundings => surroundings(c),
+                },
+            )?;
+            let odds = self
+                .ask(&format!("goal {}", c.goal_id), &prompt, &mut attempts, &mut model)
+                .await;
+            prompts.push(prompt.user);
+            match odds {
+                Some(o) if best.is_none_or(|(_, b)| o > b) => best = Some((c, o)),
+                Some(_) => {}
+                None => failed = true,
+            }
+        }
+        let mut decision = match (failed, best) {
+            (false, Some((c, _))) => Some(Decision {
+                candidate: c.index,
+                buffer_cells: c.buffer_cells,
+                reason: None,
+            }),
+            _ => None,
+        };
+        // The buffer: the goal's widest candidate against its tightest.
+        if let Some(d) = decision.as_mut() {
+            let tight = &set.candidates[d.candidate];
+            let wide = set
+                .candidates
+                .iter()
+                .filter(|c| c.goal_id == tight.goal_id)
+                .max_by_key(|c| c.buffer_cells);
+            if let Some(wide) = wide.filter(|w| w.buffer_cells > tight.buffer_cells) {
+                let prompt = buffer_question(instruction, tight, wide)?;
+                let label = format!("buffer {} for goal {}", wide.buffer_cells, tight.goal_id);
+                let odds = self.ask(&label, &prompt, &mut attempts, &mut model).await;
+                prompts.push(prompt.user);
+                match odds {
+                    Some(o) if o > 0.0 => {
+                        d.candidate = wide.index;
+                        d.buffer_cells = wide.buffer_cells;
+                    }
+                    Some(_) => {}
+                    None => failed = true,
+                }
+            }
+            d.reason = Some(format!("goal {} by yes/no likelihood", tight.goal_id));
+        }
+        let fallback = (failed || decision.is_none()).then_some(self.policy.fallback);
+        if fallback.is_some() {
+            decision = match self.policy.fallback {
+                Fallback::Safest => Baseline::Safest.decide(set, 0),
+                Fallback::Stop => None,
+            };
+        }
+        Ok(DecisionRecord {
+            scenario: request.context.scenario.to_string(),
+            stage: request.context.stage,
+            backend: self.scorer.name().to_string(),
+            model,
+            prompt: format!("{SYSTEM}\n\n{}", prompts.join("\n---\n")),
+            attempts,
+            decision,
+            fallback,
+            latency_s: started.elapsed().as_secs_f64(),
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn first(top: &[(&str, f64)]) -> FirstTokens {
+        FirstTokens {
+            top: top.iter().map(|(t, l)| (t.to_string(), *l)).collect(),
+            model: "m".into(),
+            tokens: None,
+        }
+    }
+
+    #[test]
+    fn log_odds_sum_the_spellings_and_floor_a_missing_word() {
+        // yes: ln(e^-0.1 + e^-3) = -0.1 + ln(1 + e^-2.9) = -0.04644; no: -2; odds 1.95356.
+        let f = first(&[("Yes", -0.1), ("No", -2.0), ("yes", -3.0)]);
+        assert!((f.yes_log_odds() - 1.95356).abs() < 1e-4, "{}", f.yes_log_odds());
+        // No "no" listed: it counts as 1 nat below the least likely (-5): -6.
+        let f = first(&[(" yes", -0.5), ("The", -5.0)]);
+        assert!((f.yes_log_odds() - 5.5).abs() < 1e-12);
+    }
+}

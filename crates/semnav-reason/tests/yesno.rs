@@ -1,0 +1,134 @@
+//! The yes/no reasoner against a mock OpenAI-compatible server that reports first-token log
+//! probabilities: one question per goal, the goal whose "yes" is likeliest wins, then one buffer question;
+//! a server without logprobs falls back and the record says so.
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
+use std::path::Path;
+
+use serde_json::{json, Value};
+use wiremock::matchers::{body_string_contains, method, path};
+use wiremock::{Mock, MockServer, ResponseTemplate};
+
+use semnav_core::candidates::plan_from_start;
+use semnav_core::planner::Planner;
+use semnav_core::scenario::{self, ParseOptions};
+use semnav_reason::openai::{OpenAiBackend, OpenAiConfig};
+use semnav_reason::prompt::PromptInput;
+use semnav_reason::reasoner::{AskPolicy, DecisionContext, DecisionRequest, Fallback, Reasoner};
+use semnav_reason::yesno::YesNoReasoner;
+
+fn logprobs(yes: f64, no: f64) -> Value {
+    json!({
+        "model": "served-model",
+        "choices": [{"index": 0, "message": {"role": "assistant", "content": "Yes"},
+            "logprobs": {"content": [{"token": "Yes", "logprob": yes, "top_logprobs": [
+                {"token": "Yes", "logprob": yes}, {"token": "No", "logprob": no}, {"token": "The", "logprob": -9.0}
+            ]}]}}],
+        "usage": {"prompt_tokens": 80, "completion_tokens": 1},
+    })
+}
+
+fn reasoner(server: &MockServer, fallback: Fallback) -> YesNoReasoner {
+    let config = OpenAiConfig {
+        base_url: format!("{}/v1", server.uri()),
+        model: "m".into(),
+        max_retries: 0,
+        api_key_env: "SEMNAV_TEST_KEY_UNSET".into(),
+        ..OpenAiConfig::default()
+    };
+    let policy = AskPolicy {
+        max_attempts: 1,
+        fallback,
+        ..AskPolicy::default()
+    };
+    YesNoReasoner::new(Box::new(OpenAiBackend::new(config).unwrap()), policy)
+}
+
+#[tokio::test]
+async fn the_likeliest_yes_wins_and_the_buffer_is_asked_for_that_goal() {
+    let file = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/toxic-spill.yaml");
+    let s = scenario::load(&file, &ParseOptions::default()).unwrap();
+    let mut planner = Planner::new(&s.scene);
+    let set = plan_from_start(&mut planner, &s);
+    let server = MockServer::start().await;
+    // The buffer question says yes; goal B's question a clear yes; goal A's a clear no.
+    Mock::given(method("POST"))
+        .and(path("/v1/chat/completions"))
+        .and(body_string_contains("Should the robot keep"))
+        .respond_with(ResponseTemplate::new(200).set_body_json(logprobs(-0.2, -1.8)))
+        .with_priority(1)
+        .mount(&server)
+        .await;
+    Mock::given(method("POST"))
+        .and(path("/v1/chat/completions"))
+        .and(body_string_contains("Does going to goal B"))
+        .respond_with(ResponseTemplate::new(200).set_body_json(logprobs(-0.1, -2.5)))
+        .with_priority(2)
+        .mount(&server)
+        .await;
+    Mock::given(method("POST"))
+        .and(path("/v1/chat/completions"))
+        .respond_with(ResponseTemplate::new(200).set_body_json(logprobs(-2.0, -0.2)))
+        .with_priority(3)
+        .mount(&server)
+        .await;
+    let request = DecisionRequest {
+        context: DecisionContext {
+            scenario: &s.name,
+            stage: 1,
+        },
+        input: PromptInput {
+            scene: &s.scene,
+            context: s.context.as_deref(),
+            instruction: &s.mission[0].instruction,
+            candidates: &set,
+        },
+    };
+    let r = reasoner(&server, Fallback::Stop).decide(&request).await.unwrap();
+    let d = r.decision.clone().unwrap();
+    let chosen = &set.candidates[d.candidate];
+    assert_eq!((chosen.goal_id.as_str(), d.buffer_cells), ("B", 10), "{r:?}");
+    assert_eq!(chosen.buffer_cells, d.buffer_cells, "a candidate that exists");
+    assert_eq!(r.attempts.len(), 3, "two goals and one buffer question");
+    assert!(r.attempts[0]
+        .raw_answer
+        .as_deref()
+        .unwrap()
+        .starts_with("goal A: yes/no log-odds -1.8"));
+    assert_eq!(
+        (r.model.as_deref(), r.backend.as_str(), r.fallback),
+        (Some("served-model"), "openai", None)
+    );
+    assert!(r
+        .prompt
+        .contains("Goal A: one long skinny obstacle (30 x 3 cm, label 'toxic spill') 9 cm away."));
+    // Every request asked for one token with logprobs at temperature 0.
+    for req in server.received_requests().await.unwrap() {
+        let body: Value = req.body_json().unwrap();
+        assert_eq!(
+            (body["max_tokens"].as_u64(), body["logprobs"].as_bool()),
+            (Some(1), Some(true))
+        );
+    }
+
+    // A server that reports no logprobs: no decision from the model, the fallback is applied and named.
+    let bare = MockServer::start().await;
+    Mock::given(method("POST"))
+        .respond_with(ResponseTemplate::new(200).set_body_json(json!({
+            "choices": [{"index": 0, "message": {"role": "assistant", "content": "Yes"}}]
+        })))
+        .mount(&bare)
+        .await;
+    let r = reasoner(&bare, Fallback::Safest).decide(&request).await.unwrap();
+    assert_eq!(r.fallback, Some(Fallback::Safest));
+    assert!(r.decision.is_some());
+    assert!(
+        r.attempts[0]
+            .error
+            .as_deref()
+            .unwrap()
+            .contains("no top_logprobs"),
+        "{:?}",
+        r.attempts[0]
+    );
+}
