@@ -42,7 +42,7 @@ pub struct Summary {
     pub latency_p50_s: Option<f64>,
     /// 95th percentile of decision latency, seconds.
     pub latency_p95_s: Option<f64>,
-    /// Calls beyond one per decision.
+    /// Calls rejected or failed, each followed by a re-ask while tries last.
     pub re_asks: usize,
     /// Decisions that fell back.
     pub fallbacks: usize,
@@ -88,7 +88,7 @@ fn summarize(suite: &str, group: Option<&str>, reasoner: &str, trials: &[&TrialR
         median_time_s: percentile(&times, 0.5),
         latency_p50_s: percentile(&latencies, 0.5),
         latency_p95_s: percentile(&latencies, 0.95),
-        re_asks: trials.iter().map(|t| t.re_asks()).sum(),
+        re_asks: trials.iter().map(|t| t.rejected_calls).sum(),
         fallbacks: trials.iter().map(|t| t.fallbacks).sum(),
         tokens: (!tokens.is_empty()).then(|| tokens.iter().sum()),
     }
@@ -374,6 +374,7 @@ mod tests {
             total_time_s: time,
             decision_latencies_s: lat.to_vec(),
             calls: lat.len() + 1,
+            rejected_calls: 1,
             fallbacks: 0,
             tokens: Some(10),
             end: "reached".into(),

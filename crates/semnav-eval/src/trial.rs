@@ -81,6 +81,9 @@ pub struct TrialRecord {
     pub decision_latencies_s: Vec<f64>,
     /// Model calls.
     pub calls: usize,
+    /// Calls whose answer was rejected or that failed (each is followed by a re-ask while tries last).
+    #[serde(default)]
+    pub rejected_calls: usize,
     /// Decisions that fell back.
     pub fallbacks: usize,
     /// Tokens used (prompt and completion), where the server reported them.
@@ -98,11 +101,6 @@ impl TrialRecord {
             self.reasoner.clone(),
             self.trial,
         )
-    }
-
-    /// Re-asks: calls beyond one per decision.
-    pub fn re_asks(&self) -> usize {
-        self.calls.saturating_sub(self.decision_latencies_s.len())
     }
 }
 
@@ -160,7 +158,7 @@ pub async fn run_trial(
     let verdict = score(scenario, &run);
     let agreements: Vec<bool> = verdict.stages.iter().filter_map(|s| s.buffer_agreement).collect();
     let mut latencies = Vec::new();
-    let (mut calls, mut fallbacks, mut tokens) = (0, 0, None::<u64>);
+    let (mut calls, mut rejected_calls, mut fallbacks, mut tokens) = (0, 0, 0, None::<u64>);
     for stage in &run.stages {
         let attempts = match (&stage.record, &stage.raw) {
             (Some(r), _) => {
@@ -175,6 +173,7 @@ pub async fn run_trial(
             (None, None) => &[][..],
         };
         calls += attempts.len();
+        rejected_calls += attempts.iter().filter(|a| a.error.is_some()).count();
         for t in attempts.iter().filter_map(|a| a.tokens) {
             *tokens.get_or_insert(0) += u64::from(t.prompt) + u64::from(t.completion);
         }
@@ -195,6 +194,7 @@ pub async fn run_trial(
         total_time_s: run.total_time_s,
         decision_latencies_s: latencies,
         calls,
+        rejected_calls,
         fallbacks,
         tokens,
         end: run.stages.last().map(|s| end_name(&s.end)).unwrap_or_default(),
