@@ -238,7 +238,10 @@ fn contenders(args: &EvalArgs) -> anyhow::Result<Vec<Contender>> {
             _ => Ok(Contender::Reasoner {
                 name: name.clone(),
                 hybrid: Arc::from(args.models.reasoner(name, None)?),
-                raw: Arc::from(args.raw.waypointer(&args.models, name, None)?),
+                raw: match name.as_str() {
+                    "local" => None,
+                    _ => Some(Arc::from(args.raw.waypointer(&args.models, name, None)?)),
+                },
             }),
         })
         .collect()

@@ -17,7 +17,7 @@ use semnav_reason::yesno::YesNoReasoner;
 use crate::BadInput;
 
 /// Every reasoner name, for messages.
-pub const REASONERS: &str = "shortest, safest, random, openai, yesno, replay";
+pub const REASONERS: &str = "shortest, safest, random, openai, yesno, local, replay";
 
 /// The fallback when no answer is valid.
 #[derive(Clone, Copy, ValueEnum)]
@@ -55,6 +55,13 @@ pub struct ModelArgs {
     /// HTTP retries on 429, 5xx, timeouts and dropped connections.
     #[arg(long)]
     retries: Option<u32>,
+    /// The GGUF file of the `local` reasoner (default: $SEMNAV_MODEL, else Qwen2.5-Coder-1.5B in the
+    /// user cache, as `scripts/fetch-model` puts it).
+    #[arg(long, value_name = "FILE")]
+    model_file: Option<PathBuf>,
+    /// llama.cpp threads of the `local` reasoner (default: every core).
+    #[arg(long)]
+    threads: Option<usize>,
     /// The log the `replay` reasoner answers from (a decision log or a run log).
     #[arg(long, value_name = "FILE")]
     replay: Option<PathBuf>,
@@ -136,6 +143,12 @@ impl ModelArgs {
         }
         let backend: Box<dyn Backend> = match name {
             "openai" | "yesno" => Box::new(self.openai()?),
+            "local" => {
+                return Err(BadInput(anyhow::anyhow!(
+                    "the local model decides among candidates (hybrid mode); it has no raw waypoint mode yet"
+                ))
+                .into())
+            }
             "replay" => {
                 let path = self
                     .replay
@@ -183,10 +196,59 @@ impl ModelArgs {
                 self.policy(),
             )));
         }
+        if name == "local" {
+            return Ok(Box::new(YesNoReasoner::new(self.local()?, self.policy())));
+        }
         Ok(match self.named(name, scenario)? {
             Named::Baseline(b) => Box::new(b),
             Named::Model(backend) => Box::new(ModelReasoner::new(backend, self.templates()?, self.policy())),
         })
+    }
+
+    /// The GGUF file of the `local` reasoner.
+    fn model_file(&self) -> anyhow::Result<PathBuf> {
+        if let Some(f) = self
+            .model_file
+            .clone()
+            .or_else(|| std::env::var_os("SEMNAV_MODEL").map(PathBuf::from))
+        {
+            return Ok(f);
+        }
+        let cache = std::env::var_os("SEMNAV_CACHE")
+            .map(PathBuf::from)
+            .or_else(|| std::env::var_os("XDG_CACHE_HOME").map(|d| PathBuf::from(d).join("semnav")))
+            .or_else(|| std::env::var_os("HOME").map(|h| PathBuf::from(h).join(".cache/semnav")))
+            .ok_or_else(|| {
+                BadInput(anyhow::anyhow!(
+                    "no --model-file, SEMNAV_MODEL or HOME to find the model in"
+                ))
+            })?;
+        Ok(cache.join("models/qwen2.5-coder-1.5b-instruct.gguf"))
+    }
+
+    #[cfg(feature = "local")]
+    fn local(&self) -> anyhow::Result<Box<dyn semnav_reason::yesno::FirstTokenScorer>> {
+        let file = self.model_file()?;
+        if !file.exists() {
+            return Err(BadInput(anyhow::anyhow!(
+                "{}: no model file; `scripts/fetch-model qwen2.5-coder-1.5b` fetches the default one",
+                file.display()
+            ))
+            .into());
+        }
+        let threads = self
+            .threads
+            .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, usize::from));
+        Ok(Box::new(semnav_local::LocalModel::load(&file, threads)?))
+    }
+
+    #[cfg(not(feature = "local"))]
+    fn local(&self) -> anyhow::Result<Box<dyn semnav_reason::yesno::FirstTokenScorer>> {
+        let _ = (self.model_file()?, self.threads);
+        Err(BadInput(anyhow::anyhow!(
+            "this semnav was built without the embedded model: build it with `--features local` (needs cmake and libclang)"
+        ))
+        .into())
     }
 
     fn templates(&self) -> anyhow::Result<PromptTemplates> {

@@ -64,6 +64,14 @@ pub enum EvalError {
         /// The parser's words.
         message: String,
     },
+    /// A suite is run in the raw mode and a contender has none.
+    #[error("{reasoner} has no raw waypoint mode, so it cannot run suite {suite}")]
+    NoRawMode {
+        /// The contender.
+        reasoner: String,
+        /// The suite.
+        suite: String,
+    },
     /// The results file exists and the run is not a resumption.
     #[error("{file} exists: resume it with --resume, or write elsewhere")]
     Exists {
@@ -151,6 +159,17 @@ pub fn run_eval(
     resume: bool,
     progress: &mut dyn FnMut(usize, usize, &TrialRecord),
 ) -> Result<Vec<TrialRecord>, EvalError> {
+    for suite in suites.iter().filter(|s| s.mode == SuiteMode::Raw) {
+        if let Some(c) = contenders
+            .iter()
+            .find(|c| matches!(c, Contender::Reasoner { raw: None, .. }))
+        {
+            return Err(EvalError::NoRawMode {
+                reasoner: c.name().to_string(),
+                suite: suite.name.clone(),
+            });
+        }
+    }
     let file = results.display().to_string();
     let mut records = if results.exists() {
         if !resume {

@@ -22,8 +22,8 @@ pub enum Contender {
         name: String,
         /// The hybrid mode's side.
         hybrid: Arc<dyn Reasoner>,
-        /// The raw mode's side.
-        raw: Arc<dyn Waypointer>,
+        /// The raw mode's side, if it has one.
+        raw: Option<Arc<dyn Waypointer>>,
     },
 }
 
@@ -150,9 +150,12 @@ pub async fn run_trial(
         params: FollowParams::default(),
     };
     let mode = match (contender, spec.mode) {
-        (Contender::Astar, _) => Mode::Astar,
+        (Contender::Astar, _) | (Contender::Reasoner { raw: None, .. }, SuiteMode::Raw) => {
+            // A contender without a raw mode is refused before any trial runs (`run_eval`).
+            Mode::Astar
+        }
         (Contender::Reasoner { hybrid, .. }, SuiteMode::Hybrid) => Mode::Hybrid(hybrid.as_ref()),
-        (Contender::Reasoner { raw, .. }, SuiteMode::Raw) => Mode::Raw(raw.as_ref()),
+        (Contender::Reasoner { raw: Some(raw), .. }, SuiteMode::Raw) => Mode::Raw(raw.as_ref()),
     };
     let run = run_mission(scenario, mode, &mut body, &mut NoLog).await?;
     let verdict = score(scenario, &run);

@@ -25,7 +25,7 @@ fn baseline(b: Baseline) -> Contender {
     Contender::Reasoner {
         name: b.name().into(),
         hybrid: Arc::new(b),
-        raw: Arc::new(b),
+        raw: Some(Arc::new(b)),
     }
 }
 
@@ -137,7 +137,7 @@ fn the_harness_never_shows_expect_to_a_reasoner() {
     let contender = Contender::Reasoner {
         name: "snoop".into(),
         hybrid: snoop.clone(),
-        raw: Arc::new(Baseline::Shortest),
+        raw: None,
     };
     let dir = tempfile::tempdir().unwrap();
     let records = run_eval(

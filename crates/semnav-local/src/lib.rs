@@ -1,0 +1,17 @@
+//! semnav-local: the embedded local model, no server, no API key, no network.
+//!
+//! With the feature `local`, [`LocalModel`] loads a GGUF file with llama.cpp (through `llama-cpp-2`,
+//! which compiles the bundled llama.cpp with cmake) and answers the yes/no reasoner's questions
+//! ([`semnav_reason::yesno`]) with the first-token log probabilities, using the model's own chat
+//! template. The model and its context live on one worker thread (llama.cpp contexts are not `Send`);
+//! calls queue to it. The KV cache keeps the tokens of the previous prompt, and a prompt that starts with
+//! the same tokens (the same system message and scene; the questions of one decision differ only at the
+//! end) decodes only what is new.
+//!
+//! Without the feature the crate is empty, so the workspace builds without cmake.
+
+#[cfg(feature = "local")]
+mod model;
+
+#[cfg(feature = "local")]
+pub use model::{LocalError, LocalModel};
