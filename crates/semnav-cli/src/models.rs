@@ -192,12 +192,13 @@ impl ModelArgs {
     pub fn reasoner(&self, name: &str, scenario: Option<&str>) -> anyhow::Result<Box<dyn Reasoner>> {
         if name == "yesno" {
             return Ok(Box::new(YesNoReasoner::new(
+                name,
                 Box::new(self.openai()?),
                 self.policy(),
             )));
         }
         if name == "local" {
-            return Ok(Box::new(YesNoReasoner::new(self.local()?, self.policy())));
+            return Ok(Box::new(YesNoReasoner::new(name, self.local()?, self.policy())));
         }
         Ok(match self.named(name, scenario)? {
             Named::Baseline(b) => Box::new(b),

@@ -188,10 +188,11 @@ fn print(s: &Scenario, mission: &MissionRun, summary: &RunSummary, args: &RunArg
         let decided = match (&stage.record, &stage.raw) {
             (Some(r), _) => match &r.decision {
                 Some(d) => format!(
-                    "chose candidate {} at buffer {} in {:.2} s{}",
+                    "chose candidate {} at buffer {} in {:.2} s{}{}",
                     d.candidate,
                     d.buffer_cells,
                     r.latency_s,
+                    r.model.as_ref().map_or(String::new(), |m| format!(" by {m}")),
                     if r.fallback.is_some() { " (fallback)" } else { "" }
                 ),
                 None => format!("no decision in {:.2} s", r.latency_s),

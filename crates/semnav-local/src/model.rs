@@ -207,7 +207,8 @@ impl Session<'_> {
         let max = logits.iter().copied().fold(f32::NEG_INFINITY, f32::max);
         let log_sum = f64::from(max) + logits.iter().map(|l| f64::from(l - max).exp()).sum::<f64>().ln();
         let mut order: Vec<usize> = (0..logits.len()).collect();
-        order.select_nth_unstable_by(TOP.min(order.len() - 1), |a, b| logits[*b].total_cmp(&logits[*a]));
+        let nth = TOP.min(order.len() - 1);
+        order.select_nth_unstable_by(nth, |a, b| logits[*b].total_cmp(&logits[*a]));
         order.truncate(TOP);
         order.sort_by(|a, b| logits[*b].total_cmp(&logits[*a]));
         let top = order

@@ -76,14 +76,19 @@ pub trait FirstTokenScorer: Send + Sync {
 
 /// The yes/no reasoner.
 pub struct YesNoReasoner {
+    name: String,
     scorer: Box<dyn FirstTokenScorer>,
     policy: AskPolicy,
 }
 
 impl YesNoReasoner {
-    /// A reasoner asking `scorer`, each question tried up to `policy.max_attempts` times.
-    pub fn new(scorer: Box<dyn FirstTokenScorer>, policy: AskPolicy) -> Self {
-        YesNoReasoner { scorer, policy }
+    /// A reasoner called `name` asking `scorer`, each question tried up to `policy.max_attempts` times.
+    pub fn new(name: &str, scorer: Box<dyn FirstTokenScorer>, policy: AskPolicy) -> Self {
+        YesNoReasoner {
+            name: name.to_string(),
+            scorer,
+            policy,
+        }
     }
 
     /// Ask one question (with retries on failed calls): its log-odds of yes, and the attempts.
@@ -172,7 +177,7 @@ fn surroundings(c: &Candidate) -> &str {
 #[async_trait]
 impl Reasoner for YesNoReasoner {
     fn name(&self) -> &str {
-        "yesno"
+        &self.name
     }
 
     async fn decide(&self, request: &DecisionRequest<'_>) -> Result<DecisionRecord, PromptError> {

@@ -41,7 +41,7 @@ fn reasoner(server: &MockServer, fallback: Fallback) -> YesNoReasoner {
         fallback,
         ..AskPolicy::default()
     };
-    YesNoReasoner::new(Box::new(OpenAiBackend::new(config).unwrap()), policy)
+    YesNoReasoner::new("yesno", Box::new(OpenAiBackend::new(config).unwrap()), policy)
 }
 
 #[tokio::test]
