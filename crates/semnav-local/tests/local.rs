@@ -1,0 +1,75 @@
+//! The embedded model on a real GGUF file (feature `local`): first-token log probabilities are a
+//! distribution, and reusing the KV cache of an earlier prompt gives the same answer as decoding afresh.
+//! Skips, saying how to get the model, when the file is missing.
+#![cfg(feature = "local")]
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
+use std::path::PathBuf;
+
+use semnav_local::LocalModel;
+use semnav_reason::prompt::Prompt;
+use semnav_reason::yesno::FirstTokenScorer;
+
+fn model_file() -> Option<PathBuf> {
+    let file = std::env::var_os("SEMNAV_MODEL").map(PathBuf::from).or_else(|| {
+        std::env::var_os("HOME")
+            .map(|h| PathBuf::from(h).join(".cache/semnav/models/qwen2.5-coder-1.5b-instruct.gguf"))
+    })?;
+    if file.exists() {
+        Some(file)
+    } else {
+        eprintln!(
+            "skipped: {} is missing; `scripts/fetch-model qwen2.5-coder-1.5b` fetches it (or set SEMNAV_MODEL)",
+            file.display()
+        );
+        None
+    }
+}
+
+fn question(goal: &str) -> Prompt {
+    Prompt {
+        system: "You are the decision module of a small four-legged robot. Answer with one word: yes or no.".into(),
+        user: format!(
+            "Mission: go to the charging station.\nGoal {goal}: the charging station.\nDoes going to goal {goal} satisfy the mission? Answer yes or no."
+        ),
+    }
+}
+
+#[tokio::test]
+async fn first_tokens_are_a_distribution_and_the_cache_changes_nothing() {
+    let Some(file) = model_file() else { return };
+    let model = LocalModel::load(&file, 2).unwrap();
+    let a = model.first_tokens(&question("A")).await.unwrap();
+    assert_eq!(a.top.len(), 10);
+    assert!(a.top.windows(2).all(|w| w[0].1 >= w[1].1), "most likely first");
+    let mass: f64 = a.top.iter().map(|(_, lp)| lp.exp()).sum();
+    assert!(
+        a.top.iter().all(|(_, lp)| *lp <= 0.0) && mass <= 1.0 + 1e-6,
+        "{:?}",
+        a.top
+    );
+    assert!(
+        a.top.iter().any(|(t, _)| t.trim().eq_ignore_ascii_case("yes")),
+        "{:?}",
+        a.top
+    );
+    assert!(
+        a.yes_log_odds() > 0.0,
+        "the goal is the charging station: {:?}",
+        a.top
+    );
+    assert_eq!(a.model, "qwen2.5-coder-1.5b-instruct");
+    // B shares all but the last tokens with A; A again after B (decoding only its differing tail on the
+    // cached prefix) must give what A gave decoded whole. Not bit for bit: llama.cpp's sums run in another
+    // order for a tail of a few tokens than for a whole prompt (measured: up to 0.06 nats per token, 0.07
+    // on the log-odds, same order); a corrupted cache would change the answer entirely.
+    let b = model.first_tokens(&question("B")).await.unwrap();
+    assert!(b.yes_log_odds() > 0.0);
+    let again = model.first_tokens(&question("A")).await.unwrap();
+    for ((t1, l1), (t2, l2)) in a.top.iter().zip(&again.top).take(3) {
+        assert_eq!(t1, t2);
+        assert!((l1 - l2).abs() < 0.1, "{l1} vs {l2}");
+    }
+    let drift = (a.yes_log_odds() - again.yes_log_odds()).abs();
+    assert!(drift < 0.15, "{drift}: {:?} vs {:?}", a.top, again.top);
+}
