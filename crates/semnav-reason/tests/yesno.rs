@@ -61,7 +61,7 @@ async fn the_likeliest_yes_wins_and_the_buffer_is_asked_for_that_goal() {
         .await;
     Mock::given(method("POST"))
         .and(path("/v1/chat/completions"))
-        .and(body_string_contains("Does going to goal B"))
+        .and(body_string_contains("going to goal B satisfy"))
         .respond_with(ResponseTemplate::new(200).set_body_json(logprobs(-0.1, -2.5)))
         .with_priority(2)
         .mount(&server)
