@@ -99,9 +99,9 @@ async fn the_likeliest_yes_wins_and_the_buffer_is_asked_for_that_goal() {
         (r.model.as_deref(), r.backend.as_str(), r.fallback),
         (Some("served-model"), "openai", None)
     );
-    assert!(r
-        .prompt
-        .contains("Goal A: one long skinny obstacle (30 x 3 cm, label 'toxic spill') 9 cm away."));
+    assert!(r.prompt.contains(
+        "Next to goal A there is one long skinny obstacle (30 x 3 cm, label 'toxic spill') 9 cm away."
+    ));
     // Every request asked for one token with logprobs at temperature 0.
     for req in server.received_requests().await.unwrap() {
         let body: Value = req.body_json().unwrap();
