@@ -14,4 +14,4 @@ pub mod trial;
 
 pub use generate::{generate, Family, GenerateError};
 pub use runner::{read_results, results_file, run_eval, EvalError, EvalOptions, Suite};
-pub use trial::{run_trial, Contender, SuiteMode, TrialRecord, TrialSpec};
+pub use trial::{run_trial, Contender, SuiteMode, TrialError, TrialRecord, TrialSpec};

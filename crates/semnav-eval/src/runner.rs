@@ -14,10 +14,9 @@ use std::sync::mpsc;
 
 use semnav_core::rng::{mix_str, splitmix64};
 use semnav_core::scene::Scenario;
-use semnav_mission::MissionError;
 use semnav_sim::MotionNoise;
 
-use crate::trial::{run_trial, Contender, SuiteMode, TrialRecord, TrialSpec};
+use crate::trial::{run_trial, Contender, SuiteMode, TrialError, TrialRecord, TrialSpec};
 
 /// A named set of scenarios, each run `trials` times by every contender.
 #[derive(Debug, Clone)]
@@ -88,7 +87,7 @@ pub enum EvalError {
         /// The trial.
         trial: usize,
         /// The cause.
-        source: MissionError,
+        source: TrialError,
     },
 }
 

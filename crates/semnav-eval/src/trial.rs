@@ -119,6 +119,17 @@ fn end_name(end: &StageEnd) -> String {
         .unwrap_or_default()
 }
 
+/// Why a trial could not run.
+#[derive(Debug, thiserror::Error)]
+pub enum TrialError {
+    /// The mission loop stopped.
+    #[error(transparent)]
+    Mission(#[from] MissionError),
+    /// The suite runs in the raw mode and the contender has none.
+    #[error("{0} has no raw waypoint mode")]
+    NoRawMode(String),
+}
+
 /// What a trial is.
 #[derive(Debug, Clone, Copy)]
 pub struct TrialSpec<'a> {
@@ -139,7 +150,7 @@ pub async fn run_trial(
     scenario: &Scenario,
     contender: &Contender,
     spec: TrialSpec<'_>,
-) -> Result<TrialRecord, MissionError> {
+) -> Result<TrialRecord, TrialError> {
     let mut body = SimBody {
         robot: SimBittle::new(
             scenario.scene.robot.pose,
@@ -150,9 +161,9 @@ pub async fn run_trial(
         params: FollowParams::default(),
     };
     let mode = match (contender, spec.mode) {
-        (Contender::Astar, _) | (Contender::Reasoner { raw: None, .. }, SuiteMode::Raw) => {
-            // A contender without a raw mode is refused before any trial runs (`run_eval`).
-            Mode::Astar
+        (Contender::Astar, _) => Mode::Astar,
+        (Contender::Reasoner { raw: None, .. }, SuiteMode::Raw) => {
+            return Err(TrialError::NoRawMode(contender.name().to_string()))
         }
         (Contender::Reasoner { hybrid, .. }, SuiteMode::Hybrid) => Mode::Hybrid(hybrid.as_ref()),
         (Contender::Reasoner { raw: Some(raw), .. }, SuiteMode::Raw) => Mode::Raw(raw.as_ref()),
