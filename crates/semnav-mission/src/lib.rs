@@ -322,7 +322,6 @@ pub async fn run_mission(
         let pose = body.pose();
         log.event(&Event::StageStart {
             stage: number,
-            t_s: body.time_s(),
             instruction: &stage.instruction,
             pose: track_point(pose, body.time_s()),
         })?;

@@ -37,11 +37,9 @@ pub enum Event<'a> {
     StageStart {
         /// Stage number, from 1.
         stage: usize,
-        /// Body time, seconds.
-        t_s: f64,
         /// The instruction.
         instruction: &'a str,
-        /// Where the robot is.
+        /// Where the robot is, and the body time.
         pose: TrackPoint,
     },
     /// The planner's candidates from that pose.

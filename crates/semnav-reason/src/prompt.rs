@@ -134,6 +134,20 @@ pub fn candidate_json(c: &Candidate) -> Value {
     Value::Object(map)
 }
 
+/// Render the minijinja `template` (called `name` in errors) with `values`, block tags' newlines trimmed.
+pub fn render_template(name: &str, template: &str, values: &minijinja::Value) -> Result<String, PromptError> {
+    let wrap = |source| PromptError::Template {
+        name: name.to_string(),
+        source,
+    };
+    let mut env = Environment::new();
+    env.set_trim_blocks(true);
+    env.add_template(name, template).map_err(wrap)?;
+    env.get_template(name)
+        .and_then(|t| t.render(values))
+        .map_err(wrap)
+}
+
 /// Render `templates` for `input`.
 pub fn render(templates: &PromptTemplates, input: &PromptInput<'_>) -> Result<Prompt, PromptError> {
     let set = input.candidates;
@@ -168,21 +182,9 @@ pub fn render(templates: &PromptTemplates, input: &PromptInput<'_>) -> Result<Pr
         instruction => input.instruction.trim(),
         candidates => candidates,
     };
-    let one = |name: &str, source: &str| -> Result<String, PromptError> {
-        let wrap = |source| PromptError::Template {
-            name: name.to_string(),
-            source,
-        };
-        let mut env = Environment::new();
-        env.set_trim_blocks(true);
-        env.add_template(name, source).map_err(wrap)?;
-        env.get_template(name)
-            .and_then(|t| t.render(&values))
-            .map_err(wrap)
-    };
     Ok(Prompt {
-        system: one("system", &templates.system)?,
-        user: one("user", &templates.user)?,
+        system: render_template("system", &templates.system, &values)?,
+        user: render_template("user", &templates.user, &values)?,
     })
 }
 
@@ -261,20 +263,9 @@ pub fn render_raw(template: &str, input: &RawInput<'_>) -> Result<Prompt, Prompt
         max_waypoints => input.max_waypoints,
         schema => crate::decision::waypoint_schema(scene.arena.size_m, input.max_waypoints).to_string(),
     };
-    let wrap = |source| PromptError::Template {
-        name: "raw".into(),
-        source,
-    };
-    let mut env = Environment::new();
-    env.set_trim_blocks(true);
-    env.add_template("raw", template).map_err(wrap)?;
-    let user = env
-        .get_template("raw")
-        .and_then(|t| t.render(&values))
-        .map_err(wrap)?;
     Ok(Prompt {
         system: String::new(),
-        user,
+        user: render_template("raw", template, &values)?,
     })
 }
 

@@ -12,13 +12,13 @@
 use std::time::Instant;
 
 use async_trait::async_trait;
-use minijinja::{context, Environment};
+use minijinja::context;
 
 use semnav_core::candidates::{Candidate, CandidateSet};
 
 use crate::baseline::Baseline;
 use crate::decision::Decision;
-use crate::prompt::{Prompt, PromptError};
+use crate::prompt::{render_template, Prompt, PromptError};
 use crate::reasoner::{
     AskPolicy, Attempt, BackendError, DecisionRecord, DecisionRequest, Fallback, Reasoner, TokenUsage,
 };
@@ -130,20 +130,9 @@ impl YesNoReasoner {
 }
 
 fn render(template: &str, values: minijinja::Value) -> Result<Prompt, PromptError> {
-    let wrap = |source| PromptError::Template {
-        name: "yesno".into(),
-        source,
-    };
-    let mut env = Environment::new();
-    env.set_trim_blocks(true);
-    env.add_template("q", template).map_err(wrap)?;
-    let user = env
-        .get_template("q")
-        .and_then(|t| t.render(values))
-        .map_err(wrap)?;
     Ok(Prompt {
         system: SYSTEM.to_string(),
-        user,
+        user: render_template("yesno", template, &values)?,
     })
 }
 
