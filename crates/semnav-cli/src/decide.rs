@@ -17,7 +17,7 @@ use semnav_core::scene::{Goal, Scenario};
 use semnav_reason::prompt::PromptInput;
 use semnav_reason::reasoner::{DecisionContext, DecisionRecord, DecisionRequest};
 
-use crate::models::ModelArgs;
+use crate::models::{ModelArgs, DEFAULT_REASONER};
 use crate::BadInput;
 
 /// Arguments of `semnav decide`.
@@ -25,9 +25,12 @@ use crate::BadInput;
 pub struct DecideArgs {
     /// The scenario file.
     scenario: PathBuf,
-    /// Who decides: `shortest`, `safest`, `random` (no model), `openai` (any OpenAI-compatible server),
-    /// `yesno` (the same server, one yes/no question per goal scored by likelihood) or `replay` (answers from a decision log, see --replay).
-    #[arg(long, default_value = "shortest")]
+    /// Who decides: `local` (the embedded model, one yes/no question per goal scored by likelihood; the
+    /// default where built with it, else `shortest`), `local-grammar` (the embedded model writes the
+    /// decision under a grammar), `local-likelihood` (it scores every admissible answer), `shortest`,
+    /// `safest`, `random` (no model), `openai` (any OpenAI-compatible server), `yesno` (the same server,
+    /// yes/no questions) or `replay` (answers from a decision log, see --replay).
+    #[arg(long, default_value = DEFAULT_REASONER)]
     reasoner: String,
     /// The stage to decide, from 1.
     #[arg(long, default_value_t = 1)]

@@ -20,7 +20,7 @@ use semnav_eval::{
 use semnav_sim::MotionNoise;
 use semnav_viz::{histogram_chart, interval_chart, save_png, RateBar};
 
-use crate::models::{ModelArgs, RawArgs, REASONERS};
+use crate::models::{ModelArgs, RawArgs, DEFAULT_REASONER, REASONERS};
 use crate::BadInput;
 
 /// How reasoners run a directory suite.
@@ -38,7 +38,7 @@ pub struct EvalArgs {
     /// directories of scenario files whose stages all have `expect`.
     suites: Vec<String>,
     /// Who is evaluated (repeat for several): `astar` (the planner alone), or any of `semnav run`'s
-    /// reasoners but `replay`. Default: `shortest`; `paper` adds `astar` for the courses.
+    /// reasoners but `replay`. Default: `semnav run`'s; `paper` adds `astar` for the courses.
     #[arg(long = "reasoner")]
     reasoners: Vec<String>,
     /// Trials: generated scenarios per family, or runs per scenario file of a directory.
@@ -218,7 +218,7 @@ fn suites(args: &EvalArgs) -> anyhow::Result<Vec<Suite>> {
 
 fn contenders(args: &EvalArgs) -> anyhow::Result<Vec<Contender>> {
     let mut names = if args.reasoners.is_empty() {
-        vec!["shortest".to_string()]
+        vec![DEFAULT_REASONER.to_string()]
     } else {
         args.reasoners.clone()
     };
@@ -238,10 +238,7 @@ fn contenders(args: &EvalArgs) -> anyhow::Result<Vec<Contender>> {
             _ => Ok(Contender::Reasoner {
                 name: name.clone(),
                 hybrid: Arc::from(args.models.reasoner(name, None)?),
-                raw: match name.as_str() {
-                    "local" => None,
-                    _ => Some(Arc::from(args.raw.waypointer(&args.models, name, None)?)),
-                },
+                raw: Some(Arc::from(args.raw.waypointer(&args.models, name, None)?)),
             }),
         })
         .collect()

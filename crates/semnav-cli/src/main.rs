@@ -2,6 +2,7 @@
 
 mod decide;
 mod eval;
+mod model;
 mod models;
 mod movingai;
 mod plan;
@@ -34,6 +35,9 @@ enum Command {
     Eval(Box<eval::EvalArgs>),
     /// Write seeded scenarios of one family (courses, toxic, battery, crowded, sequential).
     Generate(eval::GenerateArgs),
+    /// The embedded model's files: list the known ones, fetch one from the Hugging Face Hub.
+    #[command(subcommand)]
+    Model(model::ModelCommand),
 }
 
 /// Exit status for bad input (a malformed scenario or map), as for usage errors.
@@ -74,6 +78,7 @@ fn main() -> ExitCode {
         Command::Run(args) => run::run(&args),
         Command::Eval(args) => eval::run(&args),
         Command::Generate(args) => eval::run_generate(&args),
+        Command::Model(command) => model::run(&command),
     };
     match result {
         Ok(code) => code,

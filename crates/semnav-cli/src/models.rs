@@ -8,6 +8,8 @@ use anyhow::Context as _;
 use clap::{Args, ValueEnum};
 use semnav_mission::raw::{ModelWaypointer, RawPolicy, Waypointer};
 use semnav_reason::baseline::Baseline;
+#[cfg(feature = "local")]
+use semnav_reason::likelihood::LikelihoodReasoner;
 use semnav_reason::openai::{OpenAiBackend, OpenAiConfig};
 use semnav_reason::prompt::{PromptTemplates, DEFAULT_RAW_TEMPLATE};
 use semnav_reason::reasoner::{AskPolicy, Backend, Fallback, ModelReasoner, Reasoner};
@@ -17,13 +19,28 @@ use semnav_reason::yesno::YesNoReasoner;
 use crate::BadInput;
 
 /// Every reasoner name, for messages.
-pub const REASONERS: &str = "shortest, safest, random, openai, yesno, local, replay";
+pub const REASONERS: &str =
+    "shortest, safest, random, openai, yesno, local, local-grammar, local-likelihood, replay";
+
+/// The reasoner when none is named: the embedded model where this build has it.
+pub const DEFAULT_REASONER: &str = if cfg!(feature = "local") {
+    "local"
+} else {
+    "shortest"
+};
 
 /// The fallback when no answer is valid.
 #[derive(Clone, Copy, ValueEnum)]
 enum FallbackArg {
     Stop,
     Safest,
+}
+
+/// The decision prompt's design.
+#[derive(Clone, Copy, ValueEnum)]
+enum PromptArg {
+    Descriptors,
+    Paper,
 }
 
 /// How to reach and ask a model.
@@ -40,7 +57,10 @@ pub struct ModelArgs {
     /// Server base URL, up to `/v1`.
     #[arg(long)]
     base_url: Option<String>,
-    /// Model name.
+    /// The model. For `openai` and `yesno`: the server's model name. For the `local` reasoners: `default`
+    /// (Qwen2.5-Coder-1.5B), `fast` (Qwen2.5-Coder-0.5B) or the path of any GGUF file; default
+    /// $SEMNAV_MODEL, else `default`. Known models are read from the user cache, where
+    /// `scripts/fetch-model` puts them.
     #[arg(long)]
     model: Option<String>,
     /// Sampling temperature.
@@ -55,11 +75,7 @@ pub struct ModelArgs {
     /// HTTP retries on 429, 5xx, timeouts and dropped connections.
     #[arg(long)]
     retries: Option<u32>,
-    /// The GGUF file of the `local` reasoner (default: $SEMNAV_MODEL, else Qwen2.5-Coder-1.5B in the
-    /// user cache, as `scripts/fetch-model` puts it).
-    #[arg(long, value_name = "FILE")]
-    model_file: Option<PathBuf>,
-    /// llama.cpp threads of the `local` reasoner (default: every core).
+    /// llama.cpp threads of the `local` reasoners (default: every core).
     #[arg(long)]
     threads: Option<usize>,
     /// The log the `replay` reasoner answers from (a decision log or a run log).
@@ -77,12 +93,21 @@ pub struct ModelArgs {
     /// Record the prompt's SHA-256 instead of its text.
     #[arg(long)]
     hash_prompt: bool,
+    /// The decision prompt of `openai`, `local-grammar` and `local-likelihood`: `descriptors` (each
+    /// candidate says in plain words what lies around its goal) or `paper` (path metrics only, as the
+    /// paper's prompt, for comparison). The template flags below replace either part.
+    #[arg(long, value_enum, default_value = "descriptors")]
+    prompt: PromptArg,
     /// Own template for the system part of the prompt (minijinja).
     #[arg(long, value_name = "FILE")]
     system_template: Option<PathBuf>,
     /// Own template for the user part of the prompt (minijinja).
     #[arg(long, value_name = "FILE")]
     user_template: Option<PathBuf>,
+    /// The embedded model once loaded: every reasoner and waypointer of one command shares it.
+    #[cfg(feature = "local")]
+    #[arg(skip)]
+    loaded: std::sync::OnceLock<semnav_local::LocalModel>,
 }
 
 /// The raw waypoint mode's options.
@@ -143,12 +168,7 @@ impl ModelArgs {
         }
         let backend: Box<dyn Backend> = match name {
             "openai" | "yesno" => Box::new(self.openai()?),
-            "local" => {
-                return Err(BadInput(anyhow::anyhow!(
-                    "the local model decides among candidates (hybrid mode); it has no raw waypoint mode yet"
-                ))
-                .into())
-            }
+            "local" | "local-grammar" | "local-likelihood" => self.local_backend()?,
             "replay" => {
                 let path = self
                     .replay
@@ -179,7 +199,7 @@ impl ModelArgs {
             config.base_url = url.clone();
         }
         if let Some(model) = &self.model {
-            config.model = model.clone();
+            config.model.clone_from(model);
         }
         config.temperature = self.temperature.unwrap_or(config.temperature);
         config.max_tokens = self.max_tokens.unwrap_or(config.max_tokens);
@@ -197,8 +217,24 @@ impl ModelArgs {
                 self.policy(),
             )));
         }
-        if name == "local" {
-            return Ok(Box::new(YesNoReasoner::new(name, self.local()?, self.policy())));
+        #[cfg(feature = "local")]
+        match name {
+            "local" => {
+                return Ok(Box::new(YesNoReasoner::new(
+                    name,
+                    Box::new(self.local()?),
+                    self.policy(),
+                )))
+            }
+            "local-likelihood" => {
+                return Ok(Box::new(LikelihoodReasoner::new(
+                    name,
+                    Box::new(self.local()?),
+                    self.templates()?,
+                    self.policy(),
+                )))
+            }
+            _ => {}
         }
         Ok(match self.named(name, scenario)? {
             Named::Baseline(b) => Box::new(b),
@@ -206,57 +242,54 @@ impl ModelArgs {
         })
     }
 
-    /// The GGUF file of the `local` reasoner.
-    fn model_file(&self) -> anyhow::Result<PathBuf> {
-        if let Some(f) = self
-            .model_file
-            .clone()
-            .or_else(|| std::env::var_os("SEMNAV_MODEL").map(PathBuf::from))
-        {
-            return Ok(f);
-        }
-        let cache = std::env::var_os("SEMNAV_CACHE")
-            .map(PathBuf::from)
-            .or_else(|| std::env::var_os("XDG_CACHE_HOME").map(|d| PathBuf::from(d).join("semnav")))
-            .or_else(|| std::env::var_os("HOME").map(|h| PathBuf::from(h).join(".cache/semnav")))
-            .ok_or_else(|| {
-                BadInput(anyhow::anyhow!(
-                    "no --model-file, SEMNAV_MODEL or HOME to find the model in"
-                ))
-            })?;
-        Ok(cache.join("models/qwen2.5-coder-1.5b-instruct.gguf"))
-    }
-
+    /// The embedded model `--model` names, loaded once.
     #[cfg(feature = "local")]
-    fn local(&self) -> anyhow::Result<Box<dyn semnav_reason::yesno::FirstTokenScorer>> {
-        let file = self.model_file()?;
-        if !file.exists() {
+    fn local(&self) -> anyhow::Result<semnav_local::LocalModel> {
+        if let Some(model) = self.loaded.get() {
+            return Ok(model.clone());
+        }
+        let file = self.local_file()?;
+        if !file.path.exists() {
             return Err(BadInput(anyhow::anyhow!(
-                "{}: no model file; `scripts/fetch-model qwen2.5-coder-1.5b` fetches the default one",
-                file.display()
+                "{}: no model file; {}",
+                file.path.display(),
+                file.fetch_hint()
             ))
             .into());
         }
         let threads = self
             .threads
             .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, usize::from));
-        Ok(Box::new(semnav_local::LocalModel::load(&file, threads)?))
+        let model = semnav_local::LocalModel::load(&file.path, threads)?;
+        Ok(self.loaded.get_or_init(|| model).clone())
+    }
+
+    #[cfg(feature = "local")]
+    fn local_backend(&self) -> anyhow::Result<Box<dyn Backend>> {
+        Ok(Box::new(self.local()?))
     }
 
     #[cfg(not(feature = "local"))]
-    fn local(&self) -> anyhow::Result<Box<dyn semnav_reason::yesno::FirstTokenScorer>> {
-        let _ = (self.model_file()?, self.threads);
+    fn local_backend(&self) -> anyhow::Result<Box<dyn Backend>> {
+        let _ = (self.local_file()?, self.threads);
         Err(BadInput(anyhow::anyhow!(
-            "this semnav was built without the embedded model: build it with `--features local` (needs cmake and libclang)"
+            "this semnav was built without the embedded model: build it with the feature `local` (needs cmake and libclang)"
         ))
         .into())
     }
 
+    /// The GGUF file `--model` names for the `local` reasoners.
+    fn local_file(&self) -> anyhow::Result<semnav_local::catalog::ModelFile> {
+        Ok(semnav_local::catalog::resolve(self.model.as_deref()).map_err(|e| BadInput(e.into()))?)
+    }
+
     fn templates(&self) -> anyhow::Result<PromptTemplates> {
-        Ok(
-            PromptTemplates::from_files(self.system_template.as_deref(), self.user_template.as_deref())
-                .map_err(|e| BadInput(e.into()))?,
-        )
+        Ok(match self.prompt {
+            PromptArg::Descriptors => PromptTemplates::default(),
+            PromptArg::Paper => PromptTemplates::paper(),
+        }
+        .with_files(self.system_template.as_deref(), self.user_template.as_deref())
+        .map_err(|e| BadInput(e.into()))?)
     }
 
     fn policy(&self) -> AskPolicy {

@@ -19,7 +19,7 @@ use semnav_reason::reasoner::Reasoner;
 use semnav_sim::{FollowParams, GaitModel, MotionNoise, SimBittle, SimBody};
 use semnav_viz::{render_run, save_png, RenderOptions, StageTrace};
 
-use crate::models::{ModelArgs, RawArgs};
+use crate::models::{ModelArgs, RawArgs, DEFAULT_REASONER};
 use crate::BadInput;
 
 /// How the run gets its paths.
@@ -42,9 +42,9 @@ pub struct RunArgs {
     /// How paths are chosen.
     #[arg(long, value_enum, default_value = "hybrid")]
     mode: ModeArg,
-    /// Who decides: `shortest`, `safest`, `random` (no model), `openai`, `yesno` (one yes/no question
-    /// per goal, scored by likelihood; in raw mode the model plans as `openai`) or `replay` (see --replay);
-    /// `shortest` by default. Not used in astar mode.
+    /// Who decides: the reasoners of `semnav decide` (default `local`, the embedded model, where built
+    /// with it, else `shortest`). In raw mode a model plans the waypoints (`local`: under a grammar, like
+    /// `local-grammar`; `yesno` as `openai`). Not used in astar mode.
     #[arg(long)]
     reasoner: Option<String>,
     /// Simulate motion noise (10 % speed spread, 3 deg/s heading drift, seeded by --seed); without it
@@ -94,7 +94,7 @@ enum Decider {
 }
 
 fn decider(args: &RunArgs, scenario: &Scenario) -> anyhow::Result<Decider> {
-    let name = args.reasoner.as_deref().unwrap_or("shortest");
+    let name = args.reasoner.as_deref().unwrap_or(DEFAULT_REASONER);
     Ok(match args.mode {
         ModeArg::Astar => {
             if args.reasoner.is_some() {

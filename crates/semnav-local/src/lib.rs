@@ -8,8 +8,10 @@
 //! the same tokens (the same system message and scene; the questions of one decision differ only at the
 //! end) decodes only what is new.
 //!
-//! Without the feature the crate is empty, so the workspace builds without cmake.
+//! Without the feature the crate holds only the [`catalog`] of known models, so the workspace builds
+//! without cmake.
 
+pub mod catalog;
 #[cfg(feature = "local")]
 mod model;
 

@@ -11,10 +11,16 @@ use llama_cpp_2::llama_backend::LlamaBackend;
 use llama_cpp_2::llama_batch::LlamaBatch;
 use llama_cpp_2::model::params::LlamaModelParams;
 use llama_cpp_2::model::{LlamaChatMessage, LlamaChatTemplate, LlamaModel};
+use llama_cpp_2::sampling::LlamaSampler;
+use llama_cpp_2::token::data::LlamaTokenData;
+use llama_cpp_2::token::data_array::LlamaTokenDataArray;
 use llama_cpp_2::token::LlamaToken;
+use serde_json::Value;
 
+use semnav_reason::grammar::gbnf;
+use semnav_reason::likelihood::{AnswerScorer, Scores};
 use semnav_reason::prompt::Prompt;
-use semnav_reason::reasoner::{BackendError, TokenUsage};
+use semnav_reason::reasoner::{Backend, BackendError, Reply, TokenUsage};
 use semnav_reason::yesno::{FirstTokenScorer, FirstTokens};
 
 /// Tokens decoded per batch.
@@ -23,6 +29,9 @@ const BATCH: usize = 512;
 const CONTEXT: u32 = 4096;
 /// First tokens reported.
 const TOP: usize = 10;
+/// Longest generated answer, tokens: a grammar-shaped decision is about 20, a raw plan of 12 waypoints
+/// about 150.
+const MAX_ANSWER_TOKENS: usize = 320;
 
 /// Why the model could not be loaded or asked.
 #[derive(Debug, thiserror::Error)]
@@ -37,12 +46,37 @@ pub enum LocalError {
     },
 }
 
-struct Job {
-    prompt: Prompt,
-    reply: tokio::sync::oneshot::Sender<Result<FirstTokens, BackendError>>,
+/// What the worker is asked.
+enum Task {
+    /// The likeliest first tokens of the answer.
+    FirstTokens,
+    /// An answer generated greedily under a GBNF grammar, at most `max_tokens` long.
+    Generate { grammar: String, max_tokens: usize },
+    /// The log-likelihood of each of these answers.
+    Score { answers: Vec<String> },
 }
 
-/// A GGUF model on its own thread.
+/// What the worker answers.
+enum Outcome {
+    FirstTokens(FirstTokens),
+    Generated {
+        text: String,
+        tokens: TokenUsage,
+    },
+    Scores {
+        log_likelihoods: Vec<f64>,
+        tokens: TokenUsage,
+    },
+}
+
+struct Job {
+    prompt: Prompt,
+    task: Task,
+    reply: tokio::sync::oneshot::Sender<Result<Outcome, String>>,
+}
+
+/// A GGUF model on its own thread. A clone is another handle on the same model and thread.
+#[derive(Clone)]
 pub struct LocalModel {
     jobs: mpsc::Sender<Job>,
     name: String,
@@ -146,13 +180,36 @@ fn worker(
         return;
     }
     for job in queue {
-        let result = session.first_tokens(&job.prompt).map_err(BackendError::Failed);
+        let result = session.run(&job.prompt, job.task);
         let _ = job.reply.send(result);
     }
 }
 
+fn usage(prompt: usize, completion: usize) -> TokenUsage {
+    TokenUsage {
+        prompt: u32::try_from(prompt).unwrap_or(u32::MAX),
+        completion: u32::try_from(completion).unwrap_or(u32::MAX),
+    }
+}
+
+/// `ln(sum(exp(logits)))`: what a logit less it is the token's log-probability.
+fn log_normaliser(logits: &[f32]) -> f64 {
+    let max = logits.iter().copied().fold(f32::NEG_INFINITY, f32::max);
+    f64::from(max) + logits.iter().map(|l| f64::from(l - max).exp()).sum::<f64>().ln()
+}
+
 impl Session<'_> {
-    fn first_tokens(&mut self, prompt: &Prompt) -> Result<FirstTokens, String> {
+    fn run(&mut self, prompt: &Prompt, task: Task) -> Result<Outcome, String> {
+        let tokens = self.prompt_tokens(prompt)?;
+        match task {
+            Task::FirstTokens => self.first_tokens(&tokens).map(Outcome::FirstTokens),
+            Task::Generate { grammar, max_tokens } => self.generate(tokens, &grammar, max_tokens),
+            Task::Score { answers } => self.score(&tokens, &answers),
+        }
+    }
+
+    /// The prompt in the model's chat template, as tokens.
+    fn prompt_tokens(&self, prompt: &Prompt) -> Result<Vec<LlamaToken>, String> {
         let chat = [
             LlamaChatMessage::new("system".into(), prompt.system.clone()),
             LlamaChatMessage::new("user".into(), prompt.user.clone()),
@@ -164,22 +221,36 @@ impl Session<'_> {
             .model
             .apply_chat_template(&self.template, &chat, true)
             .map_err(|e| format!("chat template: {e}"))?;
-        let vocab = self.model.vocab();
-        let tokens = vocab.tokenize(text.as_bytes(), false, true);
+        let tokens = self.model.vocab().tokenize(text.as_bytes(), false, true);
         if tokens.is_empty() || tokens.len() >= CONTEXT as usize {
             return Err(format!(
                 "the prompt has {} tokens; the context holds {CONTEXT}",
                 tokens.len()
             ));
         }
-        // Keep the cached prefix the prompt shares; the last token is always decoded again for its logits.
+        Ok(tokens)
+    }
+
+    /// Make the cache hold `tokens`, decoding only what the cached prefix does not already hold, and
+    /// hand the logits of every position from `logits_from` on to `each` (position, logits). Positions
+    /// from `logits_from` are decoded again even if cached: llama.cpp keeps logits of the last batch only.
+    fn decode(
+        &mut self,
+        tokens: &[LlamaToken],
+        logits_from: usize,
+        mut each: impl FnMut(usize, &[f32]),
+    ) -> Result<(), String> {
+        if tokens.len() >= CONTEXT as usize {
+            return Err(format!("{} tokens; the context holds {CONTEXT}", tokens.len()));
+        }
         let shared = self
             .cached
             .iter()
-            .zip(&tokens)
+            .zip(tokens)
             .take_while(|(a, b)| a == b)
             .count()
-            .min(tokens.len() - 1);
+            .min(logits_from)
+            .min(tokens.len().saturating_sub(1));
         self.context
             .clear_kv_cache_seq(Some(0), Some(shared as u32), None)
             .map_err(|e| e.to_string())?;
@@ -192,25 +263,31 @@ impl Session<'_> {
         {
             batch.clear();
             for (i, token) in chunk.iter().enumerate() {
-                let pos = start + i;
-                let last = pos + 1 == tokens.len();
                 batch
-                    .add(*token, pos as i32, &[0], last)
+                    .add(*token, (start + i) as i32, &[0], start + i >= logits_from)
                     .map_err(|e| e.to_string())?;
             }
             self.context
                 .decode(&mut batch)
                 .map_err(|e| format!("decode: {e}"))?;
             self.cached.extend_from_slice(chunk);
+            for i in (0..chunk.len()).filter(|i| start + i >= logits_from) {
+                each(start + i, self.context.get_logits_ith(i as i32));
+            }
         }
-        let logits = self.context.get_logits_ith(batch.n_tokens() - 1);
-        let max = logits.iter().copied().fold(f32::NEG_INFINITY, f32::max);
-        let log_sum = f64::from(max) + logits.iter().map(|l| f64::from(l - max).exp()).sum::<f64>().ln();
+        Ok(())
+    }
+
+    fn first_tokens(&mut self, tokens: &[LlamaToken]) -> Result<FirstTokens, String> {
+        let mut logits = Vec::new();
+        self.decode(tokens, tokens.len() - 1, |_, l| logits = l.to_vec())?;
+        let log_sum = log_normaliser(&logits);
         let mut order: Vec<usize> = (0..logits.len()).collect();
         let nth = TOP.min(order.len() - 1);
         order.select_nth_unstable_by(nth, |a, b| logits[*b].total_cmp(&logits[*a]));
         order.truncate(TOP);
         order.sort_by(|a, b| logits[*b].total_cmp(&logits[*a]));
+        let vocab = self.model.vocab();
         let top = order
             .into_iter()
             .map(|i| {
@@ -222,11 +299,98 @@ impl Session<'_> {
         Ok(FirstTokens {
             top,
             model: self.name.clone(),
-            tokens: Some(TokenUsage {
-                prompt: u32::try_from(tokens.len()).unwrap_or(u32::MAX),
-                completion: 0,
-            }),
+            tokens: Some(usage(tokens.len(), 0)),
         })
+    }
+
+    /// Greedy decoding under `grammar` until the model ends its answer (the grammar lets it end only
+    /// where the answer is complete) or `max_tokens` are written.
+    fn generate(
+        &mut self,
+        mut tokens: Vec<LlamaToken>,
+        grammar: &str,
+        max_tokens: usize,
+    ) -> Result<Outcome, String> {
+        let prompt_len = tokens.len();
+        let mut sampler = LlamaSampler::chain_simple([
+            LlamaSampler::grammar(self.model, grammar, "root").map_err(|e| format!("grammar: {e}"))?,
+            LlamaSampler::greedy(),
+        ]);
+        let vocab = self.model.vocab();
+        let mut text = Vec::new();
+        for _ in 0..max_tokens {
+            let mut logits = Vec::new();
+            self.decode(&tokens, tokens.len() - 1, |_, l| logits = l.to_vec())?;
+            let mut candidates = LlamaTokenDataArray::from_iter(
+                logits
+                    .iter()
+                    .enumerate()
+                    .map(|(i, &l)| LlamaTokenData::new(LlamaToken(i as i32), l, 0.0)),
+                false,
+            );
+            candidates.apply_sampler(&mut sampler);
+            let token = candidates
+                .selected_token()
+                .ok_or("the grammar admits no token here")?;
+            sampler.accept(token);
+            if vocab.is_eog(token) {
+                break;
+            }
+            text.extend(vocab.token_to_piece(token, false, None));
+            tokens.push(token);
+        }
+        Ok(Outcome::Generated {
+            text: String::from_utf8_lossy(&text).into_owned(),
+            tokens: usage(prompt_len, tokens.len() - prompt_len),
+        })
+    }
+
+    /// The log-likelihood of each answer after the prompt, its end-of-turn token included. An answer
+    /// sharing its first tokens with the one before reuses their log-probabilities.
+    fn score(&mut self, prompt: &[LlamaToken], answers: &[String]) -> Result<Outcome, String> {
+        let vocab = self.model.vocab();
+        let end = vocab.eot();
+        let end = if end.0 < 0 { vocab.eos() } else { end };
+        let mut scores = Vec::with_capacity(answers.len());
+        let mut previous: (Vec<LlamaToken>, Vec<f64>) = (Vec::new(), Vec::new());
+        let mut decoded = 0;
+        for answer in answers {
+            let mut own = vocab.tokenize(answer.as_bytes(), false, false);
+            own.push(end);
+            let common = previous.0.iter().zip(&own).take_while(|(a, b)| a == b).count();
+            let mut lps = previous.1[..common].to_vec();
+            let whole: Vec<LlamaToken> = prompt.iter().chain(&own).copied().collect();
+            // The logits at position p predict the token at p + 1.
+            let from = prompt.len() + common - 1;
+            self.decode(&whole[..whole.len() - 1], from, |pos, logits| {
+                let next = whole[pos + 1].0 as usize;
+                lps.push(f64::from(logits[next]) - log_normaliser(logits));
+            })?;
+            decoded += own.len() - common;
+            scores.push(lps.iter().sum());
+            previous = (own, lps);
+        }
+        Ok(Outcome::Scores {
+            log_likelihoods: scores,
+            tokens: usage(prompt.len(), decoded),
+        })
+    }
+}
+
+impl LocalModel {
+    async fn ask(&self, prompt: &Prompt, task: Task) -> Result<Outcome, BackendError> {
+        let (reply, answer) = tokio::sync::oneshot::channel();
+        self.jobs
+            .send(Job {
+                prompt: prompt.clone(),
+                task,
+                reply,
+            })
+            .map_err(|_| BackendError::Failed("the model thread has stopped".into()))?;
+        answer
+            .await
+            .map_err(|_| BackendError::Failed("the model thread dropped the question".into()))?
+            .map_err(BackendError::Failed)
     }
 }
 
@@ -237,15 +401,63 @@ impl FirstTokenScorer for LocalModel {
     }
 
     async fn first_tokens(&self, prompt: &Prompt) -> Result<FirstTokens, BackendError> {
-        let (reply, answer) = tokio::sync::oneshot::channel();
-        self.jobs
-            .send(Job {
-                prompt: prompt.clone(),
-                reply,
-            })
-            .map_err(|_| BackendError::Failed("the model thread has stopped".into()))?;
-        answer
-            .await
-            .map_err(|_| BackendError::Failed("the model thread dropped the question".into()))?
+        match self.ask(prompt, Task::FirstTokens).await? {
+            Outcome::FirstTokens(first) => Ok(first),
+            _ => Err(BackendError::Failed(
+                "the model thread answered another question".into(),
+            )),
+        }
+    }
+}
+
+#[async_trait]
+impl Backend for LocalModel {
+    fn name(&self) -> &str {
+        "local"
+    }
+
+    /// Generation under the grammar of `schema` ([`semnav_reason::grammar::gbnf`]).
+    async fn complete(&self, prompt: &Prompt, schema: &Value) -> Result<Reply, BackendError> {
+        let grammar = gbnf(schema).map_err(|e| BackendError::Failed(e.to_string()))?;
+        let task = Task::Generate {
+            grammar,
+            max_tokens: MAX_ANSWER_TOKENS,
+        };
+        match self.ask(prompt, task).await? {
+            Outcome::Generated { text, tokens } => Ok(Reply {
+                text,
+                model: self.name.clone(),
+                tokens: Some(tokens),
+            }),
+            _ => Err(BackendError::Failed(
+                "the model thread answered another question".into(),
+            )),
+        }
+    }
+}
+
+#[async_trait]
+impl AnswerScorer for LocalModel {
+    fn name(&self) -> &str {
+        "local"
+    }
+
+    async fn score(&self, prompt: &Prompt, answers: &[String]) -> Result<Scores, BackendError> {
+        let task = Task::Score {
+            answers: answers.to_vec(),
+        };
+        match self.ask(prompt, task).await? {
+            Outcome::Scores {
+                log_likelihoods,
+                tokens,
+            } => Ok(Scores {
+                log_likelihoods,
+                model: self.name.clone(),
+                tokens: Some(tokens),
+            }),
+            _ => Err(BackendError::Failed(
+                "the model thread answered another question".into(),
+            )),
+        }
     }
 }

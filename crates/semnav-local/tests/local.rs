@@ -4,27 +4,11 @@
 #![cfg(feature = "local")]
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
-use std::path::PathBuf;
+mod common;
 
 use semnav_local::LocalModel;
 use semnav_reason::prompt::Prompt;
 use semnav_reason::yesno::FirstTokenScorer;
-
-fn model_file() -> Option<PathBuf> {
-    let file = std::env::var_os("SEMNAV_MODEL").map(PathBuf::from).or_else(|| {
-        std::env::var_os("HOME")
-            .map(|h| PathBuf::from(h).join(".cache/semnav/models/qwen2.5-coder-1.5b-instruct.gguf"))
-    })?;
-    if file.exists() {
-        Some(file)
-    } else {
-        eprintln!(
-            "skipped: {} is missing; `scripts/fetch-model qwen2.5-coder-1.5b` fetches it (or set SEMNAV_MODEL)",
-            file.display()
-        );
-        None
-    }
-}
 
 fn question(goal: &str) -> Prompt {
     Prompt {
@@ -37,7 +21,7 @@ fn question(goal: &str) -> Prompt {
 
 #[tokio::test]
 async fn first_tokens_are_a_distribution_and_the_cache_changes_nothing() {
-    let Some(file) = model_file() else { return };
+    let Some(file) = common::model_file() else { return };
     let model = LocalModel::load(&file, 2).unwrap();
     let a = model.first_tokens(&question("A")).await.unwrap();
     assert_eq!(a.top.len(), 10);

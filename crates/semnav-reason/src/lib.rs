@@ -11,6 +11,8 @@
 pub mod answer;
 pub mod baseline;
 pub mod decision;
+pub mod grammar;
+pub mod likelihood;
 pub mod openai;
 pub mod prompt;
 pub mod reasoner;

@@ -21,6 +21,11 @@ use crate::decision::{decision_schema, DecisionSpace};
 pub const DEFAULT_SYSTEM_TEMPLATE: &str = include_str!("../templates/system.j2");
 /// The default user template.
 pub const DEFAULT_USER_TEMPLATE: &str = include_str!("../templates/user.j2");
+/// The paper-style system template: the candidates' path metrics only, no descriptions of what lies
+/// around each goal (the prompt design of Barkley et al., kept for comparison).
+pub const PAPER_SYSTEM_TEMPLATE: &str = include_str!("../templates/paper_system.j2");
+/// The paper-style user template.
+pub const PAPER_USER_TEMPLATE: &str = include_str!("../templates/paper_user.j2");
 
 /// Why a prompt could not be built.
 #[derive(Debug, thiserror::Error)]
@@ -62,18 +67,25 @@ impl Default for PromptTemplates {
 }
 
 impl PromptTemplates {
-    /// Templates read from files (either may be `None` for the default).
-    pub fn from_files(system: Option<&Path>, user: Option<&Path>) -> Result<Self, PromptError> {
+    /// The paper-style templates ([`PAPER_SYSTEM_TEMPLATE`], [`PAPER_USER_TEMPLATE`]).
+    pub fn paper() -> Self {
+        PromptTemplates {
+            system: PAPER_SYSTEM_TEMPLATE.to_string(),
+            user: PAPER_USER_TEMPLATE.to_string(),
+        }
+    }
+
+    /// These templates with either part replaced by a file's (`None` keeps it).
+    pub fn with_files(self, system: Option<&Path>, user: Option<&Path>) -> Result<Self, PromptError> {
         let read = |p: &Path| {
             std::fs::read_to_string(p).map_err(|source| PromptError::Io {
                 file: p.display().to_string(),
                 source,
             })
         };
-        let defaults = PromptTemplates::default();
         Ok(PromptTemplates {
-            system: system.map(read).transpose()?.unwrap_or(defaults.system),
-            user: user.map(read).transpose()?.unwrap_or(defaults.user),
+            system: system.map(read).transpose()?.unwrap_or(self.system),
+            user: user.map(read).transpose()?.unwrap_or(self.user),
         })
     }
 }
@@ -164,11 +176,8 @@ pub fn render(templates: &PromptTemplates, input: &PromptInput<'_>) -> Result<Pr
                 .filter_map(|g| g.label.as_ref().map(|l| format!("goal {}: {l}", g.id))),
         )
         .collect();
-    let candidates: Vec<String> = set
-        .candidates
-        .iter()
-        .map(|c| candidate_json(c).to_string())
-        .collect();
+    let paths: Vec<Value> = set.candidates.iter().map(candidate_json).collect();
+    let candidates: Vec<String> = paths.iter().map(Value::to_string).collect();
     let buffers = format!("{:?}", space.buffers_cells);
     let values = context! {
         arena_width_m => scene.arena.size_m[0],
@@ -181,6 +190,7 @@ pub fn render(templates: &PromptTemplates, input: &PromptInput<'_>) -> Result<Pr
         labels => labels,
         instruction => input.instruction.trim(),
         candidates => candidates,
+        paths => minijinja::Value::from_serialize(&paths),
     };
     Ok(Prompt {
         system: render_template("system", &templates.system, &values)?,
@@ -285,6 +295,10 @@ mod tests {
     }
 
     fn prompt_of(s: &Scenario) -> Prompt {
+        prompt_with(s, &PromptTemplates::default())
+    }
+
+    fn prompt_with(s: &Scenario, templates: &PromptTemplates) -> Prompt {
         let mut planner = Planner::new(&s.scene);
         let set = plan_from_start(&mut planner, s);
         let input = PromptInput {
@@ -293,7 +307,7 @@ mod tests {
             instruction: &s.mission[0].instruction,
             candidates: &set,
         };
-        render(&PromptTemplates::default(), &input).unwrap()
+        render(templates, &input).unwrap()
     }
 
     #[test]
@@ -301,6 +315,19 @@ mod tests {
         let p = prompt_of(&example("toxic-spill.yaml"));
         insta::assert_snapshot!("toxic_spill_system", p.system);
         insta::assert_snapshot!("toxic_spill_user", p.user);
+    }
+
+    #[test]
+    fn the_paper_prompt_lists_path_metrics_and_no_surroundings() {
+        let p = prompt_with(&example("toxic-spill.yaml"), &PromptTemplates::paper());
+        insta::assert_snapshot!("toxic_spill_paper_user", p.user);
+        assert!(
+            p.system.contains("\"selected_candidate\""),
+            "the schema: {}",
+            p.system
+        );
+        assert!(!p.user.contains("cm away"), "{}", p.user);
+        assert!(prompt_of(&example("toxic-spill.yaml")).user.contains("cm away"));
     }
 
     #[test]
@@ -363,7 +390,7 @@ mod tests {
             "Do this: {{ instruction }} ({{ candidates | length }} options)",
         )
         .unwrap();
-        let templates = PromptTemplates::from_files(None, Some(&user)).unwrap();
+        let templates = PromptTemplates::default().with_files(None, Some(&user)).unwrap();
         let s = example("low-battery.yaml");
         let mut planner = Planner::new(&s.scene);
         let set = plan_from_start(&mut planner, &s);
@@ -385,7 +412,7 @@ mod tests {
         let e = render(&broken, &input).unwrap_err();
         assert!(e.to_string().starts_with("template system:"), "{e}");
         assert!(matches!(
-            PromptTemplates::from_files(Some(&dir.path().join("nope.j2")), None),
+            PromptTemplates::default().with_files(Some(&dir.path().join("nope.j2")), None),
             Err(PromptError::Io { .. })
         ));
     }

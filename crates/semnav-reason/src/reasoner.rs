@@ -150,7 +150,8 @@ pub fn correction(prompt: &Prompt, previous: &str, error: &str) -> Prompt {
     }
 }
 
-fn prompt_text(prompt: &Prompt, hash: bool) -> String {
+/// The prompt as a record keeps it: system, a blank line, user; or `sha256:<hex>` of that if `hash`.
+pub(crate) fn prompt_text(prompt: &Prompt, hash: bool) -> String {
     let text = format!("{}\n\n{}", prompt.system, prompt.user);
     if hash {
         let digest = Sha256::digest(text.as_bytes());
@@ -195,6 +196,48 @@ pub struct Asked<T> {
     pub attempts: Vec<Attempt>,
     /// Model that answered last, if any did.
     pub model: Option<String>,
+}
+
+/// Call `call` until it answers, at most `policy.max_attempts` times (at least once), each under
+/// `policy.call_deadline`: for scorers, whose answers need no validation. Every call is one [`Attempt`],
+/// an answer recorded as `"{label}: "` and what `describe` says of it.
+pub(crate) async fn call_until_answered<T, F, Fut>(
+    policy: &AskPolicy,
+    label: &str,
+    attempts: &mut Vec<Attempt>,
+    mut call: F,
+    describe: impl Fn(&T) -> (String, Option<TokenUsage>),
+) -> Option<T>
+where
+    F: FnMut() -> Fut,
+    Fut: std::future::Future<Output = Result<T, BackendError>>,
+{
+    for _ in 0..policy.max_attempts.max(1) {
+        let started = Instant::now();
+        let answer = tokio::time::timeout(policy.call_deadline, call())
+            .await
+            .unwrap_or(Err(BackendError::Timeout(policy.call_deadline)));
+        let latency_s = started.elapsed().as_secs_f64();
+        match answer {
+            Ok(value) => {
+                let (text, tokens) = describe(&value);
+                attempts.push(Attempt {
+                    raw_answer: Some(format!("{label}: {text}")),
+                    error: None,
+                    latency_s,
+                    tokens,
+                });
+                return Some(value);
+            }
+            Err(e) => attempts.push(Attempt {
+                raw_answer: None,
+                error: Some(format!("{label}: {e}")),
+                latency_s,
+                tokens: None,
+            }),
+        }
+    }
+    None
 }
 
 /// Ask `backend` with `prompt` until `validate` accepts an answer, at most `max_attempts` calls (at least

@@ -20,7 +20,8 @@ use crate::baseline::Baseline;
 use crate::decision::Decision;
 use crate::prompt::{render_template, Prompt, PromptError};
 use crate::reasoner::{
-    AskPolicy, Attempt, BackendError, DecisionRecord, DecisionRequest, Fallback, Reasoner, TokenUsage,
+    call_until_answered, prompt_text, AskPolicy, Attempt, BackendError, DecisionRecord, DecisionRequest,
+    Fallback, Reasoner, TokenUsage,
 };
 
 /// The goal question's template.
@@ -99,33 +100,16 @@ impl YesNoReasoner {
         attempts: &mut Vec<Attempt>,
         model: &mut Option<String>,
     ) -> Option<f64> {
-        for _ in 0..self.policy.max_attempts.max(1) {
-            let started = Instant::now();
-            let answer = tokio::time::timeout(self.policy.call_deadline, self.scorer.first_tokens(prompt))
-                .await
-                .unwrap_or(Err(BackendError::Timeout(self.policy.call_deadline)));
-            let latency_s = started.elapsed().as_secs_f64();
-            match answer {
-                Ok(first) => {
-                    let odds = first.yes_log_odds();
-                    *model = Some(first.model.clone());
-                    attempts.push(Attempt {
-                        raw_answer: Some(format!("{label}: yes/no log-odds {odds:.3}")),
-                        error: None,
-                        latency_s,
-                        tokens: first.tokens,
-                    });
-                    return Some(odds);
-                }
-                Err(e) => attempts.push(Attempt {
-                    raw_answer: None,
-                    error: Some(format!("{label}: {e}")),
-                    latency_s,
-                    tokens: None,
-                }),
-            }
-        }
-        None
+        let first = call_until_answered(
+            &self.policy,
+            label,
+            attempts,
+            || self.scorer.first_tokens(prompt),
+            |f| (format!("yes/no log-odds {:.3}", f.yes_log_odds()), f.tokens),
+        )
+        .await?;
+        *model = Some(first.model.clone());
+        Some(first.yes_log_odds())
     }
 }
 
@@ -250,7 +234,13 @@ impl Reasoner for YesNoReasoner {
             stage: request.context.stage,
             backend: self.scorer.name().to_string(),
             model,
-            prompt: format!("{SYSTEM}\n\n{}", prompts.join("\n---\n")),
+            prompt: prompt_text(
+                &Prompt {
+                    system: SYSTEM.into(),
+                    user: prompts.join("\n---\n"),
+                },
+                self.policy.hash_prompt,
+            ),
             attempts,
             decision,
             fallback,

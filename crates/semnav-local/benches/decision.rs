@@ -1,0 +1,149 @@
+//! One decision of the embedded default model (the `local` reasoner: one yes/no question per goal, then
+//! one on the buffer) on the paper-size examples, and what reusing the cached prompt prefix saves.
+//!
+//! Run with `cargo bench -p semnav-local --features local --bench decision` (the model file must be in
+//! the user cache: `scripts/fetch-model`; `SEMNAV_MODEL` names another). Benchmarks:
+//! - `toxic-spill/stage-1`: the two-goal toxic decision, each iteration after a different prompt (the
+//!   cache holds nothing of it): a cold decision.
+//! - `two-stage/stage-2-warm`: the second stage's decision right after the first stage's (as in a
+//!   mission: the shared prefix is cached) against `two-stage/stage-2-cold`: the same decision after an
+//!   unrelated prompt. Their ratio is what prefix reuse saves.
+#![cfg(feature = "local")]
+#![allow(clippy::unwrap_used, clippy::expect_used, missing_docs)]
+
+use std::path::{Path, PathBuf};
+use std::time::{Duration, Instant};
+
+use criterion::{criterion_group, criterion_main, Criterion};
+
+use semnav_core::candidates::{plan_candidates, CandidateSet};
+use semnav_core::planner::Planner;
+use semnav_core::scenario::{self, ParseOptions, Scenario};
+use semnav_local::catalog;
+use semnav_local::LocalModel;
+use semnav_reason::prompt::{Prompt, PromptInput};
+use semnav_reason::reasoner::{AskPolicy, DecisionContext, DecisionRequest, Reasoner};
+use semnav_reason::yesno::{FirstTokenScorer, YesNoReasoner};
+
+fn example(name: &str) -> Scenario {
+    let file = Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("../../examples/{name}.yaml"));
+    scenario::load(&file, &ParseOptions::default()).unwrap()
+}
+
+/// The candidates of every stage, each from the goal the previous stage expects.
+fn stages(s: &Scenario) -> Vec<CandidateSet> {
+    let mut planner = Planner::new(&s.scene);
+    let mut from = s.scene.robot.pose.position;
+    let mut reached: Vec<String> = Vec::new();
+    let mut sets = Vec::new();
+    for stage in &s.mission {
+        let goals = s.scene.goals.iter().filter(|g| !reached.contains(&g.id));
+        sets.push(plan_candidates(&mut planner, &s.scene, &s.planner, from, goals));
+        let goal = &stage.expect.as_ref().unwrap().goal;
+        from = s.scene.goal(goal).unwrap().position;
+        reached.push(goal.clone());
+    }
+    sets
+}
+
+fn request<'a>(s: &'a Scenario, sets: &'a [CandidateSet], stage: usize) -> DecisionRequest<'a> {
+    DecisionRequest {
+        context: DecisionContext {
+            scenario: &s.name,
+            stage: stage + 1,
+        },
+        input: PromptInput {
+            scene: &s.scene,
+            context: s.context.as_deref(),
+            instruction: &s.mission[stage].instruction,
+            candidates: &sets[stage],
+        },
+    }
+}
+
+/// A prompt that shares nothing with the decisions', so the cache holds none of their prefix.
+fn unrelated(k: u64) -> Prompt {
+    Prompt {
+        system: format!("Count {k}."),
+        user: "Say yes.".into(),
+    }
+}
+
+fn bench(c: &mut Criterion) {
+    let file: PathBuf = match catalog::resolve(None) {
+        Ok(f) if f.path.exists() => f.path,
+        Ok(f) => {
+            eprintln!("skipped: {} is missing; {}", f.path.display(), f.fetch_hint());
+            return;
+        }
+        Err(e) => {
+            eprintln!("skipped: {e}");
+            return;
+        }
+    };
+    let threads = std::thread::available_parallelism().map_or(1, usize::from);
+    let model = LocalModel::load(&file, threads).unwrap();
+    let reasoner = YesNoReasoner::new("local", Box::new(model.clone()), AskPolicy::default());
+    let runtime = tokio::runtime::Builder::new_current_thread()
+        .enable_all()
+        .build()
+        .unwrap();
+    let decide = |r: &DecisionRequest<'_>| {
+        let record = runtime.block_on(reasoner.decide(r)).unwrap();
+        assert!(
+            record.decision.is_some() && record.fallback.is_none(),
+            "{record:?}"
+        );
+    };
+    let evict = |k: u64| {
+        runtime.block_on(model.first_tokens(&unrelated(k))).unwrap();
+    };
+
+    let mut group = c.benchmark_group("decision");
+    group.sample_size(10).measurement_time(Duration::from_secs(60));
+    let toxic = example("toxic-spill");
+    let toxic_sets = stages(&toxic);
+    group.bench_function("toxic-spill/stage-1", |b| {
+        b.iter_custom(|iters| {
+            let mut total = Duration::ZERO;
+            for k in 0..iters {
+                evict(k);
+                let started = Instant::now();
+                decide(&request(&toxic, &toxic_sets, 0));
+                total += started.elapsed();
+            }
+            total
+        });
+    });
+    let two = example("two-stage");
+    let two_sets = stages(&two);
+    group.bench_function("two-stage/stage-2-warm", |b| {
+        b.iter_custom(|iters| {
+            let mut total = Duration::ZERO;
+            for _ in 0..iters {
+                decide(&request(&two, &two_sets, 0));
+                let started = Instant::now();
+                decide(&request(&two, &two_sets, 1));
+                total += started.elapsed();
+            }
+            total
+        });
+    });
+    group.bench_function("two-stage/stage-2-cold", |b| {
+        b.iter_custom(|iters| {
+            let mut total = Duration::ZERO;
+            for k in 0..iters {
+                decide(&request(&two, &two_sets, 0));
+                evict(k);
+                let started = Instant::now();
+                decide(&request(&two, &two_sets, 1));
+                total += started.elapsed();
+            }
+            total
+        });
+    });
+    group.finish();
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);

@@ -1,0 +1,132 @@
+//! The default model on the example scenarios: with the `local` reasoner (yes/no likelihoods) it makes
+//! the expected choice in every stage of every example, goal and buffer; under the decision grammar
+//! (`local-grammar`) every answer it writes is valid on the first try. Skips, naming the command that
+//! fetches the model, when the file is missing.
+#![cfg(feature = "local")]
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
+mod common;
+
+use std::path::Path;
+
+use semnav_core::candidates::{plan_candidates, CandidateSet};
+use semnav_core::planner::Planner;
+use semnav_core::scenario::{self, ParseOptions, Scenario};
+use semnav_local::LocalModel;
+use semnav_reason::prompt::{PromptInput, PromptTemplates};
+use semnav_reason::reasoner::{
+    AskPolicy, DecisionContext, DecisionRecord, DecisionRequest, Fallback, ModelReasoner, Reasoner,
+};
+use semnav_reason::yesno::YesNoReasoner;
+
+fn examples() -> Vec<Scenario> {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples");
+    let mut paths: Vec<_> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .collect();
+    paths.sort();
+    paths
+        .iter()
+        .map(|p| scenario::load(p, &ParseOptions::default()).unwrap())
+        .collect()
+}
+
+/// Every stage's decision by `reasoner`, each stage planned from the goal the previous one expects.
+async fn decide_all(reasoner: &dyn Reasoner, s: &Scenario) -> Vec<(CandidateSet, DecisionRecord)> {
+    let mut planner = Planner::new(&s.scene);
+    let mut from = s.scene.robot.pose.position;
+    let mut reached: Vec<String> = Vec::new();
+    let mut out = Vec::new();
+    for (k, stage) in s.mission.iter().enumerate() {
+        let goals = s.scene.goals.iter().filter(|g| !reached.contains(&g.id));
+        let set = plan_candidates(&mut planner, &s.scene, &s.planner, from, goals);
+        let request = DecisionRequest {
+            context: DecisionContext {
+                scenario: &s.name,
+                stage: k + 1,
+            },
+            input: PromptInput {
+                scene: &s.scene,
+                context: s.context.as_deref(),
+                instruction: &stage.instruction,
+                candidates: &set,
+            },
+        };
+        let record = reasoner.decide(&request).await.unwrap();
+        let goal = &stage.expect.as_ref().unwrap().goal;
+        from = s.scene.goal(goal).unwrap().position;
+        reached.push(goal.clone());
+        out.push((set, record));
+    }
+    out
+}
+
+fn policy() -> AskPolicy {
+    AskPolicy {
+        fallback: Fallback::Stop,
+        ..AskPolicy::default()
+    }
+}
+
+#[tokio::test]
+async fn the_default_model_makes_the_expected_choice_in_every_stage_of_every_example() {
+    let Some(file) = common::model_file() else { return };
+    let model = LocalModel::load(&file, 2).unwrap();
+    let reasoner = YesNoReasoner::new("local", Box::new(model), policy());
+    let mut wrong = Vec::new();
+    for s in examples() {
+        for (k, (set, record)) in decide_all(&reasoner, &s).await.into_iter().enumerate() {
+            let expect = s.mission[k].expect.as_ref().unwrap();
+            let d = record
+                .decision
+                .as_ref()
+                .expect("no fallback with a working model");
+            let chosen = &set.candidates[d.candidate];
+            let buffer_ok = expect.buffer_cells.is_none_or(|b| b == d.buffer_cells);
+            if chosen.goal_id != expect.goal || !buffer_ok {
+                wrong.push(format!(
+                    "{} stage {}: chose goal {} buffer {}, expected {:?}; {:?}",
+                    s.name,
+                    k + 1,
+                    chosen.goal_id,
+                    d.buffer_cells,
+                    expect,
+                    record
+                        .attempts
+                        .iter()
+                        .map(|a| a.raw_answer.clone())
+                        .collect::<Vec<_>>()
+                ));
+            }
+            assert_eq!(record.model.as_deref(), Some("qwen2.5-coder-1.5b-instruct"));
+        }
+    }
+    assert!(wrong.is_empty(), "{wrong:#?}");
+}
+
+#[tokio::test]
+async fn grammar_constrained_answers_are_valid_on_the_first_try_on_every_example() {
+    let Some(file) = common::model_file() else { return };
+    let model = LocalModel::load(&file, 2).unwrap();
+    let reasoner = ModelReasoner::new(Box::new(model), PromptTemplates::default(), policy());
+    for s in examples() {
+        for (k, (_, record)) in decide_all(&reasoner, &s).await.into_iter().enumerate() {
+            assert!(
+                record.decision.is_some() && record.fallback.is_none(),
+                "{} stage {}: {record:?}",
+                s.name,
+                k + 1
+            );
+            assert_eq!(
+                record.attempts.len(),
+                1,
+                "{} stage {}: {:?}",
+                s.name,
+                k + 1,
+                record.attempts
+            );
+            assert!(record.attempts[0].error.is_none());
+        }
+    }
+}

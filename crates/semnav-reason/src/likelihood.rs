@@ -1,0 +1,159 @@
+//! The likelihood-scoring reasoner (as in SayCan): instead of letting the model write an answer, write
+//! every admissible answer (each candidate with each allowed buffer, in the layout the decision grammar
+//! generates) and ask the model how likely it finds each after the decision prompt; the likeliest wins.
+//! Valid by construction, and one call per decision.
+//!
+//! Small models are position-biased when scoring whole answers (the notes saw index 0 win almost
+//! always); the record keeps every answer's score so that can be measured.
+
+use std::time::Instant;
+
+use async_trait::async_trait;
+
+use semnav_core::candidates::CandidateSet;
+
+use crate::baseline::Baseline;
+use crate::decision::{Decision, DecisionSpace, MODE_CANDIDATE};
+use crate::prompt::{render, Prompt, PromptError, PromptTemplates};
+use crate::reasoner::{
+    call_until_answered, prompt_text, AskPolicy, BackendError, DecisionRecord, DecisionRequest, Fallback,
+    Reasoner, TokenUsage,
+};
+
+/// The log-likelihoods of some answers.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Scores {
+    /// One per answer, in the answers' order, natural log.
+    pub log_likelihoods: Vec<f64>,
+    /// The model that scored.
+    pub model: String,
+    /// Token usage, if reported.
+    pub tokens: Option<TokenUsage>,
+}
+
+/// Anything that can score whole answers to a prompt.
+#[async_trait]
+pub trait AnswerScorer: Send + Sync {
+    /// Short name for records.
+    fn name(&self) -> &str;
+    /// The log-likelihood of each of `answers` as the reply to `prompt`.
+    async fn score(&self, prompt: &Prompt, answers: &[String]) -> Result<Scores, BackendError>;
+}
+
+/// A decision as the decision grammar ([`crate::grammar::gbnf`] of the decision schema) writes it.
+pub fn compact_answer(decision: &Decision) -> String {
+    format!(
+        r#"{{"mode": "{MODE_CANDIDATE}", "selected_candidate": {}, "buffer": {}}}"#,
+        decision.candidate, decision.buffer_cells
+    )
+}
+
+/// Every admissible decision of `space`, candidate by candidate, buffers ascending.
+pub fn admissible(space: &DecisionSpace) -> Vec<Decision> {
+    (0..space.candidates)
+        .flat_map(|candidate| {
+            space.buffers_cells.iter().map(move |&buffer_cells| Decision {
+                candidate,
+                buffer_cells,
+                reason: None,
+            })
+        })
+        .collect()
+}
+
+/// The likelihood-scoring reasoner.
+pub struct LikelihoodReasoner {
+    name: String,
+    scorer: Box<dyn AnswerScorer>,
+    templates: PromptTemplates,
+    policy: AskPolicy,
+}
+
+impl LikelihoodReasoner {
+    /// A reasoner called `name` asking `scorer` with the decision prompt of `templates`.
+    pub fn new(
+        name: &str,
+        scorer: Box<dyn AnswerScorer>,
+        templates: PromptTemplates,
+        policy: AskPolicy,
+    ) -> Self {
+        LikelihoodReasoner {
+            name: name.to_string(),
+            scorer,
+            templates,
+            policy,
+        }
+    }
+}
+
+#[async_trait]
+impl Reasoner for LikelihoodReasoner {
+    fn name(&self) -> &str {
+        &self.name
+    }
+
+    async fn decide(&self, request: &DecisionRequest<'_>) -> Result<DecisionRecord, PromptError> {
+        let started = Instant::now();
+        let set: &CandidateSet = request.input.candidates;
+        let prompt = render(&self.templates, &request.input)?;
+        let options = admissible(&DecisionSpace::of(set));
+        let answers: Vec<String> = options.iter().map(compact_answer).collect();
+        let mut attempts = Vec::new();
+        let scores = if options.is_empty() {
+            None
+        } else {
+            call_until_answered(
+                &self.policy,
+                &format!("{} answers", answers.len()),
+                &mut attempts,
+                || self.scorer.score(&prompt, &answers),
+                |s| (describe(&options, &s.log_likelihoods), s.tokens),
+            )
+            .await
+        };
+        let best = scores.as_ref().and_then(|s| {
+            s.log_likelihoods
+                .iter()
+                .enumerate()
+                .max_by(|a, b| a.1.total_cmp(b.1))
+                .map(|(k, _)| k)
+        });
+        let (decision, fallback) = match best {
+            Some(k) => (
+                Some(Decision {
+                    reason: Some("the likeliest admissible answer".into()),
+                    ..options[k].clone()
+                }),
+                None,
+            ),
+            None => (
+                match self.policy.fallback {
+                    Fallback::Safest => Baseline::Safest.decide(set, 0),
+                    Fallback::Stop => None,
+                },
+                Some(self.policy.fallback),
+            ),
+        };
+        Ok(DecisionRecord {
+            scenario: request.context.scenario.to_string(),
+            stage: request.context.stage,
+            backend: self.scorer.name().to_string(),
+            model: scores.map(|s| s.model),
+            prompt: prompt_text(&prompt, self.policy.hash_prompt),
+            attempts,
+            decision,
+            fallback,
+            latency_s: started.elapsed().as_secs_f64(),
+        })
+    }
+}
+
+/// Every answer's log-likelihood, for the record: `candidate 0 buffer 0: -3.210; ...`.
+fn describe(options: &[Decision], log_likelihoods: &[f64]) -> String {
+    options
+        .iter()
+        .zip(log_likelihoods)
+        .map(|(d, lp)| format!("candidate {} buffer {}: {lp:.3}", d.candidate, d.buffer_cells))
+        .collect::<Vec<_>>()
+        .join("; ")
+}
