@@ -160,6 +160,8 @@ fn decide_with_baselines_stage_by_stage() {
     let o = semnav(&[
         "decide",
         &file,
+        "--reasoner",
+        "shortest",
         "--stage",
         "2",
         "--json",
@@ -176,7 +178,7 @@ fn decide_with_baselines_stage_by_stage() {
         "one record per decided stage: 1, then 1 and 2"
     );
 
-    let o = semnav(&["decide", &file, "--stage", "3"]);
+    let o = semnav(&["decide", &file, "--reasoner", "shortest", "--stage", "3"]);
     assert_eq!(o.status.code(), Some(2));
     let o = semnav(&["decide", &file, "--reasoner", "oracle"]);
     assert_eq!(o.status.code(), Some(2));
@@ -223,11 +225,17 @@ fn decide_replays_a_log_through_validation() {
 
 #[test]
 fn run_scores_a_mission_on_the_simulator() {
-    let o = semnav(&["run", &example("course-1.yaml")]);
+    let o = semnav(&["run", &example("course-1.yaml"), "--reasoner", "shortest"]);
     assert!(o.status.success(), "{}", stdout(&o));
     assert!(stdout(&o).contains("; reached G; walked 88 cm"), "{}", stdout(&o));
     // The classical baseline ignores the semantics: it takes the nearer, crowded goal and fails.
-    let o = semnav(&["run", &example("crowded-goal.yaml"), "--json"]);
+    let o = semnav(&[
+        "run",
+        &example("crowded-goal.yaml"),
+        "--reasoner",
+        "shortest",
+        "--json",
+    ]);
     assert_eq!(o.status.code(), Some(1));
     let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     assert_eq!(v["summary"]["success"], false);
@@ -321,7 +329,15 @@ fn run_replays_a_model_log_and_its_own_run_log_with_the_same_outcome() {
 
 #[test]
 fn run_in_raw_and_astar_modes() {
-    let o = semnav(&["run", &example("course-2.yaml"), "--mode", "raw", "--json"]);
+    let o = semnav(&[
+        "run",
+        &example("course-2.yaml"),
+        "--mode",
+        "raw",
+        "--reasoner",
+        "shortest",
+        "--json",
+    ]);
     assert!(o.status.success(), "{}", stderr(&o));
     let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     assert_eq!(v["run"]["mode"], "raw");
@@ -496,7 +512,14 @@ fn eval_runs_a_directory_of_scenarios_and_the_papers_protocol() {
     assert!(md.contains("| crowded-goal | safest | 2 | 100 % |"), "{md}");
 
     let out = dir.path().join("paper");
-    let o = semnav(&["eval", "paper", "--out", out.to_str().unwrap()]);
+    let o = semnav(&[
+        "eval",
+        "paper",
+        "--reasoner",
+        "shortest",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
     assert!(o.status.success(), "{}", stderr(&o));
     let md = stdout(&o);
     assert!(md.contains("## Ours next to the paper's"), "{md}");
@@ -515,9 +538,47 @@ fn eval_runs_a_directory_of_scenarios_and_the_papers_protocol() {
     let o = semnav(&[
         "eval",
         bare.to_str().unwrap(),
+        "--reasoner",
+        "shortest",
         "--out",
         dir.path().join("x").to_str().unwrap(),
     ]);
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains("stage 1 has no expect"), "{}", stderr(&o));
+}
+
+/// The README's main job with nothing configured: the embedded default model decides every stage of the
+/// two-stage mission, and each decision line names its latency and the model. Skips (naming the fetch
+/// command) without the model file, unless `SEMNAV_REQUIRE_MODEL=1`.
+#[test]
+fn the_main_job_runs_the_two_stage_mission_on_the_default_local_model() {
+    let file = semnav_local::catalog::resolve(None).unwrap();
+    if !file.path.exists() {
+        assert!(
+            std::env::var_os("SEMNAV_REQUIRE_MODEL").is_none_or(|v| v != "1"),
+            "SEMNAV_REQUIRE_MODEL=1 and {} is missing",
+            file.path.display()
+        );
+        eprintln!(
+            "skipped: {} is missing; {}",
+            file.path.display(),
+            file.fetch_hint()
+        );
+        return;
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let png = dir.path().join("run.png");
+    let o = semnav(&["run", &example("two-stage.yaml"), "--png", png.to_str().unwrap()]);
+    let out = stdout(&o);
+    assert!(o.status.success(), "{out}{}", stderr(&o));
+    assert!(out.contains("two-stage in hybrid mode with local"), "{out}");
+    for stage in ["stage 1: chose", "stage 2: chose"] {
+        let line = out.lines().find(|l| l.starts_with(stage)).unwrap();
+        assert!(line.contains(" s by qwen2.5-coder-1.5b-instruct;"), "{line}");
+    }
+    assert!(
+        out.contains("expected F: held") && out.contains("mission: success"),
+        "{out}"
+    );
+    assert!(png.exists());
 }

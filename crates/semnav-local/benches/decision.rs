@@ -18,7 +18,8 @@ use criterion::{criterion_group, criterion_main, Criterion};
 
 use semnav_core::candidates::{plan_candidates, CandidateSet};
 use semnav_core::planner::Planner;
-use semnav_core::scenario::{self, ParseOptions, Scenario};
+use semnav_core::scenario::{self, ParseOptions};
+use semnav_core::scene::Scenario;
 use semnav_local::catalog;
 use semnav_local::LocalModel;
 use semnav_reason::prompt::{Prompt, PromptInput};

@@ -127,6 +127,15 @@ struct Session<'m> {
     name: String,
 }
 
+/// llama.cpp's backend: initialised once per process (a second `init` is an error), shared by every model.
+fn backend() -> Result<&'static LlamaBackend, String> {
+    static BACKEND: std::sync::OnceLock<Result<LlamaBackend, String>> = std::sync::OnceLock::new();
+    BACKEND
+        .get_or_init(|| LlamaBackend::init().map_err(|e| e.to_string()))
+        .as_ref()
+        .map_err(Clone::clone)
+}
+
 fn worker(
     path: &Path,
     threads: i32,
@@ -136,9 +145,9 @@ fn worker(
 ) {
     // llama.cpp's own log lines would drown the command's output.
     llama_cpp_2::send_logs_to_tracing(llama_cpp_2::LogOptions::default().with_logs_enabled(false));
-    let setup = || -> Result<(LlamaBackend, LlamaModel), String> {
-        let backend = LlamaBackend::init().map_err(|e| e.to_string())?;
-        let model = LlamaModel::load_from_file(&backend, path, &LlamaModelParams::default())
+    let setup = || -> Result<(&'static LlamaBackend, LlamaModel), String> {
+        let backend = backend()?;
+        let model = LlamaModel::load_from_file(backend, path, &LlamaModelParams::default())
             .map_err(|e| format!("cannot load the model: {e}"))?;
         Ok((backend, model))
     };
@@ -159,7 +168,7 @@ fn worker(
         .map_err(|e| format!("the model has no chat template: {e}"))
         .and_then(|template| {
             let context = model
-                .new_context(&backend, params)
+                .new_context(backend, params)
                 .map_err(|e| format!("cannot create a context: {e}"))?;
             Ok(Session {
                 model: &model,

@@ -11,7 +11,8 @@ use std::path::Path;
 
 use semnav_core::candidates::{plan_candidates, CandidateSet};
 use semnav_core::planner::Planner;
-use semnav_core::scenario::{self, ParseOptions, Scenario};
+use semnav_core::scenario::{self, ParseOptions};
+use semnav_core::scene::Scenario;
 use semnav_local::LocalModel;
 use semnav_reason::prompt::{PromptInput, PromptTemplates};
 use semnav_reason::reasoner::{
@@ -99,7 +100,9 @@ async fn the_default_model_makes_the_expected_choice_in_every_stage_of_every_exa
                         .collect::<Vec<_>>()
                 ));
             }
-            assert_eq!(record.model.as_deref(), Some("qwen2.5-coder-1.5b-instruct"));
+            if !record.attempts.is_empty() {
+                assert_eq!(record.model.as_deref(), Some("qwen2.5-coder-1.5b-instruct"));
+            }
         }
     }
     assert!(wrong.is_empty(), "{wrong:#?}");

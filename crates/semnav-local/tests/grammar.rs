@@ -4,7 +4,7 @@
 //! it lets through must parse and validate. Needs only the model's vocabulary. Skips, naming the command
 //! that fetches the model, when the file is missing.
 #![cfg(feature = "local")]
-#![allow(clippy::unwrap_used, clippy::expect_used)]
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
 mod common;
 
@@ -24,8 +24,9 @@ use semnav_reason::answer::parse_decision;
 use semnav_reason::decision::{decision_schema, DecisionSpace};
 use semnav_reason::grammar::gbnf;
 
-/// Answers drawn per decision space.
-const DRAWS: usize = 4;
+/// Answers drawn per decision space (each token costs llama.cpp a grammar check of the whole 151k-token
+/// vocabulary, ~30 ms).
+const DRAWS: usize = 1;
 /// Most tokens an answer may take before the test calls it runaway.
 const MAX_TOKENS: usize = 64;
 

@@ -1,9 +1,15 @@
-//! The decomposed yes/no reasoner: instead of asking a small model to pick an index from a list, ask one
-//! short question per goal ("does going to goal B satisfy the mission?") with that goal's surroundings in
-//! plain words, and compare the likelihoods of "yes"; then one question on the buffer for the chosen goal.
-//! Measured on this machine's notes as both the most accurate and the fastest way for 0.5-1.5B models;
-//! the decision is valid by construction (only existing candidates can come out), and one question per
-//! goal cannot favour a list position.
+//! The decomposed yes/no reasoner: instead of asking a small model to pick an index from a list, ask
+//! short questions per goal with that goal's surroundings in plain words, and compare the likelihoods of
+//! "yes"; then one question on the buffer for the chosen goal. The decision is valid by construction
+//! (only existing candidates can come out), and one question per goal cannot favour a list position.
+//!
+//! Each goal is asked twice, "does going to goal B satisfy the mission?" and "... go against the
+//! mission?", and scored by the first log-odds of yes less the second's: a small model's leaning to
+//! answer yes to a wording, or about a goal letter, cancels. Measured with Qwen2.5-Coder-1.5B on 60
+//! generated two-goal scenarios (toxic, battery, crowded; labelled and described): 56/60 with the pair,
+//! 51-53/60 with the first question alone. The buffer question asks only whether the mission asks for
+//! distance from obstacles: 21/21 on sequential second stages, where a question about the path's
+//! clearance and extra length was answered yes every time (11/21).
 //!
 //! Any [`FirstTokenScorer`] can answer (the OpenAI-compatible backend with `logprobs`; an embedded model
 //! later). Each question is one [`Attempt`] in the record, its raw answer the yes and no log
@@ -26,6 +32,8 @@ use crate::reasoner::{
 
 /// The goal question's template.
 pub const GOAL_TEMPLATE: &str = include_str!("../templates/yesno_goal.j2");
+/// The goal question's negated twin.
+pub const GOAL_AGAINST_TEMPLATE: &str = include_str!("../templates/yesno_goal_against.j2");
 /// The buffer question's template.
 pub const BUFFER_TEMPLATE: &str = include_str!("../templates/yesno_buffer.j2");
 /// The system message of every question.
@@ -120,25 +128,9 @@ fn render(template: &str, values: minijinja::Value) -> Result<Prompt, PromptErro
     })
 }
 
-fn cm(metres: f64) -> i64 {
-    (metres * 100.0).round() as i64
-}
-
-/// The buffer question for the goal's tightest candidate against its widest one, if they differ.
-fn buffer_question(instruction: &str, tight: &Candidate, wide: &Candidate) -> Result<Prompt, PromptError> {
-    let (t, w) = (&tight.metrics, &wide.metrics);
-    render(
-        BUFFER_TEMPLATE,
-        context! {
-            instruction => instruction.trim(),
-            goal => tight.goal_id.clone(),
-            clearance_cm => t.min_clearance_m.map_or(100, cm),
-            gap_cm => t.narrowest_passage.map(|p| cm(p.width_m)),
-            buffer_cm => cm(wide.buffer_m - tight.buffer_m),
-            longer_cm => cm((w.length_m - t.length_m).max(0.0)),
-            wide_clearance_cm => w.min_clearance_m.map(cm),
-        },
-    )
+/// The buffer question: does the mission ask for distance from obstacles?
+fn buffer_question(instruction: &str) -> Result<Prompt, PromptError> {
+    render(BUFFER_TEMPLATE, context! { instruction => instruction.trim() })
 }
 
 fn surroundings(c: &Candidate) -> &str {
@@ -169,25 +161,33 @@ impl Reasoner for YesNoReasoner {
         }
         let mut best: Option<(&Candidate, f64)> = None;
         let mut failed = false;
-        for c in &goals {
-            let prompt = render(
-                GOAL_TEMPLATE,
-                context! {
-                    context => request.input.context.map(str::trim),
-                    instruction => instruction.trim(),
-                    goal => c.goal_id.clone(),
-                    label => c.goal_label.clone(),
-                    surroundings => surroundings(c),
-                },
-            )?;
-            let odds = self
-                .ask(&format!("goal {}", c.goal_id), &prompt, &mut attempts, &mut model)
-                .await;
-            prompts.push(prompt.user);
-            match odds {
-                Some(o) if best.is_none_or(|(_, b)| o > b) => best = Some((c, o)),
-                Some(_) => {}
-                None => failed = true,
+        if let [only] = goals[..] {
+            // One goal: nothing to ask.
+            best = Some((only, 0.0));
+        }
+        for c in goals.iter().filter(|_| goals.len() > 1) {
+            let values = context! {
+                context => request.input.context.map(str::trim),
+                instruction => instruction.trim(),
+                goal => c.goal_id.clone(),
+                label => c.goal_label.clone(),
+                surroundings => surroundings(c),
+            };
+            let mut score = 0.0;
+            for (template, sign, wording) in [
+                (GOAL_TEMPLATE, 1.0, "satisfies"),
+                (GOAL_AGAINST_TEMPLATE, -1.0, "goes against"),
+            ] {
+                let prompt = render(template, values.clone())?;
+                let label = format!("goal {} {wording} the mission", c.goal_id);
+                match self.ask(&label, &prompt, &mut attempts, &mut model).await {
+                    Some(o) => score += sign * o,
+                    None => failed = true,
+                }
+                prompts.push(prompt.user);
+            }
+            if best.is_none_or(|(_, b)| score > b) {
+                best = Some((c, score));
             }
         }
         let mut decision = match (failed, best) {
@@ -207,7 +207,7 @@ impl Reasoner for YesNoReasoner {
                 .filter(|c| c.goal_id == tight.goal_id)
                 .max_by_key(|c| c.buffer_cells);
             if let Some(wide) = wide.filter(|w| w.buffer_cells > tight.buffer_cells) {
-                let prompt = buffer_question(instruction, tight, wide)?;
+                let prompt = buffer_question(instruction)?;
                 let label = format!("buffer {} for goal {}", wide.buffer_cells, tight.goal_id);
                 let odds = self.ask(&label, &prompt, &mut attempts, &mut model).await;
                 prompts.push(prompt.user);

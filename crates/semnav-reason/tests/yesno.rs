@@ -54,7 +54,7 @@ async fn the_likeliest_yes_wins_and_the_buffer_is_asked_for_that_goal() {
     // The buffer question says yes; goal B's question a clear yes; goal A's a clear no.
     Mock::given(method("POST"))
         .and(path("/v1/chat/completions"))
-        .and(body_string_contains("Should the robot keep"))
+        .and(body_string_contains("keep a distance from obstacles"))
         .respond_with(ResponseTemplate::new(200).set_body_json(logprobs(-0.2, -1.8)))
         .with_priority(1)
         .mount(&server)
@@ -89,12 +89,22 @@ async fn the_likeliest_yes_wins_and_the_buffer_is_asked_for_that_goal() {
     let chosen = &set.candidates[d.candidate];
     assert_eq!((chosen.goal_id.as_str(), d.buffer_cells), ("B", 10), "{r:?}");
     assert_eq!(chosen.buffer_cells, d.buffer_cells, "a candidate that exists");
-    assert_eq!(r.attempts.len(), 3, "two goals and one buffer question");
-    assert!(r.attempts[0]
-        .raw_answer
-        .as_deref()
-        .unwrap()
-        .starts_with("goal A: yes/no log-odds -1.8"));
+    assert_eq!(r.attempts.len(), 5, "two questions per goal, one on the buffer");
+    let answers: Vec<&str> = r
+        .attempts
+        .iter()
+        .map(|a| a.raw_answer.as_deref().unwrap())
+        .collect();
+    assert_eq!(
+        answers,
+        [
+            "goal A satisfies the mission: yes/no log-odds -1.800",
+            "goal A goes against the mission: yes/no log-odds -1.800",
+            "goal B satisfies the mission: yes/no log-odds 2.400",
+            "goal B goes against the mission: yes/no log-odds -1.800",
+            "buffer 10 for goal B: yes/no log-odds 1.600",
+        ]
+    );
     assert_eq!(
         (r.model.as_deref(), r.backend.as_str(), r.fallback),
         (Some("served-model"), "openai", None)
@@ -130,5 +140,43 @@ async fn the_likeliest_yes_wins_and_the_buffer_is_asked_for_that_goal() {
             .contains("no top_logprobs"),
         "{:?}",
         r.attempts[0]
+    );
+}
+
+#[tokio::test]
+async fn a_single_goal_is_not_asked_about_only_its_buffer_is() {
+    let file = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/course-1.yaml");
+    let s = scenario::load(&file, &ParseOptions::default()).unwrap();
+    let mut planner = Planner::new(&s.scene);
+    let set = plan_from_start(&mut planner, &s);
+    let server = MockServer::start().await;
+    // The buffer question says no.
+    Mock::given(method("POST"))
+        .respond_with(ResponseTemplate::new(200).set_body_json(logprobs(-2.0, -0.2)))
+        .mount(&server)
+        .await;
+    let request = DecisionRequest {
+        context: DecisionContext {
+            scenario: &s.name,
+            stage: 1,
+        },
+        input: PromptInput {
+            scene: &s.scene,
+            context: s.context.as_deref(),
+            instruction: &s.mission[0].instruction,
+            candidates: &set,
+        },
+    };
+    let r = reasoner(&server, Fallback::Stop).decide(&request).await.unwrap();
+    assert_eq!(r.attempts.len(), 1, "{:?}", r.attempts);
+    assert!(r.attempts[0]
+        .raw_answer
+        .as_deref()
+        .unwrap()
+        .starts_with("buffer 10 for goal G"));
+    let d = r.decision.unwrap();
+    assert_eq!(
+        (set.candidates[d.candidate].goal_id.as_str(), d.buffer_cells),
+        ("G", 0)
     );
 }
