@@ -57,3 +57,36 @@ async fn first_tokens_are_a_distribution_and_the_cache_changes_nothing() {
     let drift = (a.yes_log_odds() - again.yes_log_odds()).abs();
     assert!(drift < 0.15, "{drift}: {:?} vs {:?}", a.top, again.top);
 }
+
+#[tokio::test]
+async fn whole_answers_are_scored_and_a_shared_start_changes_nothing() {
+    use semnav_reason::likelihood::AnswerScorer;
+    let Some(file) = common::model_file() else { return };
+    let model = LocalModel::load(&file, 2).unwrap();
+    let prompt = Prompt {
+        system: "Answer with one JSON object.".into(),
+        user: r#"Write {"colour": "blue"} exactly."#.into(),
+    };
+    let answers: Vec<String> = [
+        r#"{"colour": "blue"}"#,
+        r#"{"colour": "green"}"#,
+        r#"{"colour": "blue"} and more"#,
+    ]
+    .into_iter()
+    .map(String::from)
+    .collect();
+    let first = model.score(&prompt, &answers).await.unwrap();
+    assert_eq!(first.log_likelihoods.len(), 3);
+    assert!(first.log_likelihoods.iter().all(|lp| *lp < 0.0), "{first:?}");
+    let [blue, green, longer] = first.log_likelihoods[..] else {
+        unreachable!()
+    };
+    assert!(blue > green && blue > longer, "{first:?}");
+    // Scored alone (nothing reused from an answer before it), blue gets the same likelihood up to
+    // llama.cpp's summation order.
+    let alone = model.score(&prompt, &answers[..1]).await.unwrap();
+    assert!(
+        (alone.log_likelihoods[0] - blue).abs() < 0.2,
+        "{alone:?} vs {first:?}"
+    );
+}
