@@ -147,12 +147,13 @@ fn print(
         None => record.backend.clone(),
     };
     println!(
-        "{who} chose candidate {} (goal {}) with buffer {} cells in {:.3} s, {} retries{}",
+        "{who} chose candidate {} (goal {}) with buffer {} cells in {:.3} s, {} call(s), {} failed or rejected{}",
         decision.candidate,
         chosen.goal_id,
         decision.buffer_cells,
         record.latency_s,
-        record.retries(),
+        record.attempts.len(),
+        record.attempts.iter().filter(|a| a.error.is_some()).count(),
         record
             .fallback
             .map_or(String::new(), |f| format!(", fallback {f:?}")),
