@@ -25,7 +25,7 @@ use crate::BadInput;
 pub struct DecideArgs {
     /// The scenario file.
     scenario: PathBuf,
-    /// Who decides: `local` (the embedded model, one yes/no question per goal scored by likelihood; the
+    /// Who decides: `local` (the embedded model, yes/no questions per goal scored by likelihood; the
     /// default where built with it, else `shortest`), `local-grammar` (the embedded model writes the
     /// decision under a grammar), `local-likelihood` (it scores every admissible answer), `shortest`,
     /// `safest`, `random` (no model), `openai` (any OpenAI-compatible server), `yesno` (the same server,

@@ -1,9 +1,11 @@
 //! semnav-local: the embedded local model, no server, no API key, no network.
 //!
 //! With the feature `local`, [`LocalModel`] loads a GGUF file with llama.cpp (through `llama-cpp-2`,
-//! which compiles the bundled llama.cpp with cmake) and answers the yes/no reasoner's questions
-//! ([`semnav_reason::yesno`]) with the first-token log probabilities, using the model's own chat
-//! template. The model and its context live on one worker thread (llama.cpp contexts are not `Send`);
+//! which compiles the bundled llama.cpp with cmake) and serves three kinds of call, always through the
+//! model's own chat template: the first-token log probabilities the yes/no reasoner needs
+//! ([`semnav_reason::yesno::FirstTokenScorer`]), generation under a GBNF grammar made from the answer
+//! schema ([`semnav_reason::reasoner::Backend`], so the decision and raw modes get valid answers by
+//! construction), and the log-likelihood of given answers ([`semnav_reason::likelihood::AnswerScorer`]). The model and its context live on one worker thread (llama.cpp contexts are not `Send`);
 //! calls queue to it. The KV cache keeps the tokens of the previous prompt, and a prompt that starts with
 //! the same tokens (the same system message and scene; the questions of one decision differ only at the
 //! end) decodes only what is new.
