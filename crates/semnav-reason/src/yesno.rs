@@ -152,7 +152,7 @@ impl Reasoner for YesNoReasoner {
         let mut attempts = Vec::new();
         let mut model = None;
         let mut prompts = Vec::new();
-        // One question per goal, asked of its tightest (first) candidate.
+        // Each goal is asked about through its tightest (first) candidate.
         let mut goals: Vec<&Candidate> = Vec::new();
         for c in &set.candidates {
             if !goals.iter().any(|g| g.goal_id == c.goal_id) {
