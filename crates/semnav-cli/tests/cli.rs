@@ -4,6 +4,10 @@
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
+/// Finding the default model, or skipping as the embedded model's own tests do.
+#[path = "../../semnav-local/tests/common/mod.rs"]
+mod local_model;
+
 fn semnav(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_semnav"))
         .args(args)
@@ -552,18 +556,7 @@ fn eval_runs_a_directory_of_scenarios_and_the_papers_protocol() {
 /// command) without the model file, unless `SEMNAV_REQUIRE_MODEL=1`.
 #[test]
 fn the_main_job_runs_the_two_stage_mission_on_the_default_local_model() {
-    let file = semnav_local::catalog::resolve(None).unwrap();
-    if !file.path.exists() {
-        assert!(
-            std::env::var_os("SEMNAV_REQUIRE_MODEL").is_none_or(|v| v != "1"),
-            "SEMNAV_REQUIRE_MODEL=1 and {} is missing",
-            file.path.display()
-        );
-        eprintln!(
-            "skipped: {} is missing; {}",
-            file.path.display(),
-            file.fetch_hint()
-        );
+    if local_model::model_file().is_none() {
         return;
     }
     let dir = tempfile::tempdir().unwrap();

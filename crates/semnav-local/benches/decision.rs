@@ -16,50 +16,21 @@ use std::time::{Duration, Instant};
 
 use criterion::{criterion_group, criterion_main, Criterion};
 
-use semnav_core::candidates::{plan_candidates, CandidateSet};
-use semnav_core::planner::Planner;
+#[path = "../tests/stages/mod.rs"]
+mod stages;
+use stages::{request, stage_sets as stages};
+
 use semnav_core::scenario::{self, ParseOptions};
 use semnav_core::scene::Scenario;
 use semnav_local::catalog;
 use semnav_local::LocalModel;
-use semnav_reason::prompt::{Prompt, PromptInput};
-use semnav_reason::reasoner::{AskPolicy, DecisionContext, DecisionRequest, Reasoner};
+use semnav_reason::prompt::Prompt;
+use semnav_reason::reasoner::{AskPolicy, DecisionRequest, Reasoner};
 use semnav_reason::yesno::{FirstTokenScorer, YesNoReasoner};
 
 fn example(name: &str) -> Scenario {
     let file = Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("../../examples/{name}.yaml"));
     scenario::load(&file, &ParseOptions::default()).unwrap()
-}
-
-/// The candidates of every stage, each from the goal the previous stage expects.
-fn stages(s: &Scenario) -> Vec<CandidateSet> {
-    let mut planner = Planner::new(&s.scene);
-    let mut from = s.scene.robot.pose.position;
-    let mut reached: Vec<String> = Vec::new();
-    let mut sets = Vec::new();
-    for stage in &s.mission {
-        let goals = s.scene.goals.iter().filter(|g| !reached.contains(&g.id));
-        sets.push(plan_candidates(&mut planner, &s.scene, &s.planner, from, goals));
-        let goal = &stage.expect.as_ref().unwrap().goal;
-        from = s.scene.goal(goal).unwrap().position;
-        reached.push(goal.clone());
-    }
-    sets
-}
-
-fn request<'a>(s: &'a Scenario, sets: &'a [CandidateSet], stage: usize) -> DecisionRequest<'a> {
-    DecisionRequest {
-        context: DecisionContext {
-            scenario: &s.name,
-            stage: stage + 1,
-        },
-        input: PromptInput {
-            scene: &s.scene,
-            context: s.context.as_deref(),
-            instruction: &s.mission[stage].instruction,
-            candidates: &sets[stage],
-        },
-    }
 }
 
 /// A prompt that shares nothing with the decisions', so the cache holds none of their prefix.

@@ -7,18 +7,16 @@
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
 mod common;
+mod stages;
 
 use std::path::Path;
 
-use semnav_core::candidates::{plan_candidates, CandidateSet};
-use semnav_core::planner::Planner;
+use semnav_core::candidates::CandidateSet;
 use semnav_core::scenario::{self, ParseOptions};
 use semnav_core::scene::Scenario;
 use semnav_local::LocalModel;
-use semnav_reason::prompt::{PromptInput, PromptTemplates};
-use semnav_reason::reasoner::{
-    AskPolicy, DecisionContext, DecisionRecord, DecisionRequest, Fallback, ModelReasoner, Reasoner,
-};
+use semnav_reason::prompt::PromptTemplates;
+use semnav_reason::reasoner::{AskPolicy, DecisionRecord, Fallback, ModelReasoner, Reasoner};
 use semnav_reason::yesno::YesNoReasoner;
 
 fn examples() -> Vec<Scenario> {
@@ -36,32 +34,12 @@ fn examples() -> Vec<Scenario> {
 
 /// Every stage's decision by `reasoner`, each stage planned from the goal the previous one expects.
 async fn decide_all(reasoner: &dyn Reasoner, s: &Scenario) -> Vec<(CandidateSet, DecisionRecord)> {
-    let mut planner = Planner::new(&s.scene);
-    let mut from = s.scene.robot.pose.position;
-    let mut reached: Vec<String> = Vec::new();
-    let mut out = Vec::new();
-    for (k, stage) in s.mission.iter().enumerate() {
-        let goals = s.scene.goals.iter().filter(|g| !reached.contains(&g.id));
-        let set = plan_candidates(&mut planner, &s.scene, &s.planner, from, goals);
-        let request = DecisionRequest {
-            context: DecisionContext {
-                scenario: &s.name,
-                stage: k + 1,
-            },
-            input: PromptInput {
-                scene: &s.scene,
-                context: s.context.as_deref(),
-                instruction: &stage.instruction,
-                candidates: &set,
-            },
-        };
-        let record = reasoner.decide(&request).await.unwrap();
-        let goal = &stage.expect.as_ref().unwrap().goal;
-        from = s.scene.goal(goal).unwrap().position;
-        reached.push(goal.clone());
-        out.push((set, record));
+    let sets = stages::stage_sets(s);
+    let mut records = Vec::new();
+    for k in 0..sets.len() {
+        records.push(reasoner.decide(&stages::request(s, &sets, k)).await.unwrap());
     }
-    out
+    sets.into_iter().zip(records).collect()
 }
 
 fn policy() -> AskPolicy {

@@ -12,12 +12,11 @@ use async_trait::async_trait;
 
 use semnav_core::candidates::CandidateSet;
 
-use crate::baseline::Baseline;
 use crate::decision::{Decision, DecisionSpace, MODE_CANDIDATE};
 use crate::prompt::{render, Prompt, PromptError, PromptTemplates};
 use crate::reasoner::{
-    call_until_answered, prompt_text, AskPolicy, BackendError, DecisionRecord, DecisionRequest, Fallback,
-    Reasoner, TokenUsage,
+    call_until_answered, prompt_text, AskPolicy, BackendError, DecisionRecord, DecisionRequest, Reasoner,
+    TokenUsage,
 };
 
 /// The log-likelihoods of some answers.
@@ -126,13 +125,7 @@ impl Reasoner for LikelihoodReasoner {
                 }),
                 None,
             ),
-            None => (
-                match self.policy.fallback {
-                    Fallback::Safest => Baseline::Safest.decide(set, 0),
-                    Fallback::Stop => None,
-                },
-                Some(self.policy.fallback),
-            ),
+            None => (self.policy.fallback.decide(set), Some(self.policy.fallback)),
         };
         Ok(DecisionRecord {
             scenario: request.context.scenario.to_string(),

@@ -72,6 +72,16 @@ pub enum Fallback {
     Safest,
 }
 
+impl Fallback {
+    /// What this fallback decides on `set`.
+    pub fn decide(self, set: &CandidateSet) -> Option<Decision> {
+        match self {
+            Fallback::Stop => None,
+            Fallback::Safest => Baseline::Safest.decide(set, 0),
+        }
+    }
+}
+
 /// How [`decide`] asks.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct AskPolicy {
@@ -316,8 +326,8 @@ pub async fn decide(
     )
     .await;
     let fallback = decision.is_none().then_some(policy.fallback);
-    if fallback == Some(Fallback::Safest) {
-        decision = Baseline::Safest.decide(set, 0);
+    if let Some(f) = fallback {
+        decision = f.decide(set);
     }
     DecisionRecord {
         scenario: context.scenario.to_string(),

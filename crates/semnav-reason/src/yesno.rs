@@ -22,12 +22,11 @@ use minijinja::context;
 
 use semnav_core::candidates::{Candidate, CandidateSet};
 
-use crate::baseline::Baseline;
 use crate::decision::Decision;
 use crate::prompt::{render_template, Prompt, PromptError};
 use crate::reasoner::{
     call_until_answered, prompt_text, AskPolicy, Attempt, BackendError, DecisionRecord, DecisionRequest,
-    Fallback, Reasoner, TokenUsage,
+    Reasoner, TokenUsage,
 };
 
 /// The goal question's template.
@@ -223,11 +222,8 @@ impl Reasoner for YesNoReasoner {
             d.reason = Some(format!("goal {} by yes/no likelihood", tight.goal_id));
         }
         let fallback = (failed || decision.is_none()).then_some(self.policy.fallback);
-        if fallback.is_some() {
-            decision = match self.policy.fallback {
-                Fallback::Safest => Baseline::Safest.decide(set, 0),
-                Fallback::Stop => None,
-            };
+        if let Some(f) = fallback {
+            decision = f.decide(set);
         }
         Ok(DecisionRecord {
             scenario: request.context.scenario.to_string(),

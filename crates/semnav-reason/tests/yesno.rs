@@ -9,9 +9,10 @@ use serde_json::{json, Value};
 use wiremock::matchers::{body_string_contains, method, path};
 use wiremock::{Mock, MockServer, ResponseTemplate};
 
-use semnav_core::candidates::plan_from_start;
+use semnav_core::candidates::{plan_from_start, CandidateSet};
 use semnav_core::planner::Planner;
 use semnav_core::scenario::{self, ParseOptions};
+use semnav_core::scene::Scenario;
 use semnav_reason::openai::{OpenAiBackend, OpenAiConfig};
 use semnav_reason::prompt::PromptInput;
 use semnav_reason::reasoner::{AskPolicy, DecisionContext, DecisionRequest, Fallback, Reasoner};
@@ -26,6 +27,21 @@ fn logprobs(yes: f64, no: f64) -> Value {
             ]}]}}],
         "usage": {"prompt_tokens": 80, "completion_tokens": 1},
     })
+}
+
+fn first_stage<'a>(s: &'a Scenario, set: &'a CandidateSet) -> DecisionRequest<'a> {
+    DecisionRequest {
+        context: DecisionContext {
+            scenario: &s.name,
+            stage: 1,
+        },
+        input: PromptInput {
+            scene: &s.scene,
+            context: s.context.as_deref(),
+            instruction: &s.mission[0].instruction,
+            candidates: set,
+        },
+    }
 }
 
 fn reasoner(server: &MockServer, fallback: Fallback) -> YesNoReasoner {
@@ -72,18 +88,7 @@ async fn the_likeliest_yes_wins_and_the_buffer_is_asked_for_that_goal() {
         .with_priority(3)
         .mount(&server)
         .await;
-    let request = DecisionRequest {
-        context: DecisionContext {
-            scenario: &s.name,
-            stage: 1,
-        },
-        input: PromptInput {
-            scene: &s.scene,
-            context: s.context.as_deref(),
-            instruction: &s.mission[0].instruction,
-            candidates: &set,
-        },
-    };
+    let request = first_stage(&s, &set);
     let r = reasoner(&server, Fallback::Stop).decide(&request).await.unwrap();
     let d = r.decision.clone().unwrap();
     let chosen = &set.candidates[d.candidate];
@@ -155,18 +160,7 @@ async fn a_single_goal_is_not_asked_about_only_its_buffer_is() {
         .respond_with(ResponseTemplate::new(200).set_body_json(logprobs(-2.0, -0.2)))
         .mount(&server)
         .await;
-    let request = DecisionRequest {
-        context: DecisionContext {
-            scenario: &s.name,
-            stage: 1,
-        },
-        input: PromptInput {
-            scene: &s.scene,
-            context: s.context.as_deref(),
-            instruction: &s.mission[0].instruction,
-            candidates: &set,
-        },
-    };
+    let request = first_stage(&s, &set);
     let r = reasoner(&server, Fallback::Stop).decide(&request).await.unwrap();
     assert_eq!(r.attempts.len(), 1, "{:?}", r.attempts);
     assert!(r.attempts[0]
