@@ -6,7 +6,7 @@ use serde::{Deserialize, Serialize};
 
 use semnav_core::collision::Hit;
 use semnav_core::geometry::Point2;
-use semnav_core::scene::{Pose2, Scene};
+use semnav_core::scene::{Goal, Pose2, Scene};
 
 /// A pose at a time.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -62,6 +62,11 @@ pub trait Body {
     fn time_s(&self) -> f64;
     /// Let time pass without motion: the reasoner's measured latency.
     fn wait(&mut self, seconds: f64);
+    /// The goals as the body's world now has them, if it observes them (a perception stack, a ROS
+    /// topic); the mission loop takes them at the start of each stage. `None`: the scenario's goals stand.
+    fn observed_goals(&mut self) -> Option<Vec<Goal>> {
+        None
+    }
     /// Follow `waypoints` (after the current position) until the last is within `goal_tolerance_m`, a
     /// collision, the body's own timeout, or `watch`, which sees every pose sample as it is taken,
     /// returns [`Control::Stop`].

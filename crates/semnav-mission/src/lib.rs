@@ -307,8 +307,9 @@ pub async fn run_mission(
     body: &mut dyn Body,
     log: &mut dyn EventSink,
 ) -> Result<MissionRun, MissionError> {
-    let scene = &scenario.scene;
-    let mut planner = Planner::new(scene);
+    // The goals may change between stages (a body that perceives them says so); obstacles do not.
+    let mut current = scenario.clone();
+    let mut planner = Planner::new(&scenario.scene);
     let mut reached: Vec<String> = Vec::new();
     let mut stages = Vec::new();
     log.event(&Event::RunStart {
@@ -325,6 +326,10 @@ pub async fn run_mission(
             instruction: &stage.instruction,
             pose: track_point(pose, body.time_s()),
         })?;
+        if let Some(observed) = body.observed_goals() {
+            current.scene.goals = observed;
+        }
+        let (scenario, scene) = (&current, &current.scene);
         let goals: Vec<&Goal> = scene.goals.iter().filter(|g| !reached.contains(&g.id)).collect();
         let set = plan_candidates(
             &mut planner,

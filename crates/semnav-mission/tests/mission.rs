@@ -426,3 +426,53 @@ fn poses_are_reported_as_they_come_and_a_stop_request_halts_the_robot() {
     assert_eq!(kinds.last(), Some(&"stage_end"));
     assert_eq!(sink.log.events.last().unwrap()["end"], "halted");
 }
+
+/// The simulator, with goals it "perceives": after the first stage, goal C moves.
+struct SeesGoals {
+    sim: SimBody,
+    seen: Vec<Vec<semnav_core::scene::Goal>>,
+}
+
+impl Body for SeesGoals {
+    fn pose(&self) -> Pose2 {
+        self.sim.pose()
+    }
+    fn time_s(&self) -> f64 {
+        self.sim.time_s()
+    }
+    fn wait(&mut self, seconds: f64) {
+        self.sim.wait(seconds);
+    }
+    fn observed_goals(&mut self) -> Option<Vec<semnav_core::scene::Goal>> {
+        (!self.seen.is_empty()).then(|| self.seen.remove(0))
+    }
+    fn execute(
+        &mut self,
+        scene: &Scene,
+        waypoints: &[Point2],
+        tolerance: f64,
+        watch: &mut dyn FnMut(&TrackPoint) -> Control,
+    ) -> Execution {
+        self.sim.execute(scene, waypoints, tolerance, watch)
+    }
+}
+
+#[test]
+fn goals_a_body_observes_replace_the_scenarios_from_that_stage_on() {
+    let s = parse(FOUR_STAGES);
+    let mut moved = s.scene.goals.clone();
+    let c = moved.iter_mut().find(|g| g.id == "C").unwrap();
+    c.position = Point2::new(0.75, 0.3);
+    // Stage 1 sees the scenario's goals (nothing observed yet), stage 2 the moved C.
+    let mut body = SeesGoals {
+        sim: sim(&s, MotionNoise::default(), 1),
+        seen: vec![s.scene.goals.clone(), moved],
+    };
+    let run = hybrid(&s, &ReadsTheInstruction { buffer: None }, &mut body);
+    assert!(matches!(run.stages[1].end, StageEnd::Reached { ref goal } if goal == "C"));
+    let end = *run.stages[1].path_m.last().unwrap();
+    assert!(
+        end.distance(Point2::new(0.75, 0.3)) < 1e-9,
+        "stage 2 planned to {end:?}"
+    );
+}

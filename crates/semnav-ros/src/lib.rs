@@ -1,0 +1,18 @@
+//! semnav-ros: semnav as a ROS2 (Humble) graph on `ros2-client`, with no ROS installation.
+//!
+//! The semnav node publishes the occupancy grid on `/map`, the candidates as `nav_msgs/Path` topics, the
+//! chosen `/plan` and each decision as JSON; it listens to the robot's pose (`geometry_msgs/PoseStamped`)
+//! and to goals, so an external perception or localisation stack can replace ours. [`RosBody`] makes the
+//! graph a body of the mission loop: executing a path publishes it and follows the robot through the pose
+//! topic until it arrives. Message types are declared by hand in [`msg`]; parameters come from the
+//! project's config file ([`RosConfig`]).
+
+pub mod config;
+pub mod convert;
+pub mod goals;
+pub mod msg;
+pub mod node;
+
+pub use config::{ConfigError, RosConfig, Topics};
+pub use goals::{goals_json, parse_goals, GoalSpec, GoalsError};
+pub use node::{GoalsHeard, HeardPose, RosError, RosNode};
