@@ -103,7 +103,7 @@ mod tests {
             ),
             (r#"[{"id": " ", "x_m": 1, "y_m": 1}]"#, "empty id"),
             (r#"[{"id": "A", "x": 1, "y_m": 1}]"#, "unknown field"),
-            ("{", "EOF"),
+            ("[{", "EOF"),
         ];
         for (json, reason) in cases {
             match parse_goals(json) {
