@@ -7,12 +7,16 @@
 //! topic until it arrives. Message types are declared by hand in [`msg`]; parameters come from the
 //! project's config file ([`RosConfig`]).
 
+pub mod body;
 pub mod config;
 pub mod convert;
 pub mod goals;
 pub mod msg;
 pub mod node;
+pub mod sink;
 
+pub use body::{BodyError, RosBody};
 pub use config::{ConfigError, RosConfig, Topics};
 pub use goals::{goals_json, parse_goals, GoalSpec, GoalsError};
 pub use node::{GoalsHeard, HeardPose, RosError, RosNode};
+pub use sink::RosSink;

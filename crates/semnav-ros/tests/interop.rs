@@ -1,0 +1,234 @@
+//! Interop with real, independent ROS2 peers installed from PyPI: rclpy on Fast DDS and Cyclone DDS
+//! receive our `/map` with the right contents (a 1000 x 1000 map included, with its latency), and an
+//! rclpy "robot" that publishes its pose and goals gets a `/plan` per stage that starts at its pose and
+//! ends at its goals; the mission re-plans from wherever the peer says it is.
+//!
+//! DDS traffic must not leave the machine, so these run only where `scripts/ros-interop` sets them up: in
+//! a network namespace with only loopback, with `SEMNAV_ROS_PEERS_PYTHON` naming the peers' Python.
+//! Without it they skip (and fail with `SEMNAV_REQUIRE_ROS_PEERS=1`). Each test has its own domain id.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+use std::time::{Duration, Instant};
+
+use serde_json::Value;
+use sha2::{Digest, Sha256};
+
+use semnav_core::geometry::Point2;
+use semnav_core::grid::{CellState, OccupancyGrid};
+use semnav_core::raster::rasterize;
+use semnav_core::scenario::{self, ParseOptions};
+use semnav_core::scene::{Goal, Scenario};
+use semnav_mission::{run_mission, Mode, NoLog, StageEnd};
+use semnav_ros::{convert, RosBody, RosConfig, RosNode, RosSink};
+
+fn peers_python() -> Option<PathBuf> {
+    match std::env::var_os("SEMNAV_ROS_PEERS_PYTHON") {
+        Some(p) => Some(PathBuf::from(p)),
+        None => {
+            assert!(
+                std::env::var("SEMNAV_REQUIRE_ROS_PEERS").as_deref() != Ok("1"),
+                "SEMNAV_REQUIRE_ROS_PEERS=1 but SEMNAV_ROS_PEERS_PYTHON is not set: run scripts/ros-interop"
+            );
+            eprintln!(
+                "skipped: the ROS2 interop tests run in their own network namespace: scripts/ros-interop"
+            );
+            None
+        }
+    }
+}
+
+fn peers_dir() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/peers")
+}
+
+fn node(domain_id: u16) -> RosNode {
+    RosNode::new(RosConfig {
+        domain_id: Some(domain_id),
+        pose_timeout_s: 5.0,
+        ..RosConfig::default()
+    })
+    .unwrap()
+}
+
+/// Run a peer script in `domain_id`; its JSON lines, or a panic with its stderr.
+fn peer(python: &Path, script: &str, domain_id: u16, args: &[&str]) -> std::process::Child {
+    Command::new(python)
+        .arg(peers_dir().join(script))
+        .args(args)
+        .env("ROS_DOMAIN_ID", domain_id.to_string())
+        .env("FASTDDS_DEFAULT_PROFILES_FILE", peers_dir().join("fastdds.xml"))
+        .env(
+            "CYCLONEDDS_URI",
+            format!("file://{}", peers_dir().join("cyclonedds.xml").display()),
+        )
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap()
+}
+
+fn lines(child: std::process::Child) -> Vec<Value> {
+    let out = child.wait_with_output().unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "peer failed ({}): {stderr}", out.status);
+    String::from_utf8_lossy(&out.stdout)
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap_or_else(|e| panic!("peer line {l:?}: {e}")))
+        .collect()
+}
+
+fn example(name: &str) -> Scenario {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("../../examples/{name}.yaml"));
+    scenario::load(&path, &ParseOptions::default()).unwrap()
+}
+
+/// What a peer must report of `grid`.
+fn check_map(report: &Value, grid: &OccupancyGrid) {
+    let message = convert::map(grid, "map", ros2_client::builtin_interfaces::Time::ZERO);
+    assert_eq!(report["frame_id"], "map");
+    assert_eq!(report["width"], grid.width() as u64);
+    assert_eq!(report["height"], grid.height() as u64);
+    assert_eq!(
+        report["resolution"].as_f64().unwrap() as f32,
+        grid.resolution_m() as f32
+    );
+    assert_eq!(report["origin"][0].as_f64().unwrap(), grid.origin_m().x);
+    assert_eq!(report["origin"][1].as_f64().unwrap(), grid.origin_m().y);
+    let occupied = grid.cells().iter().filter(|&&c| c == CellState::Occupied).count();
+    assert_eq!(report["occupied"], occupied as u64);
+    let sha = format!("{:x}", Sha256::digest(&message.data));
+    assert_eq!(report["data_sha256"], sha.as_str());
+}
+
+/// Publish `grid` on `/map` in `domain_id` and have the peer `script` describe what it received.
+fn map_reaches(python: &Path, script: &str, domain_id: u16, grid: &OccupancyGrid) -> Value {
+    let node = node(domain_id);
+    node.publish_map(grid).unwrap();
+    // Latched: the peer joins after the publish and still gets it.
+    let report = lines(peer(python, script, domain_id, &["map", "--timeout", "30"]));
+    assert_eq!(report.len(), 1, "{report:?}");
+    check_map(&report[0], grid);
+    report[0].clone()
+}
+
+#[test]
+fn rclpy_receives_the_map() {
+    let Some(python) = peers_python() else { return };
+    let grid = rasterize(&example("two-stage").scene);
+    map_reaches(&python, "rclpy_peer.py", 41, &grid);
+}
+
+#[test]
+fn cyclone_dds_receives_the_map() {
+    let Some(python) = peers_python() else { return };
+    let grid = rasterize(&example("toxic-spill").scene);
+    map_reaches(&python, "cyclone_peer.py", 42, &grid);
+}
+
+#[test]
+fn a_million_cell_map_reaches_rclpy_and_its_latency_is_reported() {
+    let Some(python) = peers_python() else { return };
+    let mut grid = OccupancyGrid::new(1000, 1000, 0.05, Point2::new(-25.0, -25.0), CellState::Free);
+    for k in (0..1_000_000).filter(|k| (k * 7919) % 13 == 0) {
+        grid.set(k, CellState::Occupied);
+    }
+    grid.set(999_999, CellState::Unknown);
+    let domain_id = 43;
+    let node = node(domain_id);
+    // The peer subscribes first, so the latency is the transfer's, not the peer's start-up.
+    let child = peer(&python, "rclpy_peer.py", domain_id, &["map", "--timeout", "30"]);
+    std::thread::sleep(Duration::from_secs(3));
+    node.publish_map(&grid).unwrap();
+    let report = lines(child);
+    check_map(&report[0], &grid);
+    let latency_ms = report[0]["latency_ms"].as_f64().unwrap();
+    eprintln!("1000 x 1000 map to rclpy: {latency_ms:.1} ms from stamp to callback");
+    assert!(latency_ms > 0.0, "{latency_ms}");
+}
+
+#[test]
+fn a_peer_robots_pose_and_goals_drive_the_plans() {
+    let Some(python) = peers_python() else { return };
+    let domain_id = 44;
+    let scenario = example("two-stage");
+    // The peer's goals differ from the scenario's (ids kept, so the stages' instructions still apply).
+    let goals: Vec<Goal> = scenario
+        .scene
+        .goals
+        .iter()
+        .map(|g| Goal {
+            position: Point2::new(g.position.x - 0.03, g.position.y + 0.02),
+            ..g.clone()
+        })
+        .collect();
+    let start = Point2::new(
+        scenario.scene.robot.pose.position.x + 0.02,
+        scenario.scene.robot.pose.position.y,
+    );
+    let node = node(domain_id);
+    node.publish_map(&rasterize(&scenario.scene)).unwrap();
+    let goals_json = RosNode::goals_message(&goals);
+    let (sx, sy) = (start.x.to_string(), start.y.to_string());
+    let child = peer(
+        &python,
+        "rclpy_peer.py",
+        domain_id,
+        &[
+            "robot",
+            "--start",
+            &sx,
+            &sy,
+            "0",
+            "--goals",
+            &goals_json,
+            "--plans",
+            "2",
+            "--timeout",
+            "90",
+        ],
+    );
+    let mut body = RosBody::new(&node, scenario.scene.robot.pose);
+    assert!(
+        body.wait_for_pose(Duration::from_secs(30)),
+        "no pose from the peer"
+    );
+    let until = Instant::now() + Duration::from_secs(10);
+    while node.latest_goals().goals.is_none() && Instant::now() < until {
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    let mut log = NoLog;
+    let mut sink = RosSink::new(&node, &mut log);
+    let run = tokio::runtime::Builder::new_current_thread()
+        .build()
+        .unwrap()
+        .block_on(run_mission(&scenario, Mode::Astar, &mut body, &mut sink))
+        .unwrap();
+    let plans = lines(child);
+    assert_eq!(run.stages.len(), 2, "{run:?} {:?}", body.take_error());
+    for (stage, plan) in run.stages.iter().zip(&plans) {
+        assert!(
+            matches!(stage.end, StageEnd::Reached { .. }),
+            "{:?} {:?}",
+            stage.end,
+            body.take_error()
+        );
+        let goal = goals.iter().find(|g| Some(&g.id) == stage.goal.as_ref()).unwrap();
+        let points: Vec<Point2> = plan["plan"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|p| Point2::new(p[0].as_f64().unwrap(), p[1].as_f64().unwrap()))
+            .collect();
+        assert_eq!(points, stage.path_m, "the peer got the path that was executed");
+        assert!(
+            points.last().unwrap().distance(goal.position) < 1e-9,
+            "ends at the peer's goal"
+        );
+    }
+    // Stage 1 starts where the peer put the robot; stage 2 where the peer says stage 1 ended.
+    assert!(run.stages[0].path_m[0].distance(start) < 1e-9);
+    let first_end = *run.stages[0].path_m.last().unwrap();
+    assert!(run.stages[1].path_m[0].distance(first_end) < 1e-9);
+}
