@@ -14,7 +14,7 @@ use semnav_core::scenario::{self, ParseOptions};
 use semnav_core::scene::Scenario;
 use semnav_mission::log::{Event, EventSink};
 use semnav_mission::raw::Waypointer;
-use semnav_mission::{run_mission, score, JsonLines, MissionRun, Mode, RunSummary, StageEnd};
+use semnav_mission::{run_mission, score, Body, JsonLines, MissionRun, Mode, RunSummary, StageEnd};
 use semnav_reason::reasoner::Reasoner;
 use semnav_sim::{FollowParams, GaitModel, MotionNoise, SimBittle, SimBody};
 use semnav_viz::{render_run, save_png, RenderOptions, StageTrace};
@@ -34,9 +34,9 @@ enum ModeArg {
     Astar,
 }
 
-/// Arguments of `semnav run`.
+/// What every mission run takes, whatever the body: `semnav run` (the simulator) and `semnav ros run`.
 #[derive(Args)]
-pub struct RunArgs {
+pub struct MissionArgs {
     /// The scenario file.
     scenario: PathBuf,
     /// How paths are chosen.
@@ -47,10 +47,6 @@ pub struct RunArgs {
     /// `local-grammar`; `yesno` as `openai`). Not used in astar mode.
     #[arg(long)]
     reasoner: Option<String>,
-    /// Simulate motion noise (10 % speed spread, 3 deg/s heading drift, seeded by --seed); without it
-    /// motion is exact.
-    #[arg(long)]
-    noise: bool,
     /// Write every event of the run, one JSON object per line, to this file (replaced).
     #[arg(long, value_name = "FILE")]
     log: Option<PathBuf>,
@@ -68,16 +64,32 @@ pub struct RunArgs {
     json: bool,
 }
 
-/// Collects the candidate sets for the picture while passing every event to the log.
-struct Recorder {
+/// Arguments of `semnav run`.
+#[derive(Args)]
+pub struct RunArgs {
+    #[command(flatten)]
+    mission: MissionArgs,
+    /// Simulate motion noise (10 % speed spread, 3 deg/s heading drift, seeded by --seed); without it
+    /// motion is exact.
+    #[arg(long)]
+    noise: bool,
+}
+
+/// Collects the candidate sets for the picture while passing every event to the body's own sink (if it
+/// has one) and to the log.
+struct Recorder<'a> {
     log: Option<JsonLines<std::io::BufWriter<std::fs::File>>>,
+    body_sink: Option<&'a mut dyn EventSink>,
     candidates: Vec<CandidateSet>,
 }
 
-impl EventSink for Recorder {
+impl EventSink for Recorder<'_> {
     fn event(&mut self, event: &Event<'_>) -> std::io::Result<()> {
         if let Event::Candidates { set, .. } = event {
             self.candidates.push((*set).clone());
+        }
+        if let Some(sink) = &mut self.body_sink {
+            sink.event(event)?;
         }
         match &mut self.log {
             Some(log) => log.event(event),
@@ -93,7 +105,7 @@ enum Decider {
     Astar,
 }
 
-fn decider(args: &RunArgs, scenario: &Scenario) -> anyhow::Result<Decider> {
+fn decider(args: &MissionArgs, scenario: &Scenario) -> anyhow::Result<Decider> {
     let name = args.reasoner.as_deref().unwrap_or(DEFAULT_REASONER);
     Ok(match args.mode {
         ModeArg::Astar => {
@@ -109,21 +121,48 @@ fn decider(args: &RunArgs, scenario: &Scenario) -> anyhow::Result<Decider> {
 
 /// Run `semnav run`; exit status 1 when the mission does not succeed.
 pub fn run(args: &RunArgs) -> anyhow::Result<ExitCode> {
-    let s = scenario::load(&args.scenario, &ParseOptions::default()).map_err(|e| BadInput(e.into()))?;
-    let decider = decider(args, &s)?;
-    let mode = match &decider {
-        Decider::Astar => Mode::Astar,
-        Decider::Hybrid(r) => Mode::Hybrid(r.as_ref()),
-        Decider::Raw(w) => Mode::Raw(w.as_ref()),
-    };
+    let s = load(&args.mission)?;
     let noise = if args.noise {
         MotionNoise::typical()
     } else {
         MotionNoise::default()
     };
     let mut body = SimBody {
-        robot: SimBittle::new(s.scene.robot.pose, GaitModel::default(), noise, args.models.seed),
+        robot: SimBittle::new(
+            s.scene.robot.pose,
+            GaitModel::default(),
+            noise,
+            args.mission.models.seed,
+        ),
         params: FollowParams::default(),
+    };
+    let on = if args.noise {
+        "the simulated Bittle (noisy)"
+    } else {
+        "the simulated Bittle"
+    };
+    run_on(&args.mission, &s, &mut body, None, on)
+}
+
+/// The scenario `args` name, checked.
+pub fn load(args: &MissionArgs) -> anyhow::Result<Scenario> {
+    Ok(scenario::load(&args.scenario, &ParseOptions::default()).map_err(|e| BadInput(e.into()))?)
+}
+
+/// Run the mission of `s` on `body` (described as `on` in the output), every event also going to
+/// `body_sink`; exit status 1 when the mission does not succeed.
+pub fn run_on(
+    args: &MissionArgs,
+    s: &Scenario,
+    body: &mut dyn Body,
+    body_sink: Option<&mut dyn EventSink>,
+    on: &str,
+) -> anyhow::Result<ExitCode> {
+    let decider = decider(args, s)?;
+    let mode = match &decider {
+        Decider::Astar => Mode::Astar,
+        Decider::Hybrid(r) => Mode::Hybrid(r.as_ref()),
+        Decider::Raw(w) => Mode::Raw(w.as_ref()),
     };
     let log = match &args.log {
         Some(path) => Some(JsonLines::new(std::io::BufWriter::new(
@@ -133,17 +172,18 @@ pub fn run(args: &RunArgs) -> anyhow::Result<ExitCode> {
     };
     let mut recorder = Recorder {
         log,
+        body_sink,
         candidates: Vec::new(),
     };
     let runtime = tokio::runtime::Builder::new_current_thread()
         .enable_all()
         .build()?;
-    let mission = runtime.block_on(run_mission(&s, mode, &mut body, &mut recorder))?;
-    let verdict = score(&s, &mission);
+    let mission = runtime.block_on(run_mission(s, mode, body, &mut recorder))?;
+    let verdict = score(s, &mission);
     let summary = RunSummary::new(&mission, &verdict);
     recorder.event(&Event::Summary { summary: &summary })?;
     if let Some(path) = &args.png {
-        picture(&s, &mission, &recorder.candidates, &summary, path)?;
+        picture(s, &mission, &recorder.candidates, &summary, path)?;
     }
     if args.json {
         println!(
@@ -151,7 +191,7 @@ pub fn run(args: &RunArgs) -> anyhow::Result<ExitCode> {
             serde_json::to_string_pretty(&serde_json::json!({ "run": mission, "summary": summary }))?
         );
     } else {
-        print(&s, &mission, &summary, args);
+        print(s, &mission, &summary, args, on);
     }
     Ok(if verdict.success {
         ExitCode::SUCCESS
@@ -176,13 +216,10 @@ fn describe_end(end: &StageEnd) -> String {
     }
 }
 
-fn print(s: &Scenario, mission: &MissionRun, summary: &RunSummary, args: &RunArgs) {
+fn print(s: &Scenario, mission: &MissionRun, summary: &RunSummary, args: &MissionArgs, on: &str) {
     println!(
-        "{} in {} mode with {} on the simulated Bittle{}",
-        s.name,
-        mission.mode,
-        mission.decider,
-        if args.noise { " (noisy)" } else { "" }
+        "{} in {} mode with {} on {on}",
+        s.name, mission.mode, mission.decider
     );
     for (stage, st) in mission.stages.iter().zip(&summary.stages) {
         let decided = match (&stage.record, &stage.raw) {

@@ -13,10 +13,13 @@ pub mod convert;
 pub mod goals;
 pub mod msg;
 pub mod node;
+pub mod robot;
+pub mod sim_robot;
 pub mod sink;
 
 pub use body::{BodyError, RosBody};
 pub use config::{ConfigError, RosConfig, Topics};
 pub use goals::{goals_json, parse_goals, GoalSpec, GoalsError};
 pub use node::{GoalsHeard, HeardPose, RosError, RosNode};
+pub use robot::RobotLink;
 pub use sink::RosSink;

@@ -80,7 +80,7 @@ pub struct GoalsHeard {
 }
 
 /// Latched: reliable, transient local, keep last 1.
-fn latched() -> QosProfile {
+pub(crate) fn latched() -> QosProfile {
     QosProfile::publisher_default()
         .reliability_reliable(WhenFull::DEFAULT)
         .durability(Durability::TransientLocal)
@@ -88,11 +88,11 @@ fn latched() -> QosProfile {
 }
 
 /// Best effort, volatile, keep last 1: matches any publisher.
-fn latest_only() -> QosProfile {
+pub(crate) fn latest_only() -> QosProfile {
     QosProfile::subscription_default()
 }
 
-fn topic_name(name: &str) -> Result<Name, RosError> {
+pub(crate) fn topic_name(name: &str) -> Result<Name, RosError> {
     let (namespace, base) = match name.rsplit_once('/') {
         Some(("", base)) => ("/", base),
         Some((namespace, base)) => (namespace, base),
@@ -131,25 +131,7 @@ struct Heard {
 impl RosNode {
     /// Join the domain (`config`'s, else `ROS_DOMAIN_ID`, else 0) and create every topic.
     pub fn new(config: RosConfig) -> Result<RosNode, RosError> {
-        config.check()?;
-        let domain_id = config.domain(std::env::var("ROS_DOMAIN_ID").ok().as_deref())?;
-        let context = Context::with_options(ContextOptions::new().domain_id(domain_id)).map_err(|e| {
-            RosError::Create {
-                what: format!("the DDS participant in domain {domain_id}"),
-                message: format!("{e:?}"),
-            }
-        })?;
-        let node_name = NodeName::new(&config.namespace, &config.node_name).map_err(|e| RosError::Name {
-            what: "node",
-            name: format!("{}/{}", config.namespace, config.node_name),
-            message: format!("{e:?}"),
-        })?;
-        let mut node = context
-            .new_node(node_name, NodeOptions::new().enable_rosout(false))
-            .map_err(|e| RosError::Create {
-                what: "the node".into(),
-                message: format!("{e:?}"),
-            })?;
+        let mut node = join(&config, &config.node_name)?;
         let topics = &config.topics;
         let map = publisher(
             &mut node,
@@ -300,15 +282,31 @@ fn publisher<M: Message>(
     node.create_publisher(&topic, None).map_err(creating(&what))
 }
 
+/// A node named `node_name` in the config's namespace, in the config's domain (else `ROS_DOMAIN_ID`'s).
+pub(crate) fn join(config: &RosConfig, node_name: &str) -> Result<Node, RosError> {
+    config.check()?;
+    let domain_id = config.domain(std::env::var("ROS_DOMAIN_ID").ok().as_deref())?;
+    let context = Context::with_options(ContextOptions::new().domain_id(domain_id))
+        .map_err(creating(&format!("the DDS participant in domain {domain_id}")))?;
+    let name = NodeName::new(&config.namespace, node_name).map_err(|e| RosError::Name {
+        what: "node",
+        name: format!("{}/{node_name}", config.namespace),
+        message: format!("{e:?}"),
+    })?;
+    context
+        .new_node(name, NodeOptions::new().enable_rosout(false))
+        .map_err(creating("the node"))
+}
+
 /// The error of creating `what`.
-fn creating<E: std::fmt::Debug>(what: &str) -> impl FnOnce(E) -> RosError + '_ {
+pub(crate) fn creating<E: std::fmt::Debug>(what: &str) -> impl FnOnce(E) -> RosError + '_ {
     move |e| RosError::Create {
         what: what.to_string(),
         message: format!("{e:?}"),
     }
 }
 
-fn send<M: Message + std::fmt::Debug>(
+pub(crate) fn send<M: Message + std::fmt::Debug>(
     publisher: &Publisher<M>,
     topic: &str,
     message: M,

@@ -1,7 +1,8 @@
 //! Interop with real, independent ROS2 peers installed from PyPI: rclpy on Fast DDS and Cyclone DDS
 //! receive our `/map` with the right contents (a 1000 x 1000 map included, with its latency), and an
 //! rclpy "robot" that publishes its pose and goals gets a `/plan` per stage that starts at its pose and
-//! ends at its goals; the mission re-plans from wherever the peer says it is.
+//! ends at its goals; the mission re-plans from wherever the peer says it is. The simulated robot node
+//! walks a whole mission over the graph.
 //!
 //! DDS traffic must not leave the machine, so these run only where `scripts/ros-interop` sets them up: in
 //! a network namespace with only loopback, with `SEMNAV_ROS_PEERS_PYTHON` naming the peers' Python.
@@ -21,7 +22,9 @@ use semnav_core::raster::rasterize;
 use semnav_core::scenario::{self, ParseOptions};
 use semnav_core::scene::{Goal, Scenario};
 use semnav_mission::{run_mission, Mode, NoLog, StageEnd};
-use semnav_ros::{convert, RosBody, RosConfig, RosNode, RosSink};
+use semnav_ros::sim_robot::{run_sim_robot, SimRobotParams};
+use semnav_ros::{convert, RobotLink, RosBody, RosConfig, RosNode, RosSink};
+use semnav_sim::{FollowParams, GaitModel, MotionNoise, SimBittle};
 
 fn peers_python() -> Option<PathBuf> {
     match std::env::var_os("SEMNAV_ROS_PEERS_PYTHON") {
@@ -231,4 +234,53 @@ fn a_peer_robots_pose_and_goals_drive_the_plans() {
     assert!(run.stages[0].path_m[0].distance(start) < 1e-9);
     let first_end = *run.stages[0].path_m.last().unwrap();
     assert!(run.stages[1].path_m[0].distance(first_end) < 1e-9);
+}
+
+#[test]
+fn the_simulated_robot_node_walks_the_mission_the_semnav_node_plans() {
+    // Rust on both ends: no Python peer, but DDS all the same, so it runs where the others do.
+    let Some(_python) = peers_python() else { return };
+    let domain_id = 45;
+    let scenario = example("two-stage");
+    let node = node(domain_id);
+    let config = RosConfig {
+        domain_id: Some(domain_id),
+        ..RosConfig::default()
+    };
+    let scene = scenario.scene.clone();
+    // Detached: it stops by itself (run_for_s) after the test is done.
+    let _robot = std::thread::spawn(move || {
+        let link = RobotLink::new(config, "sim_bittle").unwrap();
+        let mut bittle = SimBittle::new(scene.robot.pose, GaitModel::default(), MotionNoise::default(), 1);
+        let params = SimRobotParams {
+            speedup: 20.0,
+            run_for_s: Some(40.0),
+            ..SimRobotParams::default()
+        };
+        run_sim_robot(&link, &scene, &mut bittle, &FollowParams::default(), &params).unwrap()
+    });
+    let mut body = RosBody::new(&node, scenario.scene.robot.pose);
+    assert!(
+        body.wait_for_pose(Duration::from_secs(20)),
+        "no pose from the simulated robot"
+    );
+    let mut log = NoLog;
+    let mut sink = RosSink::new(&node, &mut log);
+    let run = tokio::runtime::Builder::new_current_thread()
+        .build()
+        .unwrap()
+        .block_on(run_mission(&scenario, Mode::Astar, &mut body, &mut sink))
+        .unwrap();
+    assert!(run.completed(2), "{run:?} {:?}", body.take_error());
+    // The track came over the pose topic: it ends at each stage's goal, within the tolerance.
+    for stage in &run.stages {
+        let execution = stage.execution.as_ref().unwrap();
+        let goal = scenario.scene.goal(stage.goal.as_deref().unwrap()).unwrap();
+        let last = execution.track.last().unwrap().position();
+        assert!(
+            last.distance(goal.position) <= scenario.planner.goal_tolerance_m,
+            "{last:?}"
+        );
+        assert!(execution.track.len() > 10, "{} poses", execution.track.len());
+    }
 }
