@@ -6,6 +6,7 @@ mod model;
 mod models;
 mod movingai;
 mod plan;
+mod ros;
 mod run;
 
 use std::process::ExitCode;
@@ -38,6 +39,9 @@ enum Command {
     /// The embedded model's files: list the known ones, fetch one from the Hugging Face Hub.
     #[command(subcommand)]
     Model(model::ModelCommand),
+    /// semnav as ROS2 (Humble) nodes, no ROS installation needed: the mission node, a simulated robot.
+    #[command(subcommand)]
+    Ros(ros::RosCommand),
 }
 
 /// Exit status for bad input (a malformed scenario or map), as for usage errors.
@@ -79,6 +83,7 @@ fn main() -> ExitCode {
         Command::Eval(args) => eval::run(&args),
         Command::Generate(args) => eval::run_generate(&args),
         Command::Model(command) => model::run(&command),
+        Command::Ros(command) => ros::run(&command),
     };
     match result {
         Ok(code) => code,

@@ -144,6 +144,13 @@ pub fn run(args: &RunArgs) -> anyhow::Result<ExitCode> {
     run_on(&args.mission, &s, &mut body, None, on)
 }
 
+impl MissionArgs {
+    /// The scenario file.
+    pub fn scenario(&self) -> &std::path::Path {
+        &self.scenario
+    }
+}
+
 /// The scenario `args` name, checked.
 pub fn load(args: &MissionArgs) -> anyhow::Result<Scenario> {
     Ok(scenario::load(&args.scenario, &ParseOptions::default()).map_err(|e| BadInput(e.into()))?)
