@@ -1,18 +1,18 @@
-//! The waypoint follower: turn in place toward the next waypoint until the heading error is within
-//! tolerance, walk, re-aim while walking if the error grows past twice the tolerance, and take the next
-//! waypoint once within the reached tolerance. The heading is aimed at a point a little ahead on the
-//! current leg, so drift across a long leg is corrected too. Every step checks the footprint against the
-//! scene's real shapes; a collision ends the run.
+//! The waypoint follower: drives the simulated robot in fixed steps with the [`PathController`] (turn in
+//! place toward the next waypoint, walk, re-aim when the heading error grows, take the next waypoint when
+//! within reach). Every step checks the footprint against the scene's real shapes; a collision ends the
+//! run.
 
 use serde::{Deserialize, Serialize};
 
 use semnav_core::collision::{footprint_hit, Hit};
 use semnav_core::geometry::Point2;
-use semnav_core::scene::{Pose2, Scene};
+use semnav_core::scene::Scene;
 
 use semnav_mission::{Control, TrackPoint};
 
-use crate::bittle::{wrap, Command, SimBittle};
+use crate::bittle::{Command, SimBittle};
+use crate::controller::{track_point, PathController, Steer, SteerParams};
 
 /// How the follower drives.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -44,6 +44,17 @@ impl Default for FollowParams {
             timeout_s: 120.0,
             sample_every_s: 0.2,
             lookahead_m: 0.05,
+        }
+    }
+}
+
+impl FollowParams {
+    /// The controller's part of these parameters.
+    pub fn steering(&self) -> SteerParams {
+        SteerParams {
+            reached_m: self.reached_m,
+            heading_tolerance_rad: self.heading_tolerance_rad,
+            lookahead_m: self.lookahead_m,
         }
     }
 }
@@ -82,26 +93,6 @@ pub struct FollowResult {
     pub commands: Vec<Command>,
 }
 
-/// The point `lookahead_m` beyond `at`'s projection on the leg from `start` to `end`, not past `end`.
-fn aim_point(start: Point2, end: Point2, at: Point2, lookahead_m: f64) -> Point2 {
-    let leg = end.minus(start);
-    let len = leg.norm();
-    if len == 0.0 {
-        return end;
-    }
-    let along = (at.minus(start).dot(leg) / len + lookahead_m).clamp(0.0, len);
-    start.plus(leg.scale(along / len))
-}
-
-fn point(t_s: f64, p: Pose2) -> TrackPoint {
-    TrackPoint {
-        t_s,
-        x_m: p.position.x,
-        y_m: p.position.y,
-        heading_rad: p.heading_rad,
-    }
-}
-
 /// Drive `robot` through `waypoints` in `scene`, showing `watch` every pose sample as it is taken (the
 /// first included) and stopping when it returns [`Control::Stop`].
 pub fn follow(
@@ -112,7 +103,7 @@ pub fn follow(
     watch: &mut dyn FnMut(&TrackPoint) -> Control,
 ) -> FollowResult {
     let started = robot.time_s();
-    let first = point(started, robot.pose());
+    let first = track_point(started, robot.pose());
     let mut stop = watch(&first) == Control::Stop;
     let mut track = vec![first];
     let mut commands: Vec<Command> = Vec::new();
@@ -121,44 +112,18 @@ pub fn follow(
     // the follow starts at.
     let sample_steps = ((params.sample_every_s / params.dt_s).round() as usize).max(1);
     let mut steps = 0usize;
-    let mut target = 0;
-    let mut leg_start = robot.pose().position;
-    let mut walking = false;
+    let mut controller = PathController::new(robot.pose().position, waypoints.to_vec(), params.steering());
     let outcome = loop {
         let pose = robot.pose();
-        while target < waypoints.len() && pose.position.distance(waypoints[target]) <= params.reached_m {
-            target += 1;
-            leg_start = pose.position;
-            walking = false;
-        }
-        if target == waypoints.len() {
+        let Steer::Drive(command) = controller.steer(pose) else {
             break FollowOutcome::Reached;
-        }
+        };
         if stop {
             break FollowOutcome::Stopped;
         }
         if steps as f64 * params.dt_s >= params.timeout_s {
             break FollowOutcome::Timeout;
         }
-        let to =
-            aim_point(leg_start, waypoints[target], pose.position, params.lookahead_m).minus(pose.position);
-        let error = wrap(to.y.atan2(to.x) - pose.heading_rad);
-        let limit = if walking {
-            2.0 * params.heading_tolerance_rad
-        } else {
-            params.heading_tolerance_rad
-        };
-        let command = if error.abs() > limit {
-            walking = false;
-            if error > 0.0 {
-                Command::TurnLeft
-            } else {
-                Command::TurnRight
-            }
-        } else {
-            walking = true;
-            Command::WalkForward
-        };
         if commands.last() != Some(&command) {
             commands.push(command);
         }
@@ -166,20 +131,20 @@ pub fn follow(
         let after = robot.step(command, params.dt_s);
         distance_m += before.distance(after.position);
         if let Some(hit) = footprint_hit(scene, after) {
-            let at = point(robot.time_s(), after);
+            let at = track_point(robot.time_s(), after);
             watch(&at);
             track.push(at);
             break FollowOutcome::Collision { hit, at };
         }
         steps += 1;
         if steps % sample_steps == 0 {
-            let sample = point(robot.time_s(), after);
+            let sample = track_point(robot.time_s(), after);
             stop = watch(&sample) == Control::Stop;
             track.push(sample);
         }
     };
     if !matches!(outcome, FollowOutcome::Collision { .. }) {
-        let last = point(robot.time_s(), robot.pose());
+        let last = track_point(robot.time_s(), robot.pose());
         if track.last() != Some(&last) {
             watch(&last);
             track.push(last);

@@ -1,0 +1,372 @@
+//! A simulated OpenCat device on a pseudo-terminal, for tests here and in other crates (the ROS driver
+//! node's): behind the `sim-device` feature. It reads `\n`-ended tokens, records them with the time
+//! they arrived, acknowledges each with its first letter after a configurable delay, can go silent or
+//! vanish (close its end, as an unplugged adapter does) and be linked again, and integrates the
+//! commanded gait with the simulator's kinematics ([`SimBittle`], no noise) so that [`DevicePoses`]
+//! feeds its poses back for closed-loop tests.
+
+use std::collections::VecDeque;
+use std::io::{ErrorKind, Read, Write};
+use std::sync::mpsc::{self, Receiver, RecvTimeoutError, Sender};
+use std::sync::{Arc, Mutex, MutexGuard, PoisonError};
+use std::thread::JoinHandle;
+use std::time::{Duration, Instant};
+
+use serialport::{SerialPort, TTYPort};
+
+use semnav_core::scene::Pose2;
+use semnav_sim::{Command, GaitModel, MotionNoise, SimBittle};
+
+use crate::error::BittleError;
+use crate::link::duration;
+use crate::pose::{PoseSource, StampedPose};
+use crate::protocol::{ack_byte, command_of, REST_TOKEN};
+
+/// How often the device looks at its port, and how long a control request waits at most.
+const POLL: Duration = Duration::from_millis(1);
+
+/// How the device's motion advances.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum DeviceClock {
+    /// With the wall clock: the gait runs between tokens as a robot's would.
+    RealTime,
+    /// By `dt_s` at every pose delivered ([`DevicePoses::latest`]), so that a closed loop that reads a
+    /// pose, then sends and awaits its command, runs the same way whatever the machine's load.
+    PerPose {
+        /// Simulated seconds a delivered pose advances the device.
+        dt_s: f64,
+    },
+}
+
+/// How the device behaves.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SimDeviceConfig {
+    /// Where the robot starts.
+    pub start: Pose2,
+    /// How fast its gaits move it.
+    pub gait: GaitModel,
+    /// How long after a token its acknowledgement is sent, seconds.
+    pub ack_delay_s: f64,
+    /// How its motion advances.
+    pub clock: DeviceClock,
+    /// Close its end (vanish) right after acknowledging this many tokens.
+    pub vanish_after_tokens: Option<usize>,
+}
+
+impl Default for SimDeviceConfig {
+    fn default() -> Self {
+        SimDeviceConfig {
+            start: Pose2 {
+                position: semnav_core::geometry::Point2::new(0.1, 0.1),
+                heading_rad: 0.0,
+            },
+            gait: GaitModel::default(),
+            ack_delay_s: 0.0,
+            clock: DeviceClock::RealTime,
+            vanish_after_tokens: None,
+        }
+    }
+}
+
+/// A token the device read, and when.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ReceivedToken {
+    /// The token, without its `\n`.
+    pub token: String,
+    /// When the device read it.
+    pub at: Instant,
+}
+
+/// The device's state, shared between its thread, its handle and its pose source.
+struct State {
+    robot: SimBittle,
+    command: Command,
+    integrated_at: Instant,
+    clock: DeviceClock,
+    received: Vec<ReceivedToken>,
+    silent: bool,
+    delivering: bool,
+    last_delivered: Option<StampedPose>,
+}
+
+impl State {
+    /// Run the current gait up to `now` (real time only).
+    fn integrate(&mut self, now: Instant) {
+        if self.clock == DeviceClock::RealTime {
+            let dt_s = now.saturating_duration_since(self.integrated_at).as_secs_f64();
+            self.robot.step(self.command, dt_s);
+        }
+        self.integrated_at = now;
+    }
+}
+
+type Shared = Arc<Mutex<State>>;
+
+fn lock(shared: &Shared) -> MutexGuard<'_, State> {
+    shared.lock().unwrap_or_else(PoisonError::into_inner)
+}
+
+/// What the handle asks the device's thread.
+enum Request {
+    Vanish(Sender<()>),
+    Attach(TTYPort, Sender<()>),
+}
+
+/// A simulated OpenCat device; dropping it ends its thread.
+pub struct SimDevice {
+    shared: Shared,
+    requests: Option<Sender<Request>>,
+    thread: Option<JoinHandle<()>>,
+}
+
+impl std::fmt::Debug for SimDevice {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("SimDevice").field("tokens", &self.tokens()).finish()
+    }
+}
+
+impl SimDevice {
+    /// Start a device; returns it and the host's end of its pseudo-terminal (what a driver opens).
+    pub fn start(config: SimDeviceConfig) -> Result<(SimDevice, TTYPort), BittleError> {
+        let (device_end, host_end) = pty_pair()?;
+        let shared = Arc::new(Mutex::new(State {
+            robot: SimBittle::new(config.start, config.gait, MotionNoise::default(), 0),
+            command: Command::Stop,
+            integrated_at: Instant::now(),
+            clock: config.clock,
+            received: Vec::new(),
+            silent: false,
+            delivering: true,
+            last_delivered: None,
+        }));
+        let (requests, inbox) = mpsc::channel();
+        let thread_shared = Arc::clone(&shared);
+        let thread = std::thread::Builder::new()
+            .name("sim-opencat".into())
+            .spawn(move || serve(device_end, thread_shared, inbox, config))
+            .map_err(|e| BittleError::Open {
+                port: "the simulated device's thread".into(),
+                source: e.into(),
+            })?;
+        let device = SimDevice {
+            shared,
+            requests: Some(requests),
+            thread: Some(thread),
+        };
+        Ok((device, host_end))
+    }
+
+    /// The tokens read so far, in order.
+    pub fn tokens(&self) -> Vec<String> {
+        lock(&self.shared).received.iter().map(|r| r.token.clone()).collect()
+    }
+
+    /// The tokens read so far, with when each arrived.
+    pub fn received(&self) -> Vec<ReceivedToken> {
+        lock(&self.shared).received.clone()
+    }
+
+    /// Where the robot is now (without advancing a per-pose clock).
+    pub fn pose(&self) -> Pose2 {
+        let mut state = lock(&self.shared);
+        state.integrate(Instant::now());
+        state.robot.pose()
+    }
+
+    /// The gait it is running.
+    pub fn command(&self) -> Command {
+        lock(&self.shared).command
+    }
+
+    /// Stop (or resume) acknowledging tokens; they are still read and carried out.
+    pub fn set_silent(&self, silent: bool) {
+        lock(&self.shared).silent = silent;
+    }
+
+    /// A pose source that reads this device's pose.
+    pub fn poses(&self) -> DevicePoses {
+        DevicePoses {
+            shared: Arc::clone(&self.shared),
+        }
+    }
+
+    /// Close the device's end of the link, as an unplugged adapter; returns once it is closed.
+    pub fn vanish(&self) {
+        let (done, finished) = mpsc::channel();
+        self.ask(Request::Vanish(done), &finished);
+    }
+
+    /// A new link to the device (its old one, if any, is closed): the host's end of a new
+    /// pseudo-terminal. The robot goes on doing what it did.
+    pub fn relink(&self) -> Result<TTYPort, BittleError> {
+        let (device_end, host_end) = pty_pair()?;
+        let (done, finished) = mpsc::channel();
+        self.ask(Request::Attach(device_end, done), &finished);
+        Ok(host_end)
+    }
+
+    fn ask(&self, request: Request, finished: &Receiver<()>) {
+        if let Some(requests) = &self.requests {
+            if requests.send(request).is_ok() {
+                // The thread answers within a poll; the bound only guards against a dead thread.
+                let _ = finished.recv_timeout(Duration::from_secs(5));
+            }
+        }
+    }
+}
+
+impl Drop for SimDevice {
+    fn drop(&mut self) {
+        // Closing the channel ends the thread.
+        self.requests = None;
+        if let Some(thread) = self.thread.take() {
+            let _ = thread.join();
+        }
+    }
+}
+
+/// The device's pose, as a [`PoseSource`]; it can stop delivering, as a camera losing the robot.
+#[derive(Clone)]
+pub struct DevicePoses {
+    shared: Shared,
+}
+
+impl std::fmt::Debug for DevicePoses {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("DevicePoses").finish_non_exhaustive()
+    }
+}
+
+impl DevicePoses {
+    /// Stop delivering new poses: [`PoseSource::latest`] keeps returning the last one delivered, with
+    /// its old stamp.
+    pub fn pause(&self) {
+        lock(&self.shared).delivering = false;
+    }
+
+    /// Deliver poses again.
+    pub fn resume(&self) {
+        lock(&self.shared).delivering = true;
+    }
+
+    /// The last pose delivered.
+    pub fn last_delivered(&self) -> Option<StampedPose> {
+        lock(&self.shared).last_delivered
+    }
+}
+
+impl PoseSource for DevicePoses {
+    fn latest(&self) -> Option<StampedPose> {
+        let mut state = lock(&self.shared);
+        if !state.delivering {
+            return state.last_delivered;
+        }
+        let now = Instant::now();
+        state.integrate(now);
+        if let DeviceClock::PerPose { dt_s } = state.clock {
+            let command = state.command;
+            state.robot.step(command, dt_s);
+        }
+        let delivered = StampedPose {
+            pose: state.robot.pose(),
+            measured_at: now,
+        };
+        state.last_delivered = Some(delivered);
+        Some(delivered)
+    }
+}
+
+/// A pseudo-terminal: (the device's end, the host's end).
+fn pty_pair() -> Result<(TTYPort, TTYPort), BittleError> {
+    TTYPort::pair().map_err(|source| BittleError::Open {
+        port: "a new pseudo-terminal pair".into(),
+        source,
+    })
+}
+
+/// The device's thread: read tokens, carry them out, acknowledge them, answer requests.
+fn serve(port: TTYPort, shared: Shared, inbox: Receiver<Request>, config: SimDeviceConfig) {
+    let mut port = Some(port);
+    let mut line: Vec<u8> = Vec::new();
+    let mut acks: VecDeque<(Instant, u8)> = VecDeque::new();
+    let mut vanish_pending = false;
+    let mut buf = [0u8; 64];
+    loop {
+        match inbox.recv_timeout(if port.is_some() { Duration::ZERO } else { POLL }) {
+            Ok(Request::Vanish(done)) => {
+                port = None;
+                let _ = done.send(());
+            }
+            Ok(Request::Attach(fresh, done)) => {
+                port = Some(fresh);
+                let _ = done.send(());
+            }
+            Err(RecvTimeoutError::Timeout) => {}
+            Err(RecvTimeoutError::Disconnected) => return,
+        }
+        let Some(p) = port.as_mut() else {
+            line.clear();
+            acks.clear();
+            vanish_pending = false;
+            continue;
+        };
+        let timeout = acks.front().map_or(POLL, |(due, _)| {
+            due.saturating_duration_since(Instant::now()).min(POLL)
+        });
+        if p.set_timeout(timeout).is_err() {
+            continue;
+        }
+        match p.read(&mut buf) {
+            Ok(n) => {
+                for &b in &buf[..n] {
+                    if b == b'\n' {
+                        let token = String::from_utf8_lossy(&line).trim().to_string();
+                        line.clear();
+                        if let Some(ack) = take_token(&shared, token, config.ack_delay_s) {
+                            acks.push_back(ack);
+                        }
+                        let count = lock(&shared).received.len();
+                        vanish_pending |= config.vanish_after_tokens.is_some_and(|n| count >= n);
+                    } else {
+                        line.push(b);
+                    }
+                }
+            }
+            Err(e) if e.kind() == ErrorKind::TimedOut => {}
+            // The host closed its end: wait for it to come back or for a request.
+            Err(_) => std::thread::sleep(POLL),
+        }
+        let now = Instant::now();
+        while acks.front().is_some_and(|(due, _)| *due <= now) {
+            if let Some((_, ack)) = acks.pop_front() {
+                let _ = p.write_all(&[ack]);
+            }
+        }
+        if vanish_pending && acks.is_empty() {
+            port = None;
+        }
+    }
+}
+
+/// Record `token` and carry it out; the acknowledgement to send and when, unless silent.
+fn take_token(shared: &Shared, token: String, ack_delay_s: f64) -> Option<(Instant, u8)> {
+    let now = Instant::now();
+    let mut state = lock(shared);
+    state.integrate(now);
+    if let Some(command) = command_of(&token) {
+        state.command = command;
+    } else if token == REST_TOKEN {
+        state.command = Command::Stop;
+    }
+    let ack = ack_byte(&token);
+    state.received.push(ReceivedToken { token, at: now });
+    if state.silent {
+        return None;
+    }
+    ack.map(|a| (now + duration(ack_delay_s), a))
+}
+
+/// The device's port as the boxed port a link takes.
+pub fn boxed(port: TTYPort) -> Box<dyn SerialPort> {
+    Box::new(port)
+}
