@@ -22,6 +22,7 @@ use tracing::{info, warn};
 
 use semnav_core::collision::{footprint_hit, Hit};
 use semnav_core::geometry::Point2;
+use semnav_core::metrics::length_m;
 use semnav_core::scene::{Pose2, Scene};
 use semnav_mission::{Body, Control, Execution, TrackPoint};
 use semnav_sim::{track_point, Command, FollowParams, GaitModel, SteerParams};
@@ -30,6 +31,10 @@ use crate::driver::{DriveStep, PathDriver};
 use crate::error::BittleError;
 use crate::link::{duration, OpenCatLink};
 use crate::pose::{PoseSource, StampedPose};
+
+/// The watcher of an execution, as [`Body::execute`] takes it: it sees every pose sample and may stop
+/// the robot.
+pub type Watch<'a> = dyn FnMut(&TrackPoint) -> Control + 'a;
 
 /// How the body drives.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -178,7 +183,7 @@ impl<S: PoseSource> BittleBody<S> {
         scene: &Scene,
         waypoints: &[Point2],
         goal_tolerance_m: f64,
-        watch: &mut dyn FnMut(&TrackPoint) -> Control,
+        watch: &mut Watch<'_>,
     ) -> Result<Execution, BittleError> {
         let (execution, result) = self.run(scene, waypoints, goal_tolerance_m, watch);
         result.map(|()| execution)
@@ -189,7 +194,7 @@ impl<S: PoseSource> BittleBody<S> {
         scene: &Scene,
         waypoints: &[Point2],
         goal_tolerance_m: f64,
-        watch: &mut dyn FnMut(&TrackPoint) -> Control,
+        watch: &mut Watch<'_>,
     ) -> (Execution, Result<(), BittleError>) {
         self.stop_reason = None;
         let mut run = Run {
@@ -230,7 +235,7 @@ impl<S: PoseSource> BittleBody<S> {
         scene: &Scene,
         waypoints: &[Point2],
         goal_tolerance_m: f64,
-        watch: &mut dyn FnMut(&TrackPoint) -> Control,
+        watch: &mut Watch<'_>,
         run: &mut Run,
     ) -> Result<End, BittleError> {
         let steer = SteerParams {
@@ -241,8 +246,12 @@ impl<S: PoseSource> BittleBody<S> {
         let timeout = duration(self.config.timeout_s.max(3.0 * walk_s));
         let period = duration(self.config.control_period_s);
         let sample_every = duration(self.config.sample_every_s);
-        let mut driver =
-            PathDriver::new(waypoints.to_vec(), steer, self.config.pose_stale_after_s, run.started);
+        let mut driver = PathDriver::new(
+            waypoints.to_vec(),
+            steer,
+            self.config.pose_stale_after_s,
+            run.started,
+        );
         let mut stop_asked = false;
         loop {
             let now = Instant::now();
@@ -256,7 +265,10 @@ impl<S: PoseSource> BittleBody<S> {
                     self.link.command(Command::Stop)?;
                     return Ok(End::Collision(hit));
                 }
-                if run.last_sample_at.is_none_or(|t| p.measured_at >= t + sample_every) {
+                if run
+                    .last_sample_at
+                    .is_none_or(|t| p.measured_at >= t + sample_every)
+                {
                     run.last_sample_at = Some(p.measured_at);
                     stop_asked |= watch(&sample) == Control::Stop;
                     run.track.push(sample);
@@ -325,13 +337,7 @@ impl Run {
 
 /// The length of the polyline from `start` through `waypoints`, metres.
 fn path_length_m(start: Point2, waypoints: &[Point2]) -> f64 {
-    let mut at = start;
-    let mut length_m = 0.0;
-    for w in waypoints {
-        length_m += at.distance(*w);
-        at = *w;
-    }
-    length_m
+    waypoints.first().map_or(0.0, |first| start.distance(*first)) + length_m(waypoints)
 }
 
 impl<S: PoseSource> Body for BittleBody<S> {
@@ -350,7 +356,7 @@ impl<S: PoseSource> Body for BittleBody<S> {
         scene: &Scene,
         waypoints: &[Point2],
         goal_tolerance_m: f64,
-        watch: &mut dyn FnMut(&TrackPoint) -> Control,
+        watch: &mut Watch<'_>,
     ) -> Execution {
         let (execution, result) = self.run(scene, waypoints, goal_tolerance_m, watch);
         self.error = result.err();

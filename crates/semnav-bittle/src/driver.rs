@@ -105,7 +105,10 @@ mod tests {
             d.step(Some(pose(0.2, 0.0, t0 + ms(150))), t0 + ms(400)),
             DriveStep::Stale { age_s } if (age_s - 0.25).abs() < 1e-9
         ));
-        assert_eq!(d.step(Some(pose(0.49, 0.0, t0 + ms(500))), t0 + ms(510)), DriveStep::Reached);
+        assert_eq!(
+            d.step(Some(pose(0.49, 0.0, t0 + ms(500))), t0 + ms(510)),
+            DriveStep::Reached
+        );
         assert_eq!(d.controller().map(|c| c.target_index()), Some(1));
     }
 }

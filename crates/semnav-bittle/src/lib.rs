@@ -23,7 +23,7 @@ pub mod protocol;
 pub mod testing;
 pub mod watchdog;
 
-pub use body::{BittleBody, BittleConfig, StopReason};
+pub use body::{BittleBody, BittleConfig, StopReason, Watch};
 pub use driver::{DriveStep, PathDriver};
 pub use error::BittleError;
 pub use link::OpenCatLink;

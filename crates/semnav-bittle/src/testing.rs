@@ -25,6 +25,10 @@ use crate::protocol::{ack_byte, command_of, REST_TOKEN};
 /// How often the device looks at its port, and how long a control request waits at most.
 const POLL: Duration = Duration::from_millis(1);
 
+/// How long after the acknowledgement of its last token a vanishing device closes its end, so that the
+/// host reads the acknowledgement first (a pseudo-terminal drops unread bytes when it hangs up).
+const VANISH_GRACE: Duration = Duration::from_millis(20);
+
 /// How the device's motion advances.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum DeviceClock {
@@ -49,7 +53,8 @@ pub struct SimDeviceConfig {
     pub ack_delay_s: f64,
     /// How its motion advances.
     pub clock: DeviceClock,
-    /// Close its end (vanish) right after acknowledging this many tokens.
+    /// Close its end (vanish) shortly after acknowledging the token with this count (the first is 1);
+    /// once only, so a new link ([`SimDevice::relink`]) stays.
     pub vanish_after_tokens: Option<usize>,
 }
 
@@ -121,7 +126,9 @@ pub struct SimDevice {
 
 impl std::fmt::Debug for SimDevice {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("SimDevice").field("tokens", &self.tokens()).finish()
+        f.debug_struct("SimDevice")
+            .field("tokens", &self.tokens())
+            .finish()
     }
 }
 
@@ -158,7 +165,11 @@ impl SimDevice {
 
     /// The tokens read so far, in order.
     pub fn tokens(&self) -> Vec<String> {
-        lock(&self.shared).received.iter().map(|r| r.token.clone()).collect()
+        lock(&self.shared)
+            .received
+            .iter()
+            .map(|r| r.token.clone())
+            .collect()
     }
 
     /// The tokens read so far, with when each arrived.
@@ -284,51 +295,51 @@ fn pty_pair() -> Result<(TTYPort, TTYPort), BittleError> {
     })
 }
 
-/// The device's thread: read tokens, carry them out, acknowledge them, answer requests.
-fn serve(port: TTYPort, shared: Shared, inbox: Receiver<Request>, config: SimDeviceConfig) {
-    let mut port = Some(port);
-    let mut line: Vec<u8> = Vec::new();
-    let mut acks: VecDeque<(Instant, u8)> = VecDeque::new();
-    let mut vanish_pending = false;
-    let mut buf = [0u8; 64];
-    loop {
-        match inbox.recv_timeout(if port.is_some() { Duration::ZERO } else { POLL }) {
-            Ok(Request::Vanish(done)) => {
-                port = None;
-                let _ = done.send(());
-            }
-            Ok(Request::Attach(fresh, done)) => {
-                port = Some(fresh);
-                let _ = done.send(());
-            }
-            Err(RecvTimeoutError::Timeout) => {}
-            Err(RecvTimeoutError::Disconnected) => return,
+/// One link of the device: its port and what is in flight on it. Dropping it closes the port and
+/// forgets the rest.
+struct Attached {
+    port: TTYPort,
+    line: Vec<u8>,
+    acks: VecDeque<(Instant, u8)>,
+    vanish_at: Option<Instant>,
+}
+
+impl Attached {
+    fn new(port: TTYPort) -> Self {
+        Attached {
+            port,
+            line: Vec::new(),
+            acks: VecDeque::new(),
+            vanish_at: None,
         }
-        let Some(p) = port.as_mut() else {
-            line.clear();
-            acks.clear();
-            vanish_pending = false;
-            continue;
-        };
-        let timeout = acks.front().map_or(POLL, |(due, _)| {
+    }
+
+    /// Read what came, carry it out, send the acknowledgements due; `false` once it is time to vanish.
+    fn serve(&mut self, shared: &Shared, config: &SimDeviceConfig) -> bool {
+        let timeout = self.acks.front().map_or(POLL, |(due, _)| {
             due.saturating_duration_since(Instant::now()).min(POLL)
         });
-        if p.set_timeout(timeout).is_err() {
-            continue;
+        if self.port.set_timeout(timeout).is_err() {
+            return true;
         }
-        match p.read(&mut buf) {
+        let mut buf = [0u8; 64];
+        match self.port.read(&mut buf) {
             Ok(n) => {
                 for &b in &buf[..n] {
-                    if b == b'\n' {
-                        let token = String::from_utf8_lossy(&line).trim().to_string();
-                        line.clear();
-                        if let Some(ack) = take_token(&shared, token, config.ack_delay_s) {
-                            acks.push_back(ack);
-                        }
-                        let count = lock(&shared).received.len();
-                        vanish_pending |= config.vanish_after_tokens.is_some_and(|n| count >= n);
-                    } else {
-                        line.push(b);
+                    if b != b'\n' {
+                        self.line.push(b);
+                        continue;
+                    }
+                    let token = String::from_utf8_lossy(&self.line).trim().to_string();
+                    self.line.clear();
+                    let now = Instant::now();
+                    let (ack, count) = take_token(shared, token);
+                    let due = now + duration(config.ack_delay_s);
+                    if let Some(ack) = ack {
+                        self.acks.push_back((due, ack));
+                    }
+                    if config.vanish_after_tokens == Some(count) {
+                        self.vanish_at = Some(due + VANISH_GRACE);
                     }
                 }
             }
@@ -337,19 +348,41 @@ fn serve(port: TTYPort, shared: Shared, inbox: Receiver<Request>, config: SimDev
             Err(_) => std::thread::sleep(POLL),
         }
         let now = Instant::now();
-        while acks.front().is_some_and(|(due, _)| *due <= now) {
-            if let Some((_, ack)) = acks.pop_front() {
-                let _ = p.write_all(&[ack]);
-            }
+        while let Some((_, ack)) = self.acks.front().copied().filter(|(due, _)| *due <= now) {
+            self.acks.pop_front();
+            let _ = self.port.write_all(&[ack]);
         }
-        if vanish_pending && acks.is_empty() {
-            port = None;
+        self.vanish_at.is_none_or(|at| now < at)
+    }
+}
+
+/// The device's thread: answer requests, serve the link it has.
+fn serve(port: TTYPort, shared: Shared, inbox: Receiver<Request>, config: SimDeviceConfig) {
+    let mut attached = Some(Attached::new(port));
+    loop {
+        match inbox.recv_timeout(if attached.is_some() { Duration::ZERO } else { POLL }) {
+            Ok(Request::Vanish(done)) => {
+                attached = None;
+                let _ = done.send(());
+            }
+            Ok(Request::Attach(fresh, done)) => {
+                attached = Some(Attached::new(fresh));
+                let _ = done.send(());
+            }
+            Err(RecvTimeoutError::Timeout) => {}
+            Err(RecvTimeoutError::Disconnected) => return,
+        }
+        if let Some(link) = attached.as_mut() {
+            if !link.serve(&shared, &config) {
+                attached = None;
+            }
         }
     }
 }
 
-/// Record `token` and carry it out; the acknowledgement to send and when, unless silent.
-fn take_token(shared: &Shared, token: String, ack_delay_s: f64) -> Option<(Instant, u8)> {
+/// Record `token` and carry it out; the acknowledgement to send unless silent, and the count of tokens
+/// read so far.
+fn take_token(shared: &Shared, token: String) -> (Option<u8>, usize) {
     let now = Instant::now();
     let mut state = lock(shared);
     state.integrate(now);
@@ -358,12 +391,9 @@ fn take_token(shared: &Shared, token: String, ack_delay_s: f64) -> Option<(Insta
     } else if token == REST_TOKEN {
         state.command = Command::Stop;
     }
-    let ack = ack_byte(&token);
+    let ack = ack_byte(&token).filter(|_| !state.silent);
     state.received.push(ReceivedToken { token, at: now });
-    if state.silent {
-        return None;
-    }
-    ack.map(|a| (now + duration(ack_delay_s), a))
+    (ack, state.received.len())
 }
 
 /// The device's port as the boxed port a link takes.

@@ -76,14 +76,25 @@ mod tests {
         let ms = Duration::from_millis;
         let dog = Watchdog::new(0.5, t0);
         assert_eq!(dog.check(None, t0 + ms(100)), Freshness::Waiting);
-        assert!(matches!(dog.check(None, t0 + ms(600)), Freshness::Stale { age_s } if (age_s - 0.6).abs() < 1e-9));
+        assert!(
+            matches!(dog.check(None, t0 + ms(600)), Freshness::Stale { age_s } if (age_s - 0.6).abs() < 1e-9)
+        );
         let p = at(t0 + ms(200));
         assert_eq!(dog.check(Some(p), t0 + ms(700)), Freshness::Fresh(p));
-        assert!(matches!(dog.check(Some(p), t0 + ms(701)), Freshness::Stale { .. }));
+        assert!(matches!(
+            dog.check(Some(p), t0 + ms(701)),
+            Freshness::Stale { .. }
+        ));
         // A pose from before the watch began counts by its own age.
         let dog = Watchdog::new(0.5, t0 + ms(1000));
-        assert!(matches!(dog.check(Some(p), t0 + ms(1000)), Freshness::Stale { .. }));
+        assert!(matches!(
+            dog.check(Some(p), t0 + ms(1000)),
+            Freshness::Stale { .. }
+        ));
         // A stamp after `now` (another clock's rounding) is not stale.
-        assert_eq!(dog.check(Some(at(t0 + ms(2000))), t0 + ms(1500)), Freshness::Fresh(at(t0 + ms(2000))));
+        assert_eq!(
+            dog.check(Some(at(t0 + ms(2000))), t0 + ms(1500)),
+            Freshness::Fresh(at(t0 + ms(2000)))
+        );
     }
 }
