@@ -84,22 +84,26 @@ impl OpenCatLink {
     }
 
     /// Have the robot do `command`, sending it only if it is not what the robot is already doing;
-    /// `Ok(true)` if it was sent. After an error on this link the stop token goes first.
+    /// `Ok(true)` if anything was sent. After an error on this link the stop token goes first. The
+    /// acknowledgement is the first byte equal to the token's first letter that the firmware sends
+    /// after the token (other output is passed over).
     pub fn command(&mut self, command: Command) -> Result<bool, BittleError> {
         if self.port.is_none() {
             return Err(self.not_connected());
         }
+        let mut sent = false;
         if self.stop_first {
             self.transmit(Command::Stop.token())?;
             self.last = Some(Command::Stop);
             self.stop_first = false;
+            sent = true;
         }
-        if self.last == Some(command) {
-            return Ok(false);
+        if self.last != Some(command) {
+            self.transmit(command.token())?;
+            self.last = Some(command);
+            sent = true;
         }
-        self.transmit(command.token())?;
-        self.last = Some(command);
-        Ok(true)
+        Ok(sent)
     }
 
     /// Send any token (`krest`, say) and wait for its acknowledgement, whatever was sent before.

@@ -34,8 +34,9 @@ const VANISH_GRACE: Duration = Duration::from_millis(20);
 pub enum DeviceClock {
     /// With the wall clock: the gait runs between tokens as a robot's would.
     RealTime,
-    /// By `dt_s` at every pose delivered ([`DevicePoses::latest`]), so that a closed loop that reads a
-    /// pose, then sends and awaits its command, runs the same way whatever the machine's load.
+    /// By `dt_s` at every pose delivered (every [`DevicePoses::latest`], a body's `pose()` included),
+    /// so that a closed loop that reads a pose, then sends and awaits its command, runs the same way
+    /// whatever the machine's load.
     PerPose {
         /// Simulated seconds a delivered pose advances the device.
         dt_s: f64,
@@ -152,7 +153,7 @@ impl SimDevice {
             .name("sim-opencat".into())
             .spawn(move || serve(device_end, thread_shared, inbox, config))
             .map_err(|e| BittleError::Open {
-                port: "the simulated device's thread".into(),
+                port: "a simulated device (its thread did not start)".into(),
                 source: e.into(),
             })?;
         let device = SimDevice {
@@ -394,9 +395,4 @@ fn take_token(shared: &Shared, token: String) -> (Option<u8>, usize) {
     let ack = ack_byte(&token).filter(|_| !state.silent);
     state.received.push(ReceivedToken { token, at: now });
     (ack, state.received.len())
-}
-
-/// The device's port as the boxed port a link takes.
-pub fn boxed(port: TTYPort) -> Box<dyn SerialPort> {
-    Box::new(port)
 }

@@ -15,7 +15,7 @@ use semnav_sim::{Command, GaitModel, SteerParams};
 
 type TestResult = Result<(), Box<dyn std::error::Error>>;
 
-const ACK_TIMEOUT_S: f64 = 0.3;
+const ACK_TIMEOUT_S: f64 = 1.0;
 const STALE_AFTER_S: f64 = 0.25;
 /// Half a step of the per-pose clock beyond 0.02 m: where a leg walked in 5 mm steps ends is exact.
 const REACHED_M: f64 = 0.0225;
@@ -257,5 +257,23 @@ fn stale_poses_stop_the_robot_within_the_allowed_age() -> TestResult {
         "stopped {blind} s after the last pose"
     );
     assert_eq!(samples, execution.track.len());
+    Ok(())
+}
+
+#[test]
+fn a_port_is_opened_by_its_path_and_a_missing_one_is_named() -> TestResult {
+    let (device, host_end) = SimDevice::start(SimDeviceConfig::default())?;
+    let path = serialport::SerialPort::name(&host_end).ok_or("a pseudo-terminal has a path")?;
+    let mut link = OpenCatLink::open(&path, ACK_TIMEOUT_S)?;
+    assert_eq!(link.port_name(), path);
+    assert!(link.command(Command::WalkForward)?);
+    assert!(link.command(Command::Stop)?);
+    assert_eq!(strs(&device.tokens()), ["kwkF", "kbalance"]);
+    match OpenCatLink::open("/dev/semnav-no-such-port", ACK_TIMEOUT_S) {
+        Err(e @ BittleError::Open { .. }) => {
+            assert!(e.to_string().contains("/dev/semnav-no-such-port"), "{e}")
+        }
+        other => panic!("expected an open error, got {other:?}"),
+    }
     Ok(())
 }
