@@ -8,8 +8,9 @@ use std::time::{Duration, Instant};
 
 use semnav_bittle::testing::{DeviceClock, DevicePoses, SimDevice, SimDeviceConfig};
 use semnav_bittle::{BittleBody, BittleConfig, BittleError, OpenCatLink, StopReason};
-use semnav_core::geometry::Point2;
-use semnav_core::scene::{Arena, Footprint, Pose2, Robot, Scene};
+use semnav_core::collision::Hit;
+use semnav_core::geometry::{Point2, Shape};
+use semnav_core::scene::{Arena, Footprint, Obstacle, Pose2, Robot, Scene};
 use semnav_mission::{Body, Control};
 use semnav_sim::{Command, GaitModel, SteerParams};
 
@@ -275,5 +276,47 @@ fn a_port_is_opened_by_its_path_and_a_missing_one_is_named() -> TestResult {
         }
         other => panic!("expected an open error, got {other:?}"),
     }
+    Ok(())
+}
+
+#[test]
+fn the_watcher_and_a_touch_stop_the_robot() -> TestResult {
+    // The watcher asks to stop at its third sample.
+    let (device, mut body) = setup(pose(0.1, 0.5, 0.0), PER_POSE, None)?;
+    let mut samples = 0;
+    let execution = body.follow(&scene(), &[Point2::new(2.0, 0.5)], 0.05, &mut |_| {
+        samples += 1;
+        if samples >= 3 {
+            Control::Stop
+        } else {
+            Control::Continue
+        }
+    })?;
+    assert!(execution.stopped && !execution.reached, "{execution:?}");
+    assert_eq!(body.stop_reason(), Some(StopReason::Watcher));
+    assert_eq!(strs(&device.tokens()), ["kwkF", "kbalance"]);
+    assert!(device.pose().position.x < 1.0, "{:?}", device.pose());
+
+    // A block across the way: the measured footprint touches it, and the robot is stopped there.
+    let mut blocked = scene();
+    blocked.obstacles.push(Obstacle {
+        id: "block".into(),
+        shape: Shape::Rect {
+            center: Point2::new(0.6, 0.5),
+            size: [0.1, 0.4],
+            angle_rad: 0.0,
+        },
+        label: None,
+    });
+    let (device, mut body) = setup(pose(0.1, 0.5, 0.0), PER_POSE, None)?;
+    let execution = body.follow(&blocked, &[Point2::new(1.0, 0.5)], 0.05, &mut |_| {
+        Control::Continue
+    })?;
+    assert_eq!(execution.collision, Some(Hit::Obstacle { id: "block".into() }));
+    assert!(!execution.reached && !execution.stopped);
+    assert_eq!(strs(&device.tokens()), ["kwkF", "kbalance"]);
+    // The block's near edge is at x = 0.55; a 3 cm disc touches it at 0.52, seen within a 5 mm step.
+    let x = device.pose().position.x;
+    assert!((0.52..0.53).contains(&x), "stopped at x = {x}");
     Ok(())
 }
