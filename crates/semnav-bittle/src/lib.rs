@@ -8,7 +8,9 @@
 //! - [`driver`]: [`PathDriver`], the control step alone (pose and path in, command out), for a body or
 //!   a separate driver process.
 //! - [`body`]: [`BittleBody`], the mission loop's [`semnav_mission::Body`].
-//! - `testing` (feature `sim-device`): a simulated OpenCat device on a pseudo-terminal.
+//! - `testing` (feature `sim-device`): a simulated OpenCat device on a pseudo-terminal; another
+//!   crate's tests get it with `semnav-bittle = { workspace = true, features = ["sim-device"] }` among
+//!   their dev-dependencies.
 //!
 //! The commands, their tokens and the path controller are the simulator's ([`semnav_sim::Command`],
 //! [`semnav_sim::PathController`]), so the simulated and the real robot steer alike.

@@ -40,6 +40,8 @@ impl std::fmt::Debug for OpenCatLink {
 
 impl OpenCatLink {
     /// Open the port at `path` at 115200 8N1; each token's acknowledgement is awaited `ack_timeout_s`.
+    /// Opening a NyBoard's USB adapter may reset the board, and the firmware then boots for a moment:
+    /// a first command that times out is worth one retry.
     pub fn open(path: &str, ack_timeout_s: f64) -> Result<Self, BittleError> {
         let port = serialport::new(path, BAUD_RATE)
             .data_bits(DataBits::Eight)
