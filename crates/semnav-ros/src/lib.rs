@@ -7,6 +7,7 @@
 //! topic until it arrives. Message types are declared by hand in [`msg`]; parameters come from the
 //! project's config file ([`RosConfig`]).
 
+pub mod bittle_driver;
 pub mod body;
 pub mod config;
 pub mod convert;

@@ -1,6 +1,7 @@
-//! The robot's side of the graph: it takes the latest `/plan` and publishes its pose. The simulated robot
-//! node ([`crate::sim_robot`]) and a real robot's driver stand on it; only plans and poses cross between
-//! the laptop that decides and the robot that walks.
+//! The robot's side of the graph: it takes the latest `/plan`, and either publishes its pose (the
+//! simulated robot node, [`crate::sim_robot`], knows where it is) or hears it from the graph (the Bittle
+//! driver node, [`crate::bittle_driver`], is told by the overhead camera's perception). Only plans and
+//! poses cross between the laptop that decides and the robot that walks.
 
 use ros2_client::builtin_interfaces::Time;
 use ros2_client::{Node, Publisher, Subscription};
@@ -11,18 +12,33 @@ use crate::config::RosConfig;
 use crate::node::{creating, join, latched, latest_only, send, topic_name, RosError};
 use crate::{convert, msg};
 
+/// Whether the robot tells the graph its pose or hears it.
+enum PoseRole {
+    Publishes(Publisher<msg::PoseStamped>),
+    Hears(Subscription<msg::PoseStamped>),
+}
+
 /// The robot's link to the graph.
 pub struct RobotLink {
     config: RosConfig,
     /// Held for the participant's lifetime.
     _node: Node,
-    pose: Publisher<msg::PoseStamped>,
+    pose: PoseRole,
     plan: Subscription<msg::Path>,
 }
 
 impl RobotLink {
-    /// Join the domain as node `node_name` in the config's namespace.
-    pub fn new(config: RosConfig, node_name: &str) -> Result<RobotLink, RosError> {
+    /// A robot that publishes its own pose, as node `node_name` in the config's namespace.
+    pub fn publishing_pose(config: RosConfig, node_name: &str) -> Result<RobotLink, RosError> {
+        Self::new(config, node_name, true)
+    }
+
+    /// A robot that hears its pose from the graph, as node `node_name` in the config's namespace.
+    pub fn hearing_pose(config: RosConfig, node_name: &str) -> Result<RobotLink, RosError> {
+        Self::new(config, node_name, false)
+    }
+
+    fn new(config: RosConfig, node_name: &str, publishes: bool) -> Result<RobotLink, RosError> {
         let mut node = join(&config, node_name)?;
         let topics = &config.topics;
         let pose_topic = node
@@ -32,9 +48,17 @@ impl RobotLink {
                 &latest_only(),
             )
             .map_err(creating(&format!("topic {}", topics.pose)))?;
-        let pose = node
-            .create_publisher(&pose_topic, None)
-            .map_err(creating(&format!("the publisher of {}", topics.pose)))?;
+        let pose = if publishes {
+            PoseRole::Publishes(
+                node.create_publisher(&pose_topic, None)
+                    .map_err(creating(&format!("the publisher of {}", topics.pose)))?,
+            )
+        } else {
+            PoseRole::Hears(
+                node.create_subscription(&pose_topic, None)
+                    .map_err(creating(&format!("the subscription to {}", topics.pose)))?,
+            )
+        };
         let plan_topic = node
             .create_topic(&topic_name(&topics.plan)?, msg::type_names::path(), &latched())
             .map_err(creating(&format!("topic {}", topics.plan)))?;
@@ -49,13 +73,28 @@ impl RobotLink {
         })
     }
 
-    /// Publish the robot's pose, stamped now.
+    /// Publish the robot's pose, stamped now (a link that hears its pose publishes nothing).
     pub fn publish_pose(&self, pose: Pose2) -> Result<(), RosError> {
+        let PoseRole::Publishes(publisher) = &self.pose else {
+            return Ok(());
+        };
         let message = msg::PoseStamped {
             header: convert::header(&self.config.frame_id, Time::now()),
             pose: convert::pose(pose),
         };
-        send(&self.pose, &self.config.topics.pose, message)
+        send(publisher, &self.config.topics.pose, message)
+    }
+
+    /// The newest pose heard since the last call, if any (a link that publishes its pose hears none).
+    pub fn take_pose(&self) -> Option<Pose2> {
+        let PoseRole::Hears(subscription) = &self.pose else {
+            return None;
+        };
+        let mut newest = None;
+        while let Ok(Some((message, _info))) = subscription.take() {
+            newest = Some(convert::pose2(&message.pose));
+        }
+        newest
     }
 
     /// The newest plan since the last call, if one came (an empty one means stop).

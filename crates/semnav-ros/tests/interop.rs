@@ -2,7 +2,8 @@
 //! receive our `/map` with the right contents (a 1000 x 1000 map included, with its latency), and an
 //! rclpy "robot" that publishes its pose and goals gets a `/plan` per stage that starts at its pose and
 //! ends at its goals; the mission re-plans from wherever the peer says it is. The simulated robot node
-//! walks a whole mission over the graph.
+//! walks a whole mission over the graph, and so does the Bittle driver node over a pty to a simulated
+//! OpenCat device.
 //!
 //! DDS traffic must not leave the machine, so these run only where `scripts/ros-interop` sets them up: in
 //! a network namespace with only loopback, with `SEMNAV_ROS_PEERS_PYTHON` naming the peers' Python.
@@ -16,12 +17,15 @@ use std::time::{Duration, Instant};
 use serde_json::Value;
 use sha2::{Digest, Sha256};
 
+use semnav_bittle::testing::{SimDevice, SimDeviceConfig};
+use semnav_bittle::{OpenCatLink, PoseSource};
 use semnav_core::geometry::Point2;
 use semnav_core::grid::{CellState, OccupancyGrid};
 use semnav_core::raster::rasterize;
 use semnav_core::scenario::{self, ParseOptions};
 use semnav_core::scene::{Goal, Scenario};
 use semnav_mission::{run_mission, Mode, NoLog, StageEnd};
+use semnav_ros::bittle_driver::{run_bittle_driver, DriverParams};
 use semnav_ros::sim_robot::{run_sim_robot, SimRobotParams};
 use semnav_ros::{convert, RobotLink, RosBody, RosConfig, RosNode, RosSink};
 use semnav_sim::{FollowParams, GaitModel, MotionNoise, SimBittle};
@@ -250,7 +254,7 @@ fn the_simulated_robot_node_walks_the_mission_the_semnav_node_plans() {
     let scene = scenario.scene.clone();
     // Detached: it stops by itself (run_for_s) after the test is done.
     let _robot = std::thread::spawn(move || {
-        let link = RobotLink::new(config, "sim_bittle").unwrap();
+        let link = RobotLink::publishing_pose(config, "sim_bittle").unwrap();
         let mut bittle = SimBittle::new(scene.robot.pose, GaitModel::default(), MotionNoise::default(), 1);
         let params = SimRobotParams {
             speedup: 20.0,
@@ -283,4 +287,75 @@ fn the_simulated_robot_node_walks_the_mission_the_semnav_node_plans() {
         );
         assert!(execution.track.len() > 10, "{} poses", execution.track.len());
     }
+}
+
+#[test]
+fn the_bittle_driver_node_walks_the_mission_over_serial() {
+    // The whole chain: semnav node -> /plan -> driver node -> OpenCat tokens over a pty -> simulated
+    // Bittle -> its pose on /pose (standing in for the camera) -> semnav node.
+    let Some(_python) = peers_python() else { return };
+    let domain_id = 46;
+    let scenario = example("two-stage");
+    let node = node(domain_id);
+    let config = RosConfig {
+        domain_id: Some(domain_id),
+        ..RosConfig::default()
+    };
+    // Three times the Bittle's speed, to keep the test short; the driver steers at 100 Hz to match.
+    let gait = GaitModel {
+        walk_speed_mps: 0.21,
+        turn_rate_radps: 135f64.to_radians(),
+    };
+    let (device, port) = SimDevice::start(SimDeviceConfig {
+        start: scenario.scene.robot.pose,
+        gait,
+        ..SimDeviceConfig::default()
+    })
+    .unwrap();
+    let camera_config = config.clone();
+    let device_poses = device.poses();
+    let _camera = std::thread::spawn(move || {
+        let camera = RobotLink::publishing_pose(camera_config, "camera").unwrap();
+        let until = Instant::now() + Duration::from_secs(60);
+        while Instant::now() < until {
+            if let Some(p) = device_poses.latest() {
+                camera.publish_pose(p.pose).unwrap();
+            }
+            std::thread::sleep(Duration::from_millis(20));
+        }
+    });
+    let _driver = std::thread::spawn(move || {
+        let graph = RobotLink::hearing_pose(config, "bittle_driver").unwrap();
+        let mut serial = OpenCatLink::new(Box::new(port), 1.0);
+        let params = DriverParams {
+            steer: FollowParams::default().steering(),
+            period_s: 0.01,
+            stale_after_s: 0.5,
+            run_for_s: Some(60.0),
+        };
+        run_bittle_driver(&graph, &mut serial, &params, &mut |e| eprintln!("driver: {e:?}")).unwrap();
+    });
+    let mut body = RosBody::new(&node, scenario.scene.robot.pose);
+    assert!(
+        body.wait_for_pose(Duration::from_secs(20)),
+        "no pose from the camera thread"
+    );
+    let mut log = NoLog;
+    let mut sink = RosSink::new(&node, &mut log);
+    let run = tokio::runtime::Builder::new_current_thread()
+        .build()
+        .unwrap()
+        .block_on(run_mission(&scenario, Mode::Astar, &mut body, &mut sink))
+        .unwrap();
+    assert!(run.completed(2), "{run:?} {:?}", body.take_error());
+    let tokens = device.tokens();
+    eprintln!("tokens: {tokens:?}");
+    for token in ["kwkF", "kbalance"] {
+        assert!(
+            tokens.iter().any(|t| t == token),
+            "{token} never sent: {tokens:?}"
+        );
+    }
+    // Send on change: no token twice in a row.
+    assert!(tokens.windows(2).all(|w| w[0] != w[1]), "{tokens:?}");
 }
