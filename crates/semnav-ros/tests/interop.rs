@@ -3,7 +3,7 @@
 //! rclpy "robot" that publishes its pose and goals gets a `/plan` per stage that starts at its pose and
 //! ends at its goals; the mission re-plans from wherever the peer says it is. The simulated robot node
 //! walks a whole mission over the graph, and so does the Bittle driver node over a pty to a simulated
-//! OpenCat device.
+//! OpenCat device. Poses that stop coming stop the robot.
 //!
 //! DDS traffic must not leave the machine, so these run only where `scripts/ros-interop` sets them up: in
 //! a network namespace with only loopback, with `SEMNAV_ROS_PEERS_PYTHON` naming the peers' Python.
@@ -24,10 +24,10 @@ use semnav_core::grid::{CellState, OccupancyGrid};
 use semnav_core::raster::rasterize;
 use semnav_core::scenario::{self, ParseOptions};
 use semnav_core::scene::{Goal, Scenario};
-use semnav_mission::{run_mission, Mode, NoLog, StageEnd};
+use semnav_mission::{run_mission, Body, Control, Mode, NoLog, StageEnd};
 use semnav_ros::bittle_driver::{run_bittle_driver, DriverParams};
 use semnav_ros::sim_robot::{run_sim_robot, SimRobotParams};
-use semnav_ros::{convert, RobotLink, RosBody, RosConfig, RosNode, RosSink};
+use semnav_ros::{convert, BodyError, RobotLink, RosBody, RosConfig, RosNode, RosSink};
 use semnav_sim::{FollowParams, GaitModel, MotionNoise, SimBittle};
 
 fn peers_python() -> Option<PathBuf> {
@@ -358,4 +358,60 @@ fn the_bittle_driver_node_walks_the_mission_over_serial() {
     }
     // Send on change: no token twice in a row.
     assert!(tokens.windows(2).all(|w| w[0] != w[1]), "{tokens:?}");
+}
+
+#[test]
+fn poses_that_stop_coming_stop_the_robot() {
+    let Some(_python) = peers_python() else { return };
+    let domain_id = 47;
+    let scenario = example("two-stage");
+    let node = RosNode::new(RosConfig {
+        domain_id: Some(domain_id),
+        pose_timeout_s: 0.5,
+        ..RosConfig::default()
+    })
+    .unwrap();
+    let robot = RobotLink::publishing_pose(
+        RosConfig {
+            domain_id: Some(domain_id),
+            ..RosConfig::default()
+        },
+        "falls_silent",
+    )
+    .unwrap();
+    // The robot stands at its start and reports its pose for two seconds, then goes silent.
+    let pose = scenario.scene.robot.pose;
+    let (plans_tx, plans_rx) = std::sync::mpsc::channel();
+    let _robot = std::thread::spawn(move || {
+        let until = Instant::now() + Duration::from_secs(2);
+        while Instant::now() < until {
+            robot.publish_pose(pose).unwrap();
+            std::thread::sleep(Duration::from_millis(20));
+        }
+        let until = Instant::now() + Duration::from_secs(10);
+        while Instant::now() < until {
+            if let Some(plan) = robot.take_plan() {
+                plans_tx.send(plan).unwrap();
+            }
+            std::thread::sleep(Duration::from_millis(20));
+        }
+    });
+    let mut body = RosBody::new(&node, pose);
+    assert!(body.wait_for_pose(Duration::from_secs(20)), "no pose");
+    let goal = scenario.scene.goals[0].position;
+    let started = Instant::now();
+    let execution = body.execute(&scenario.scene, &[goal], 0.02, &mut |_| Control::Continue);
+    assert!(execution.stopped && !execution.reached, "{execution:?}");
+    assert!(matches!(body.take_error(), Some(BodyError::StalePose { .. })));
+    assert!(
+        started.elapsed() < Duration::from_secs(5),
+        "{:?}",
+        started.elapsed()
+    );
+    // The driver was told to stop: the latest plan it holds is empty.
+    let mut last = None;
+    while let Ok(plan) = plans_rx.recv_timeout(Duration::from_secs(3)) {
+        last = Some(plan);
+    }
+    assert_eq!(last, Some(Vec::new()));
 }
