@@ -7,6 +7,7 @@ mod models;
 mod movingai;
 mod plan;
 mod run;
+mod vision;
 
 use std::process::ExitCode;
 
@@ -38,6 +39,10 @@ enum Command {
     /// The embedded model's files: list the known ones, fetch one from the Hugging Face Hub.
     #[command(subcommand)]
     Model(model::ModelCommand),
+    /// Draw a synthetic overhead camera frame of a scenario's world (corner tags, robot tag, lighting).
+    RenderFrame(vision::RenderFrameArgs),
+    /// Read an overhead frame into a scenario: robot pose from its tag, obstacles and goals.
+    Perceive(Box<vision::PerceiveArgs>),
 }
 
 /// Exit status for bad input (a malformed scenario or map), as for usage errors.
@@ -79,6 +84,8 @@ fn main() -> ExitCode {
         Command::Eval(args) => eval::run(&args),
         Command::Generate(args) => eval::run_generate(&args),
         Command::Model(command) => model::run(&command),
+        Command::RenderFrame(args) => vision::run_render(&args),
+        Command::Perceive(args) => vision::run_perceive(&args),
     };
     match result {
         Ok(code) => code,

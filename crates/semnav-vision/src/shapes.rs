@@ -160,14 +160,14 @@ pub fn outline(
 ) -> Option<Outline> {
     let mut rect = min_area_rect(hull)?;
     let rect_area = rect.size_m[0] * rect.size_m[1];
-    let (length_m, width_m) = (
+    let (long, short) = (
         rect.size_m[0].max(rect.size_m[1]),
         rect.size_m[0].min(rect.size_m[1]),
     );
-    let aspect = length_m / width_m.max(1e-9);
     let fill = area_m2 / rect_area.max(1e-12);
-    let mean_radius = (length_m + width_m) / 4.0;
+    let mean_radius = (long + short) / 4.0;
     let roundness = area_m2 / (std::f64::consts::PI * mean_radius * mean_radius);
+    let round = long / short.max(1e-9) < 1.12 && (0.92..1.08).contains(&roundness);
     let (area_m2, centroid) = moments.map_or((area_m2, centroid), |m| (m.area_m2, m.centroid));
     if let Some(m) = moments {
         let a = (12.0 * m.variance_along(rect.angle_rad)).max(0.0).sqrt();
@@ -180,13 +180,19 @@ pub fn outline(
             rect.center = m.centroid;
         }
     }
-    let shape = if fill >= 0.9 {
+    let (length_m, width_m) = (
+        rect.size_m[0].max(rect.size_m[1]),
+        rect.size_m[0].min(rect.size_m[1]),
+    );
+    let aspect = length_m / width_m.max(1e-9);
+    // A disc fills pi/4 of its square, a triangle half its rectangle; pixel edges blur both a little.
+    let shape = if fill >= 0.86 && !round {
         Shape::Rect {
             center: rect.center,
             size: rect.size_m,
             angle_rad: rect.angle_rad,
         }
-    } else if aspect < 1.12 && (0.92..1.08).contains(&roundness) {
+    } else if round {
         Shape::Circle {
             center: centroid,
             radius_m: (area_m2 / std::f64::consts::PI).sqrt(),

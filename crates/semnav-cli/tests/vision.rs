@@ -1,0 +1,123 @@
+//! `semnav render-frame`, `semnav perceive` and `semnav run` on the result, end to end.
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn semnav(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_semnav"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+fn example(name: &str) -> String {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../examples")
+        .join(name)
+        .display()
+        .to_string()
+}
+
+fn text(bytes: &[u8]) -> String {
+    String::from_utf8_lossy(bytes).into_owned()
+}
+
+#[test]
+fn render_perceive_then_run() {
+    let dir = tempfile::tempdir().unwrap();
+    let frame: PathBuf = dir.path().join("frame.png");
+    let scene: PathBuf = dir.path().join("scene.yaml");
+    let (frame_s, scene_s) = (frame.to_str().unwrap(), scene.to_str().unwrap());
+
+    let o = semnav(&[
+        "render-frame",
+        &example("low-battery.yaml"),
+        "-o",
+        frame_s,
+        "--light",
+        "hard",
+        "--seed",
+        "3",
+    ]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    assert!(
+        text(&o.stdout).contains(&format!("wrote {frame_s}")),
+        "{}",
+        text(&o.stdout)
+    );
+    assert_eq!(&std::fs::read(&frame).unwrap()[..8], b"\x89PNG\r\n\x1a\n");
+
+    let o = semnav(&[
+        "perceive",
+        frame_s,
+        "-o",
+        scene_s,
+        "--scenario",
+        &example("low-battery.yaml"),
+    ]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let out = text(&o.stdout);
+    assert!(out.contains("5 tags"), "{out}");
+    assert!(out.contains("obstacle crate: rect"), "{out}");
+    assert!(out.contains("goal B at (0.840, 0.750)"), "{out}");
+    assert!(out.contains(&format!("wrote {scene_s}")), "{out}");
+
+    // The perceived scenario runs as the original does (the shortest baseline reaches the same goal;
+    // whichever the mission expects, with the same exit status).
+    let reached = |o: &Output| {
+        let out = text(&o.stdout);
+        let line = out
+            .lines()
+            .find(|l| l.starts_with("stage 1:"))
+            .unwrap_or_default()
+            .to_string();
+        line.split("; ")
+            .find(|p| p.starts_with("reached"))
+            .map(str::to_string)
+    };
+    let original = semnav(&["run", &example("low-battery.yaml"), "--reasoner", "shortest"]);
+    let perceived = semnav(&["run", scene_s, "--reasoner", "shortest"]);
+    assert!(reached(&original).is_some(), "{}", text(&original.stdout));
+    assert_eq!(
+        reached(&perceived),
+        reached(&original),
+        "{}",
+        text(&perceived.stdout)
+    );
+    assert_eq!(
+        perceived.status.code(),
+        original.status.code(),
+        "{}",
+        text(&perceived.stderr)
+    );
+
+    // Alone, the scene gets generated ids and a nearest-goal mission, and runs to success.
+    let alone = dir.path().join("alone.yaml");
+    let o = semnav(&["perceive", frame_s, "-o", alone.to_str().unwrap(), "--json"]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["obstacles"].as_array().unwrap().len(), 3);
+    assert_eq!(v["goals"].as_array().unwrap().len(), 2);
+    assert!(v["reprojection_rms_px"].as_f64().unwrap() < 1.0);
+    let o = semnav(&["run", alone.to_str().unwrap(), "--reasoner", "shortest"]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    assert!(
+        text(&o.stdout).contains("mission: success"),
+        "{}",
+        text(&o.stdout)
+    );
+}
+
+#[test]
+fn perceive_names_a_missing_file() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("s.yaml");
+    let o = semnav(&["perceive", "no-such-frame.png", "-o", out.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2), "{}", text(&o.stderr));
+    assert!(
+        text(&o.stderr).contains("no-such-frame.png"),
+        "{}",
+        text(&o.stderr)
+    );
+}
