@@ -23,6 +23,7 @@ pub mod render;
 pub mod segment;
 pub mod shapes;
 pub mod tags;
+pub mod yolo;
 
 pub use config::VisionConfig;
 pub use error::VisionError;
