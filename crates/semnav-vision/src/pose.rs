@@ -46,15 +46,21 @@ pub fn robot_pose(
         reason: "the tag maps to infinity",
     };
     let centre = tag_to_plane.apply([0.0, 0.0]).ok_or(bad)?;
-    let ahead = tag_to_plane.apply([1.0, 0.0]);
-    let behind = tag_to_plane.apply([-1.0, 0.0]);
-    let (Some(ahead), Some(behind)) = (ahead, behind) else {
+    // The heading from both of the tag's axes: its x axis, and its y axis (down the print) turned
+    // by 90 degrees; their circular mean halves the corner noise's effect.
+    let points: Option<Vec<[f64; 2]>> = [[1.0, 0.0], [-1.0, 0.0], [0.0, 1.0], [0.0, -1.0]]
+        .iter()
+        .map(|&q| tag_to_plane.apply(q))
+        .collect();
+    let Some(p) = points else {
         return Err(VisionError::Homography {
             what: "robot tag",
             reason: "the tag maps to infinity",
         });
     };
-    let heading_rad = (ahead[1] - behind[1]).atan2(ahead[0] - behind[0]);
+    let along_x = (p[0][1] - p[1][1]).atan2(p[0][0] - p[1][0]);
+    let along_y = (p[2][1] - p[3][1]).atan2(p[2][0] - p[3][0]) + std::f64::consts::FRAC_PI_2;
+    let heading_rad = (along_x.sin() + along_y.sin()).atan2(along_x.cos() + along_y.cos());
     Ok(RobotPose {
         pose: Pose2 {
             position: Point2::new(centre[0], centre[1]),

@@ -17,24 +17,34 @@ fn length(w: &[Point2]) -> f64 {
     w.windows(2).map(|p| p[0].distance(p[1])).sum()
 }
 
-/// The goal with the shortest buffer-0 path, and that path.
-fn nearest_goal(scene: &Scene) -> Option<(String, Vec<Point2>)> {
+/// The goals by the length of their buffer-0 paths, shortest first, with those paths.
+fn goals_by_length(scene: &Scene) -> Vec<(String, Vec<Point2>)> {
     let mut planner = Planner::new(scene);
     let start = scene.robot.pose.position;
-    scene
+    let mut paths: Vec<(String, Vec<Point2>)> = scene
         .goals
         .iter()
         .filter_map(|g| {
             let path = planner.plan(start, g.position, 0).ok()?;
             Some((g.id.clone(), path.waypoints_m))
         })
-        .min_by(|a, b| length(&a.1).total_cmp(&length(&b.1)))
+        .collect();
+    paths.sort_by(|a, b| length(&a.1).total_cmp(&length(&b.1)));
+    paths
 }
+
+/// The goal with the shortest buffer-0 path, and that path.
+fn nearest_goal(scene: &Scene) -> Option<(String, Vec<Point2>)> {
+    goals_by_length(scene).into_iter().next()
+}
+
+/// Two goals whose paths differ by less than this are a tie that a millimetre may break, metres.
+const TIE_M: f64 = 0.02;
 
 #[test]
 fn perceived_scenes_plan_like_the_originals() {
     let mut scenarios: Vec<Scenario> = common::examples();
-    for k in 0..6 {
+    for k in 0..10 {
         let scene = common::generated(9000 + k);
         scenarios.push(Scenario {
             name: format!("generated-{k}"),
@@ -47,9 +57,16 @@ fn perceived_scenes_plan_like_the_originals() {
     let mut checked = 0;
     for (i, base) in scenarios.iter().enumerate() {
         let truth = &base.scene;
-        let Some((goal, _)) = nearest_goal(truth) else {
+        let ranked = goals_by_length(truth);
+        let Some((goal, _)) = ranked.first().cloned() else {
             continue;
         };
+        if let Some((second, path)) = ranked.get(1) {
+            if length(path) - length(&ranked[0].1) < TIE_M {
+                println!("{}: goals {goal} and {second} tie; not compared", base.name);
+                continue;
+            }
+        }
         let config = common::config_for(truth);
         let options = RenderOptions {
             light: Light::ALL[i % 3],

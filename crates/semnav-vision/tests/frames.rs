@@ -1,0 +1,58 @@
+//! Frame sources: a directory of image files (PNG and JPEG) in name order, and the synthetic source;
+//! a frame read back from a file perceives like the rendered one.
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
+mod common;
+
+use semnav_vision::frames::{FileFrames, FrameSource, SyntheticFrames};
+use semnav_vision::render::{Light, RenderOptions};
+use semnav_vision::{Perceiver, VisionError};
+
+#[test]
+fn directory_and_synthetic_frames() {
+    let scene = common::examples().remove(0).scene;
+    let config = common::config_for(&scene);
+    let options = RenderOptions {
+        light: Light::Real,
+        supersample: 1,
+        ..RenderOptions::default()
+    };
+    let mut synthetic = SyntheticFrames::new(scene.clone(), config.clone(), options, 0..2);
+    let dir = tempfile::tempdir().unwrap();
+    let mut n = 0;
+    while let Some(frame) = synthetic.next_frame().unwrap() {
+        let ext = if n == 0 { "png" } else { "jpg" };
+        frame
+            .image
+            .save(dir.path().join(format!("frame-{n}.{ext}")))
+            .unwrap();
+        n += 1;
+    }
+    assert_eq!(n, 2);
+    std::fs::write(dir.path().join("notes.txt"), "not a frame").unwrap();
+    let mut files = FileFrames::from_dir(dir.path()).unwrap();
+    let mut perceiver = Perceiver::new(config).unwrap();
+    let mut seen = Vec::new();
+    while let Some(frame) = files.next_frame().unwrap() {
+        let p = perceiver.perceive(&frame.image).unwrap();
+        assert!(
+            p.robot.pose.position.distance(scene.robot.pose.position) < 0.002,
+            "{}",
+            frame.source
+        );
+        assert_eq!(p.scene.obstacles.len(), scene.obstacles.len(), "{}", frame.source);
+        seen.push(frame.source);
+    }
+    assert!(
+        seen[0].ends_with("frame-0.png") && seen[1].ends_with("frame-1.jpg"),
+        "{seen:?}"
+    );
+
+    let empty = tempfile::tempdir().unwrap();
+    let err = FileFrames::from_dir(empty.path()).unwrap_err();
+    assert!(matches!(err, VisionError::NoFrames { .. }), "{err}");
+    assert!(
+        err.to_string().contains(&empty.path().display().to_string()),
+        "{err}"
+    );
+}
