@@ -73,6 +73,9 @@ pub struct SegmentConfig {
     pub grid_cover: f64,
     /// In the grid of perceived shapes, a cell is occupied when a shape reaches this far into it, metres.
     pub grid_tolerance_m: f64,
+    /// The obstacles written into the scene are grown by this much, metres: more than the measurement's
+    /// error, so that what the planner keeps clear of contains the real obstacle.
+    pub safety_margin_m: f64,
 }
 
 impl Default for SegmentConfig {
@@ -87,6 +90,7 @@ impl Default for SegmentConfig {
             mask_margin_m: 0.01,
             grid_cover: 0.25,
             grid_tolerance_m: 0.0005,
+            safety_margin_m: 0.001,
         }
     }
 }

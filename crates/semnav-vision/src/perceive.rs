@@ -40,7 +40,8 @@ pub struct DetectedGoal {
 /// Everything seen in one frame.
 #[derive(Debug, Clone)]
 pub struct Perception {
-    /// The world part of a scenario: arena, robot, obstacles (`obstacle-1`, ...), goals (`G1`, ...).
+    /// The world part of a scenario: arena, robot, obstacles (`obstacle-1`, ...; grown by the safety
+    /// margin), goals (`G1`, ...).
     pub scene: Scene,
     /// The floor calibration and its reprojection error.
     pub calibration: Calibration,
@@ -53,8 +54,8 @@ pub struct Perception {
     /// The grid at the scene's resolution straight from the obstacle pixels: a cell is occupied when at
     /// least `grid_cover` of it is.
     pub pixel_grid: OccupancyGrid,
-    /// The grid at the scene's resolution of the perceived shapes, each shrunk by
-    /// `grid_tolerance_m` first: a cell is occupied when a shape covers it by more than the
+    /// The grid at the scene's resolution of the measured shapes (before the safety margin), each
+    /// shrunk by `grid_tolerance_m` first: a cell is occupied when a shape covers it by more than the
     /// measurement's own uncertainty (a scene's own grid counts any touch, and an edge on a cell
     /// boundary measured a fraction of a millimetre out would add a row of cells).
     pub grid: OccupancyGrid,
@@ -141,7 +142,7 @@ impl Perceiver {
                 .enumerate()
                 .map(|(i, o)| Obstacle {
                     id: format!("obstacle-{}", i + 1),
-                    shape: o.outline.shape.clone(),
+                    shape: grown(&o.outline.shape, cfg.segment.safety_margin_m),
                     label: None,
                 })
                 .collect(),
@@ -155,7 +156,7 @@ impl Perceiver {
                 })
                 .collect(),
         };
-        let grid = shrunk_grid(&scene, cfg.segment.grid_tolerance_m);
+        let grid = shrunk_grid(&obstacles, &scene, cfg.segment.grid_tolerance_m);
         Ok(Perception {
             pixel_grid,
             scene,
@@ -284,31 +285,33 @@ fn describe(top: &TopDown, seg: &Segmentation) -> (Vec<DetectedObstacle>, Vec<De
     (obstacles, goals)
 }
 
-/// The grid of `scene` with every obstacle shrunk by `tolerance_m`.
-fn shrunk_grid(scene: &Scene, tolerance_m: f64) -> OccupancyGrid {
+/// The grid of the measured obstacles (not grown by the safety margin) each shrunk by `tolerance_m`.
+fn shrunk_grid(obstacles: &[DetectedObstacle], scene: &Scene, tolerance_m: f64) -> OccupancyGrid {
     let mut shrunk = scene.clone();
-    for o in &mut shrunk.obstacles {
-        o.shape = match &o.shape {
-            Shape::Rect {
-                center,
-                size,
-                angle_rad,
-            } => Shape::Rect {
-                center: *center,
-                size: [
-                    (size[0] - 2.0 * tolerance_m).max(0.0),
-                    (size[1] - 2.0 * tolerance_m).max(0.0),
-                ],
-                angle_rad: *angle_rad,
-            },
-            Shape::Circle { center, radius_m } => Shape::Circle {
-                center: *center,
-                radius_m: (radius_m - tolerance_m).max(0.0),
-            },
-            Shape::Polygon(v) => Shape::Polygon(shrink_convex(v, tolerance_m)),
-        };
+    for (o, d) in shrunk.obstacles.iter_mut().zip(obstacles) {
+        o.shape = grown(&d.outline.shape, -tolerance_m);
     }
     rasterize(&shrunk)
+}
+
+/// `shape` grown outwards by `d` (shrunk for negative `d`); polygons are convex hulls here.
+fn grown(shape: &Shape, d: f64) -> Shape {
+    match shape {
+        Shape::Rect {
+            center,
+            size,
+            angle_rad,
+        } => Shape::Rect {
+            center: *center,
+            size: [(size[0] + 2.0 * d).max(0.0), (size[1] + 2.0 * d).max(0.0)],
+            angle_rad: *angle_rad,
+        },
+        Shape::Circle { center, radius_m } => Shape::Circle {
+            center: *center,
+            radius_m: (radius_m + d).max(0.0),
+        },
+        Shape::Polygon(v) => Shape::Polygon(shrink_convex(v, -d)),
+    }
 }
 
 /// A convex polygon with every edge moved inwards by `d`.

@@ -58,9 +58,24 @@ fn perceived_scenes_plan_like_the_originals() {
     for (i, base) in scenarios.iter().enumerate() {
         let truth = &base.scene;
         let ranked = goals_by_length(truth);
-        let Some((goal, _)) = ranked.first().cloned() else {
+        let Some((goal, truth_path)) = ranked.first().cloned() else {
             continue;
         };
+        // A goal inside an obstacle's inflated zone is reached by touching it (SCENARIO.md): only scenes
+        // whose own path is clear can show that the perceived one is.
+        let own = first_collision(
+            truth,
+            truth.robot.pose.position,
+            &truth_path[1..],
+            truth.arena.resolution_m,
+        );
+        if own.is_some() {
+            println!(
+                "{}: the original's own path touches an obstacle; not compared",
+                base.name
+            );
+            continue;
+        }
         if let Some((second, path)) = ranked.get(1) {
             if length(path) - length(&ranked[0].1) < TIE_M {
                 println!("{}: goals {goal} and {second} tie; not compared", base.name);

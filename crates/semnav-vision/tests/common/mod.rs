@@ -48,7 +48,7 @@ fn bounding_radius(shape: &Shape) -> (Point2, f64) {
 }
 
 /// A seeded 1 m scene: 2-6 obstacles (boxes, skinny bars, discs, triangles) apart from each other and
-/// from the robot, 1-3 goals.
+/// from the robot, 1-3 goals at least 8 cm from any obstacle (clear of the 6 cm footprint).
 pub fn generated(seed: u64) -> Scene {
     let mut rng = SeededRng::new(seed ^ 0x5eed_5ce0e);
     let mut u = |a: f64, b: f64| a + (b - a) * rng.next_f64();
@@ -114,7 +114,7 @@ pub fn generated(seed: u64) -> Scene {
         tries += 1;
         let p = Point2::new(u(0.06, 0.94), u(0.06, 0.94));
         let ok = p.distance(robot.position) > 0.2
-            && obstacles.iter().all(|o| o.shape.distance_to_point(p) > 0.05)
+            && obstacles.iter().all(|o| o.shape.distance_to_point(p) > 0.08)
             && goals.iter().all(|g| g.position.distance(p) > 0.1);
         if ok {
             goals.push(Goal {
