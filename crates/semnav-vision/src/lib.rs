@@ -1,7 +1,7 @@
 //! semnav-vision: overhead camera frames to semnav scenes.
 //!
 //! A frame comes from a [`frames::FrameSource`] (image files, the synthetic [`render`]er, a V4L2 camera
-//! with the `camera` feature). The four corner AprilTags give the floor's homography
+//! with the `camera` feature, module `v4l2`). The four corner AprilTags give the floor's homography
 //! ([`calibration`]), the robot's tag its pose ([`pose`], corrected for the tag's height when the
 //! intrinsics are known), and a classical detector ([`segment`], [`shapes`]) the obstacles (dark) and
 //! goals (green) of a top-down view, with no trained weights. [`perceive::Perceiver`] puts it together
@@ -23,6 +23,8 @@ pub mod render;
 pub mod segment;
 pub mod shapes;
 pub mod tags;
+#[cfg(feature = "camera")]
+pub mod v4l2;
 pub mod yolo;
 
 pub use config::VisionConfig;
