@@ -111,6 +111,8 @@ pub struct VisionConfig {
     pub intrinsics: Option<Intrinsics>,
     /// The AprilTag detector's settings.
     pub apriltag: AprilTagSettings,
+    /// Refit each tag's outline to sub-pixel edges of its black border (module `edges`).
+    pub refine_tag_edges: bool,
     /// The obstacle and goal detector's thresholds.
     pub segment: SegmentConfig,
 }
@@ -145,6 +147,7 @@ impl VisionConfig {
             robot: RobotTag::default(),
             intrinsics: None,
             apriltag: AprilTagSettings::default(),
+            refine_tag_edges: true,
             segment: SegmentConfig::default(),
         }
     }

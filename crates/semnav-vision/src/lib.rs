@@ -11,6 +11,7 @@
 pub mod calibration;
 pub mod camera;
 pub mod config;
+pub mod edges;
 pub mod error;
 pub mod family;
 pub mod frames;

@@ -94,10 +94,19 @@ impl Perceiver {
         &self.config
     }
 
-    /// Detect the tags of a frame.
+    /// Detect the tags of a frame, their outlines refined to sub-pixel edges (when
+    /// `refine_tag_edges`).
     pub fn detect_tags(&mut self, frame: &RgbImage) -> Result<Vec<TagDetection>, VisionError> {
         let gray = image::imageops::grayscale(frame);
-        self.detector.detect(&gray)
+        let mut tags = self.detector.detect(&gray)?;
+        if self.config.refine_tag_edges {
+            for t in &mut tags {
+                if let Some(h) = crate::edges::refine(&gray, t, 8.0) {
+                    t.tag_to_image = h;
+                }
+            }
+        }
+        Ok(tags)
     }
 
     /// Everything in one frame.

@@ -41,7 +41,9 @@ pub trait TagDetector {
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct AprilTagSettings {
-    /// Quad detection on an image decimated by this factor (1 finds the smallest tags).
+    /// Quad detection on an image decimated by this factor (1 finds the smallest tags; corners are
+    /// refined at full resolution either way). The default 2 with `sigma` 0.8 finds the 5-6 cm tags
+    /// of a camera 1.5 m up in 15 ms instead of 110 ms on noisy frames.
     pub decimate: f32,
     /// Gaussian blur before quad detection, pixels (0 is none).
     pub sigma: f32,
@@ -56,8 +58,8 @@ pub struct AprilTagSettings {
 impl Default for AprilTagSettings {
     fn default() -> Self {
         AprilTagSettings {
-            decimate: 1.0,
-            sigma: 0.0,
+            decimate: 2.0,
+            sigma: 0.8,
             refine_edges: true,
             threads: 1,
             max_hamming: 1,

@@ -28,7 +28,10 @@ fn run(light: Light, seed: u64) {
             .perceive(&frame.image)
             .unwrap_or_else(|e| panic!("{} frame {i}: {e}", light.name()));
         let s = common::score(scene, &seen);
-        if s.obstacles_missed + s.obstacles_false + s.goals_missed + s.goals_false > 0 || s.grid_iou < 0.9 {
+        if s.obstacles_missed + s.obstacles_false + s.goals_missed + s.goals_false > 0
+            || s.grid_iou < 0.9
+            || s.heading_error_rad.to_degrees() > 0.5
+        {
             eprintln!("{} frame {i}: {s:?}", light.name());
         }
         scores.push(s);

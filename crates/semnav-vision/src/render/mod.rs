@@ -85,7 +85,7 @@ pub struct RenderOptions {
     pub light: Light,
     /// Seed of the camera's small offsets and tilts, the lighting and the noise.
     pub seed: u64,
-    /// Samples per pixel along each axis (anti-aliasing).
+    /// Anti-aliasing: `supersample`^2 samples per pixel, in an n-rooks pattern.
     pub supersample: u32,
 }
 
@@ -238,8 +238,11 @@ pub fn render(scene: &Scene, config: &VisionConfig, options: &RenderOptions) -> 
         let mut acc = [0.0; 3];
         for sy in 0..n {
             for sx in 0..n {
-                let u = f64::from(x) + (f64::from(sx) + 0.5) / f64::from(n);
-                let v = f64::from(y) + (f64::from(sy) + 0.5) / f64::from(n);
+                // An n-rooks pattern: n^2 distinct positions along each axis, so an edge nearly
+                // parallel to the pixel grid still gets n^2 + 1 coverage levels.
+                let nn = f64::from(n * n);
+                let u = f64::from(x) + (f64::from(sx * n + sy) + 0.5) / nn;
+                let v = f64::from(y) + (f64::from(sy * n + sx) + 0.5) / nn;
                 let c = world.colour(&camera, u, v);
                 for k in 0..3 {
                     acc[k] += c[k];
