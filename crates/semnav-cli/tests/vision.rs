@@ -121,3 +121,49 @@ fn perceive_names_a_missing_file() {
         text(&o.stderr)
     );
 }
+
+#[test]
+fn perceive_reads_a_vision_config() {
+    let dir = tempfile::tempdir().unwrap();
+    let frame = dir.path().join("frame.png");
+    let o = semnav(&[
+        "render-frame",
+        &example("course-1.yaml"),
+        "-o",
+        frame.to_str().unwrap(),
+        "--light",
+        "clean",
+    ]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    // A partial set-up: everything else keeps its default.
+    let config = dir.path().join("vision.yaml");
+    std::fs::write(&config, "segment: {dark_ratio: 0.5}\nrobot: {id: 10, size_m: 0.05, height_m: 0.08, body_m: [0.2, 0.11], footprint_radius_m: 0.07}\n").unwrap();
+    let out = dir.path().join("scene.yaml");
+    let o = semnav(&[
+        "perceive",
+        frame.to_str().unwrap(),
+        "-o",
+        out.to_str().unwrap(),
+        "--config",
+        config.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let written = std::fs::read_to_string(&out).unwrap();
+    assert!(written.contains("radius_m: 0.07"), "{written}");
+
+    std::fs::write(&config, "segment: {dark_ration: 0.5}\n").unwrap();
+    let o = semnav(&[
+        "perceive",
+        frame.to_str().unwrap(),
+        "-o",
+        out.to_str().unwrap(),
+        "--config",
+        config.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2), "{}", text(&o.stderr));
+    let err = text(&o.stderr);
+    assert!(
+        err.contains("vision.yaml") && err.contains("dark_ration"),
+        "{err}"
+    );
+}

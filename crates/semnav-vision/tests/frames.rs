@@ -56,3 +56,35 @@ fn directory_and_synthetic_frames() {
         "{err}"
     );
 }
+
+#[test]
+fn a_hidden_calibration_tag_is_named() {
+    let scene = common::examples().remove(0).scene;
+    let config = common::config_for(&scene);
+    let frame = semnav_vision::render::render(&scene, &config, &RenderOptions::default());
+    let mut image = frame.image;
+    // Cover corner tag 2 (upper right) with floor.
+    let tag = config.corner_tags[2];
+    let [u, v] = frame
+        .camera
+        .project([tag.center_m[0], tag.center_m[1], 0.0])
+        .unwrap();
+    for y in (v as u32 - 30)..(v as u32 + 30) {
+        for x in (u as u32 - 30)..(u as u32 + 30) {
+            image.put_pixel(x, y, image::Rgb([170, 162, 151]));
+        }
+    }
+    let err = Perceiver::new(config).unwrap().perceive(&image).unwrap_err();
+    assert!(
+        matches!(
+            err,
+            VisionError::CornerTagMissing {
+                id: 2,
+                found: 3,
+                needed: 4
+            }
+        ),
+        "{err}"
+    );
+    assert!(err.to_string().contains("calibration tag 2 not found"), "{err}");
+}
