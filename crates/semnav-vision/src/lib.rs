@@ -11,6 +11,7 @@
 pub mod calibration;
 pub mod camera;
 pub mod config;
+pub mod coverage;
 pub mod edges;
 pub mod error;
 pub mod family;
@@ -19,7 +20,6 @@ pub mod homography;
 pub mod merge;
 pub mod perceive;
 pub mod pose;
-pub mod refine;
 pub mod render;
 pub mod segment;
 pub mod shapes;

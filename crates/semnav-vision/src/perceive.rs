@@ -10,9 +10,9 @@ use semnav_core::scene::{Arena, Footprint, Goal, Obstacle, Robot, Scene};
 use crate::calibration::{calibrate, Calibration};
 use crate::camera::raised_plane;
 use crate::config::{tag_point_world, VisionConfig};
+use crate::coverage::coverage_moments;
 use crate::error::VisionError;
 use crate::pose::{robot_pose, RobotPose};
-use crate::refine::coverage_moments;
 use crate::segment::{rectify, segment, RegionKind, Segmentation, TopDown};
 use crate::shapes::{outline, pixel_hull, Outline};
 use crate::tags::{AprilTagDetector, TagDetection, TagDetector};
@@ -134,7 +134,7 @@ impl Perceiver {
         self.mask(&mut top, &calibration, &robot);
         let seg = segment(&top, &cfg.segment);
         let (obstacles, goals) = describe(&top, &seg);
-        let pixel_grid = grid_of(&top, &seg, &obstacles, cfg);
+        let pixel_grid = grid_of(&top, &seg, cfg);
         let scene = Scene {
             arena: Arena {
                 size_m: cfg.arena_m,
@@ -354,12 +354,7 @@ fn shrink_convex(v: &[Point2], d: f64) -> Vec<Point2> {
 }
 
 /// The occupancy grid of the accepted obstacle regions' pixels.
-fn grid_of(
-    top: &TopDown,
-    seg: &Segmentation,
-    _obstacles: &[DetectedObstacle],
-    cfg: &VisionConfig,
-) -> OccupancyGrid {
+fn grid_of(top: &TopDown, seg: &Segmentation, cfg: &VisionConfig) -> OccupancyGrid {
     let res = cfg.resolution_m;
     let arena = Arena {
         size_m: cfg.arena_m,

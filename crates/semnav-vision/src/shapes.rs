@@ -5,7 +5,7 @@
 use imageproc::point::Point;
 use semnav_core::geometry::{Point2, Shape};
 
-use crate::refine::Moments;
+use crate::coverage::Moments;
 
 /// A minimum-area enclosing rectangle, world frame.
 #[derive(Debug, Clone, Copy, PartialEq)]
