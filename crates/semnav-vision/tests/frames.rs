@@ -88,3 +88,28 @@ fn a_hidden_calibration_tag_is_named() {
     );
     assert!(err.to_string().contains("calibration tag 2 not found"), "{err}");
 }
+
+#[test]
+fn the_raised_tag_needs_the_intrinsics() {
+    // The robot's tag rides 8 cm up: read through the floor homography it is centimetres off.
+    let scene = common::generated(42);
+    let config = common::config_for(&scene);
+    let frame = semnav_vision::render::render(&scene, &config, &RenderOptions::default()).image;
+    let truth = scene.robot.pose.position;
+    let with = Perceiver::new(config.clone()).unwrap().perceive(&frame).unwrap();
+    let mut floor_only = config;
+    floor_only.intrinsics = None;
+    let without = Perceiver::new(floor_only).unwrap().perceive(&frame).unwrap();
+    let (e_with, e_without) = (
+        with.robot.pose.position.distance(truth),
+        without.robot.pose.position.distance(truth),
+    );
+    println!(
+        "robot position error: {:.2} mm with intrinsics, {:.1} mm without",
+        e_with * 1e3,
+        e_without * 1e3
+    );
+    assert!(with.robot.height_corrected && !without.robot.height_corrected);
+    assert!(e_with < 0.002, "{e_with}");
+    assert!(e_without > 0.005, "{e_without}");
+}
