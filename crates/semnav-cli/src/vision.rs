@@ -11,7 +11,7 @@ use semnav_vision::camera::Intrinsics;
 use semnav_vision::frames::read_image;
 use semnav_vision::merge::scenario_of;
 use semnav_vision::render::{render, Light, RenderOptions};
-use semnav_vision::{Perceiver, VisionConfig};
+use semnav_vision::{Perceiver, VisionConfig, VisionError};
 
 use crate::BadInput;
 
@@ -123,7 +123,10 @@ pub fn run_perceive(args: &PerceiveArgs) -> anyhow::Result<ExitCode> {
     if args.no_intrinsics {
         config.intrinsics = None;
     }
-    let mut perceiver = Perceiver::new(config)?;
+    let mut perceiver = Perceiver::new(config).map_err(|e| match e {
+        VisionError::Config(_) => anyhow::Error::new(BadInput(e.into())),
+        other => other.into(),
+    })?;
     let seen = perceiver
         .perceive(&image)
         .with_context(|| format!("perceiving {}", args.frame.display()))?;

@@ -162,3 +162,90 @@ pub fn tag_point_world(center_m: [f64; 2], angle_rad: f64, size_m: f64, tag_xy: 
     let (u, v) = (tag_xy[0] * half, tag_xy[1] * half);
     [center_m[0] + u * c + v * s, center_m[1] + u * s - v * c]
 }
+
+/// Positive and not NaN.
+fn positive(v: f64) -> bool {
+    v > 0.0
+}
+
+impl VisionConfig {
+    /// Check what perception relies on: a positive arena and resolution, at least four corner tags with
+    /// distinct ids and positive sizes, a robot tag whose id is no corner's, positive robot sizes, and
+    /// thresholds in range. The error names the offending value.
+    pub fn validate(&self) -> Result<(), crate::VisionError> {
+        let bad = |what: String| Err(crate::VisionError::Config(what));
+        if !(self.arena_m[0] > 0.0 && self.arena_m[1] > 0.0) {
+            return bad(format!("arena_m {:?} must be positive", self.arena_m));
+        }
+        if !positive(self.resolution_m) {
+            return bad(format!("resolution_m {} must be positive", self.resolution_m));
+        }
+        if self.corner_tags.len() < 4 {
+            return bad(format!(
+                "{} corner tags: the floor homography needs at least four",
+                self.corner_tags.len()
+            ));
+        }
+        for (i, t) in self.corner_tags.iter().enumerate() {
+            if !positive(t.size_m) {
+                return bad(format!(
+                    "corner tag {}: size_m {} must be positive",
+                    t.id, t.size_m
+                ));
+            }
+            if self.corner_tags[..i].iter().any(|u| u.id == t.id) {
+                return bad(format!("corner tag id {} is used twice", t.id));
+            }
+        }
+        let r = &self.robot;
+        if self.corner_tags.iter().any(|t| t.id == r.id) {
+            return bad(format!("robot tag id {} is also a corner tag's", r.id));
+        }
+        if !(r.size_m > 0.0
+            && r.height_m >= 0.0
+            && r.body_m[0] > 0.0
+            && r.body_m[1] > 0.0
+            && r.footprint_radius_m > 0.0)
+        {
+            return bad(format!(
+                "robot tag {}: size_m {}, body_m {:?} and footprint_radius_m {} must be positive, height_m {} not negative",
+                r.id, r.size_m, r.body_m, r.footprint_radius_m, r.height_m
+            ));
+        }
+        let s = &self.segment;
+        if !(s.rectified_m_per_px > 0.0 && s.rectified_m_per_px <= self.arena_m[0].min(self.arena_m[1])) {
+            return bad(format!(
+                "segment.rectified_m_per_px {} must be positive and within the arena",
+                s.rectified_m_per_px
+            ));
+        }
+        if !(s.dark_ratio > 0.0 && s.dark_ratio < 1.0) {
+            return bad(format!(
+                "segment.dark_ratio {} must be between 0 and 1",
+                s.dark_ratio
+            ));
+        }
+        if !(s.grid_cover > 0.0 && s.grid_cover <= 1.0) {
+            return bad(format!("segment.grid_cover {} must be in (0, 1]", s.grid_cover));
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_default_is_valid_and_mistakes_are_named() {
+        assert!(VisionConfig::default().validate().is_ok());
+        let mut c = VisionConfig::default();
+        c.robot.id = 2;
+        let e = c.validate().err().map(|e| e.to_string()).unwrap_or_default();
+        assert!(e.contains("robot tag id 2"), "{e}");
+        let mut c = VisionConfig::default();
+        c.corner_tags.pop();
+        let e = c.validate().err().map(|e| e.to_string()).unwrap_or_default();
+        assert!(e.contains("3 corner tags"), "{e}");
+    }
+}

@@ -78,8 +78,9 @@ impl std::fmt::Debug for Perceiver {
 }
 
 impl Perceiver {
-    /// A perceiver using the AprilRobotics detector.
+    /// A perceiver using the AprilRobotics detector; the configuration is validated first.
     pub fn new(config: VisionConfig) -> Result<Self, VisionError> {
+        config.validate()?;
         let detector = AprilTagDetector::new(config.apriltag)?;
         Ok(Self::with_detector(config, Box::new(detector)))
     }
