@@ -8,6 +8,7 @@ mod movingai;
 mod plan;
 mod ros;
 mod run;
+mod vision;
 
 use std::process::ExitCode;
 
@@ -42,6 +43,10 @@ enum Command {
     /// semnav as ROS2 (Humble) nodes, no ROS installation needed: the mission node, a simulated robot.
     #[command(subcommand)]
     Ros(ros::RosCommand),
+    /// Draw a synthetic overhead camera frame of a scenario's world (corner tags, robot tag, lighting).
+    RenderFrame(vision::RenderFrameArgs),
+    /// Read an overhead frame into a scenario: robot pose from its tag, obstacles and goals.
+    Perceive(Box<vision::PerceiveArgs>),
 }
 
 /// Exit status for bad input (a malformed scenario or map), as for usage errors.
@@ -84,6 +89,8 @@ fn main() -> ExitCode {
         Command::Generate(args) => eval::run_generate(&args),
         Command::Model(command) => model::run(&command),
         Command::Ros(command) => ros::run(&command),
+        Command::RenderFrame(args) => vision::run_render(&args),
+        Command::Perceive(args) => vision::run_perceive(&args),
     };
     match result {
         Ok(code) => code,

@@ -1,0 +1,115 @@
+//! Frame sources: a directory of image files (PNG and JPEG) in name order, and the synthetic source;
+//! a frame read back from a file perceives like the rendered one.
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
+mod common;
+
+use semnav_vision::frames::{FileFrames, FrameSource, SyntheticFrames};
+use semnav_vision::render::{Light, RenderOptions};
+use semnav_vision::{Perceiver, VisionError};
+
+#[test]
+fn directory_and_synthetic_frames() {
+    let scene = common::examples().remove(0).scene;
+    let config = common::config_for(&scene);
+    let options = RenderOptions {
+        light: Light::Real,
+        supersample: 1,
+        ..RenderOptions::default()
+    };
+    let mut synthetic = SyntheticFrames::new(scene.clone(), config.clone(), options, 0..2);
+    let dir = tempfile::tempdir().unwrap();
+    let mut n = 0;
+    while let Some(frame) = synthetic.next_frame().unwrap() {
+        let ext = if n == 0 { "png" } else { "jpg" };
+        frame
+            .image
+            .save(dir.path().join(format!("frame-{n}.{ext}")))
+            .unwrap();
+        n += 1;
+    }
+    assert_eq!(n, 2);
+    std::fs::write(dir.path().join("notes.txt"), "not a frame").unwrap();
+    let mut files = FileFrames::from_dir(dir.path()).unwrap();
+    let mut perceiver = Perceiver::new(config).unwrap();
+    let mut seen = Vec::new();
+    while let Some(frame) = files.next_frame().unwrap() {
+        let p = perceiver.perceive(&frame.image).unwrap();
+        assert!(
+            p.robot.pose.position.distance(scene.robot.pose.position) < 0.002,
+            "{}",
+            frame.source
+        );
+        assert_eq!(p.scene.obstacles.len(), scene.obstacles.len(), "{}", frame.source);
+        seen.push(frame.source);
+    }
+    assert!(
+        seen[0].ends_with("frame-0.png") && seen[1].ends_with("frame-1.jpg"),
+        "{seen:?}"
+    );
+
+    let empty = tempfile::tempdir().unwrap();
+    let err = FileFrames::from_dir(empty.path()).unwrap_err();
+    assert!(matches!(err, VisionError::NoFrames { .. }), "{err}");
+    assert!(
+        err.to_string().contains(&empty.path().display().to_string()),
+        "{err}"
+    );
+}
+
+#[test]
+fn a_hidden_calibration_tag_is_named() {
+    let scene = common::examples().remove(0).scene;
+    let config = common::config_for(&scene);
+    let frame = semnav_vision::render::render(&scene, &config, &RenderOptions::default());
+    let mut image = frame.image;
+    // Cover corner tag 2 (upper right) with floor.
+    let tag = config.corner_tags[2];
+    let [u, v] = frame
+        .camera
+        .project([tag.center_m[0], tag.center_m[1], 0.0])
+        .unwrap();
+    for y in (v as u32 - 30)..(v as u32 + 30) {
+        for x in (u as u32 - 30)..(u as u32 + 30) {
+            image.put_pixel(x, y, image::Rgb([170, 162, 151]));
+        }
+    }
+    let err = Perceiver::new(config).unwrap().perceive(&image).unwrap_err();
+    assert!(
+        matches!(
+            err,
+            VisionError::CornerTagMissing {
+                id: 2,
+                found: 3,
+                needed: 4
+            }
+        ),
+        "{err}"
+    );
+    assert!(err.to_string().contains("calibration tag 2 not found"), "{err}");
+}
+
+#[test]
+fn the_raised_tag_needs_the_intrinsics() {
+    // The robot's tag rides 8 cm up: read through the floor homography it is centimetres off.
+    let scene = common::generated(42);
+    let config = common::config_for(&scene);
+    let frame = semnav_vision::render::render(&scene, &config, &RenderOptions::default()).image;
+    let truth = scene.robot.pose.position;
+    let with = Perceiver::new(config.clone()).unwrap().perceive(&frame).unwrap();
+    let mut floor_only = config;
+    floor_only.intrinsics = None;
+    let without = Perceiver::new(floor_only).unwrap().perceive(&frame).unwrap();
+    let (e_with, e_without) = (
+        with.robot.pose.position.distance(truth),
+        without.robot.pose.position.distance(truth),
+    );
+    println!(
+        "robot position error: {:.2} mm with intrinsics, {:.1} mm without",
+        e_with * 1e3,
+        e_without * 1e3
+    );
+    assert!(with.robot.height_corrected && !without.robot.height_corrected);
+    assert!(e_with < 0.002, "{e_with}");
+    assert!(e_without > 0.005, "{e_without}");
+}
