@@ -63,6 +63,17 @@ pub struct Perception {
     pub tags: Vec<TagDetection>,
 }
 
+/// The robot's place in one frame.
+#[derive(Debug, Clone)]
+pub struct Located {
+    /// All tags detected.
+    pub tags: Vec<TagDetection>,
+    /// The floor calibration and its reprojection error.
+    pub calibration: Calibration,
+    /// The robot's pose.
+    pub robot: RobotPose,
+}
+
 /// Perception with one configuration and one tag detector.
 pub struct Perceiver {
     config: VisionConfig,
@@ -110,8 +121,9 @@ impl Perceiver {
         Ok(tags)
     }
 
-    /// Everything in one frame.
-    pub fn perceive(&mut self, frame: &RgbImage) -> Result<Perception, VisionError> {
+    /// Where the robot is in one frame: the tags, the floor calibration and the robot's pose, without
+    /// looking for obstacles and goals (what a pose stream needs from each frame).
+    pub fn locate(&mut self, frame: &RgbImage) -> Result<Located, VisionError> {
         let tags = self.detect_tags(frame)?;
         let cfg = &self.config;
         let calibration = calibrate(&cfg.corner_tags, &tags)?;
@@ -126,6 +138,21 @@ impl Perceiver {
             cfg.robot.height_m,
             robot_det,
         )?;
+        Ok(Located {
+            tags,
+            calibration,
+            robot,
+        })
+    }
+
+    /// Everything in one frame.
+    pub fn perceive(&mut self, frame: &RgbImage) -> Result<Perception, VisionError> {
+        let Located {
+            tags,
+            calibration,
+            robot,
+        } = self.locate(frame)?;
+        let cfg = &self.config;
         let mut top = rectify(
             frame,
             &calibration.floor_to_image,

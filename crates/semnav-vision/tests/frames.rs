@@ -113,3 +113,79 @@ fn the_raised_tag_needs_the_intrinsics() {
     assert!(e_with < 0.002, "{e_with}");
     assert!(e_without > 0.005, "{e_without}");
 }
+
+#[test]
+fn a_pose_stream_follows_the_robot_frame_by_frame_and_goes_on_past_a_frame_without_it() {
+    use semnav_core::geometry::Point2;
+    use semnav_core::scene::Pose2;
+    use semnav_vision::frames::FileFrames;
+    use semnav_vision::track::PoseStream;
+
+    let scene = common::examples().remove(0).scene;
+    let config = common::config_for(&scene);
+    let options = RenderOptions {
+        light: Light::Real,
+        supersample: 1,
+        ..RenderOptions::default()
+    };
+    // The robot walks a diagonal, turning as it goes; frame 2 has its tag covered.
+    let truth: Vec<Pose2> = (0..4)
+        .map(|k| Pose2 {
+            position: Point2::new(0.3 + 0.1 * f64::from(k), 0.25 + 0.08 * f64::from(k)),
+            heading_rad: 0.2 + 0.3 * f64::from(k),
+        })
+        .collect();
+    let dir = tempfile::tempdir().unwrap();
+    for (k, pose) in truth.iter().enumerate() {
+        let mut at = scene.clone();
+        at.robot.pose = *pose;
+        let frame = semnav_vision::render::render(
+            &at,
+            &config,
+            &RenderOptions {
+                seed: k as u64,
+                ..options.clone()
+            },
+        );
+        let mut image = frame.image;
+        if k == 2 {
+            let [u, v] = frame
+                .camera
+                .project([pose.position.x, pose.position.y, config.robot.height_m])
+                .unwrap();
+            for y in (v as u32 - 40)..(v as u32 + 40) {
+                for x in (u as u32 - 40)..(u as u32 + 40) {
+                    image.put_pixel(x, y, image::Rgb([170, 162, 151]));
+                }
+            }
+        }
+        image.save(dir.path().join(format!("frame-{k}.png"))).unwrap();
+    }
+    let perceiver = Perceiver::new(config).unwrap();
+    let mut stream = PoseStream::new(FileFrames::from_dir(dir.path()).unwrap(), perceiver);
+    let mut seen = Vec::new();
+    while let Some(frame) = stream.next_pose().unwrap() {
+        seen.push(frame);
+    }
+    assert_eq!(seen.len(), 4);
+    for (k, (frame, pose)) in seen.iter().zip(&truth).enumerate() {
+        assert!(
+            frame.source.ends_with(&format!("frame-{k}.png")),
+            "{}",
+            frame.source
+        );
+        if k == 2 {
+            let err = frame.pose.as_ref().unwrap_err();
+            assert!(matches!(err, VisionError::RobotTagMissing { .. }), "{err}");
+            continue;
+        }
+        let got = frame.pose.as_ref().unwrap().pose;
+        let error_m = got.position.distance(pose.position);
+        let heading_error_rad = (got.heading_rad - pose.heading_rad).sin().abs();
+        assert!(error_m < 0.002, "frame {k}: {error_m} m off");
+        assert!(
+            heading_error_rad < 1f64.to_radians(),
+            "frame {k}: {heading_error_rad} rad off"
+        );
+    }
+}
