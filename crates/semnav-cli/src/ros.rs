@@ -1,12 +1,13 @@
 //! `semnav ros`: semnav as ROS2 (Humble) nodes with no ROS installation. `ros run` runs a mission as the
 //! semnav node (map, candidates, plan and decisions out; pose and goals in) and `ros sim` is a simulated
 //! Bittle that walks the plans and publishes its pose, so the laptop/robot split of the paper can be tried
-//! on one machine; `ros bittle` drives a real Bittle over serial by the plans and the camera's poses. Parameters: the `ros:` section of the config file (`--ros-config`, else `semnav.yaml`
-//! here if it exists) and `ROS_DOMAIN_ID`.
+//! on one machine; `ros bittle` drives a real Bittle over serial by the plans and the camera's poses,
+//! which `ros camera` publishes from overhead frames. Parameters: the `ros:` section of the config file
+//! (`--ros-config`, else `semnav.yaml` here if it exists) and `ROS_DOMAIN_ID`.
 
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
-use std::time::Duration;
+use std::time::{Duration, Instant};
 
 use clap::{Args, Subcommand};
 use semnav_bittle::OpenCatLink;
@@ -15,14 +16,22 @@ use semnav_core::scenario::{self, ParseOptions};
 use semnav_mission::NoLog;
 use semnav_ros::bittle_driver::{run_bittle_driver, DriverEvent, DriverParams};
 use semnav_ros::sim_robot::{run_sim_robot, SimRobotParams};
-use semnav_ros::{RobotLink, RosBody, RosConfig, RosNode, RosSink};
+use semnav_ros::{PosePublisher, RobotLink, RosBody, RosConfig, RosNode, RosSink};
 use semnav_sim::{FollowParams, GaitModel, MotionNoise, SimBittle};
+use semnav_vision::frames::{FileFrames, FrameSource, Prepended};
+use semnav_vision::track::PoseStream;
 
 use crate::run::{self, MissionArgs};
+use crate::vision::VisionSetupArgs;
 use crate::BadInput;
 
 /// The config file used when `--config` is not given, if it exists.
 const DEFAULT_CONFIG: &str = "semnav.yaml";
+/// Frames per second published from image files when `--fps` is not given.
+const FILE_FPS: f64 = 10.0;
+/// The size asked of a V4L2 camera, pixels.
+#[cfg(feature = "camera")]
+const CAMERA_PX: (u32, u32) = (1280, 720);
 
 /// `semnav ros` subcommands.
 #[derive(Subcommand)]
@@ -35,6 +44,9 @@ pub enum RosCommand {
     /// The Bittle driver node: hears /plan and /pose, sends OpenCat commands over serial (the robot end
     /// of the laptop/robot split: only commands cross to the robot).
     Bittle(BittleArgs),
+    /// The overhead camera node: finds the robot's tag in each frame (image files, or a V4L2 camera)
+    /// and publishes its pose on /pose; a frame without it publishes nothing.
+    Camera(Box<CameraArgs>),
 }
 
 /// Where the ROS parameters come from.
@@ -106,12 +118,40 @@ pub struct BittleArgs {
     run_for_s: Option<f64>,
 }
 
+/// Arguments of `semnav ros camera`.
+#[derive(Args)]
+pub struct CameraArgs {
+    /// A directory of frames (PNG or JPEG), read in name order.
+    #[arg(
+        long,
+        value_name = "DIR",
+        required_unless_present = "device",
+        conflicts_with = "device"
+    )]
+    frames: Option<PathBuf>,
+    /// A V4L2 camera such as /dev/video0, asked for 1280 x 720 (needs semnav built with the feature
+    /// `camera`).
+    #[arg(long, value_name = "PATH")]
+    device: Option<PathBuf>,
+    /// Frames per second to publish at (default: 10 for files; a camera at its own rate).
+    #[arg(long)]
+    fps: Option<f64>,
+    /// The arena's size, metres, when no --config gives the set-up.
+    #[arg(long, num_args = 2, value_names = ["X_M", "Y_M"], default_values_t = [1.0, 1.0], allow_negative_numbers = true)]
+    arena_m: Vec<f64>,
+    #[command(flatten)]
+    setup: VisionSetupArgs,
+    #[command(flatten)]
+    config: ConfigArgs,
+}
+
 /// Run a `semnav ros` subcommand.
 pub fn run(command: &RosCommand) -> anyhow::Result<ExitCode> {
     match command {
         RosCommand::Run(args) => run_mission_node(args),
         RosCommand::Sim(args) => run_sim(args),
         RosCommand::Bittle(args) => run_bittle(args),
+        RosCommand::Camera(args) => run_camera(args),
     }
 }
 
@@ -200,5 +240,99 @@ fn run_bittle(args: &BittleArgs) -> anyhow::Result<ExitCode> {
         DriverEvent::LinkFailed(e) => eprintln!("link: {e}"),
         other => eprintln!("{other:?}"),
     })?;
+    Ok(ExitCode::SUCCESS)
+}
+
+/// The frames of `semnav ros camera`, named for messages, and the rate to publish them at.
+fn camera_frames(args: &CameraArgs) -> anyhow::Result<(Box<dyn FrameSource>, String, Option<f64>)> {
+    if let Some(dir) = &args.frames {
+        let frames = FileFrames::from_dir(dir).map_err(|e| BadInput(e.into()))?;
+        return Ok((
+            Box::new(frames),
+            dir.display().to_string(),
+            Some(args.fps.unwrap_or(FILE_FPS)),
+        ));
+    }
+    let Some(device) = &args.device else {
+        return Err(BadInput(anyhow::anyhow!("give --frames DIR or --device PATH")).into());
+    };
+    open_camera(device).map(|camera| (camera, device.display().to_string(), args.fps))
+}
+
+#[cfg(feature = "camera")]
+fn open_camera(device: &Path) -> anyhow::Result<Box<dyn FrameSource>> {
+    let (width, height) = CAMERA_PX;
+    Ok(Box::new(semnav_vision::v4l2::V4l2Camera::open(
+        device, width, height,
+    )?))
+}
+
+#[cfg(not(feature = "camera"))]
+fn open_camera(device: &Path) -> anyhow::Result<Box<dyn FrameSource>> {
+    Err(BadInput(anyhow::anyhow!(
+        "--device {}: this semnav was built without the feature `camera` (V4L2): \
+         cargo build --release -p semnav --features camera",
+        device.display()
+    ))
+    .into())
+}
+
+fn run_camera(args: &CameraArgs) -> anyhow::Result<ExitCode> {
+    if let Some(fps) = args.fps.filter(|f| !(f.is_finite() && *f > 0.0)) {
+        return Err(BadInput(anyhow::anyhow!("--fps must be a positive number, not {fps}")).into());
+    }
+    let arena_m = [args.arena_m[0], args.arena_m[1]];
+    if !arena_m.iter().all(|m| m.is_finite() && *m > 0.0) {
+        return Err(BadInput(anyhow::anyhow!(
+            "--arena-m must be two positive lengths, not {arena_m:?}"
+        ))
+        .into());
+    }
+    let config = args.config.load()?;
+    let (mut frames, source, fps) = camera_frames(args)?;
+    // The first frame's size sets the default intrinsics up.
+    let Some(first) = frames.next_frame()? else {
+        return Err(BadInput(anyhow::anyhow!("{source} gave no frame")).into());
+    };
+    let perceiver = args.setup.perceiver(arena_m, first.image.dimensions())?;
+    let mut stream = PoseStream::new(Prepended::new(first, frames), perceiver);
+    let publisher = PosePublisher::new(config.clone(), "overhead_camera")?;
+    eprintln!(
+        "overhead camera: frames from {source}{}, the robot's pose on {}",
+        fps.map_or_else(String::new, |f| format!(" at {f} per second")),
+        config.topics.pose
+    );
+    let period = fps.map(|f| Duration::from_secs_f64(1.0 / f));
+    let mut tick = Instant::now();
+    let (mut frames_read, mut published) = (0_u64, 0_u64);
+    let mut lost = false;
+    while let Some(frame) = stream.next_pose()? {
+        frames_read += 1;
+        match frame.pose {
+            Ok(seen) => {
+                publisher.publish(seen.pose)?;
+                published += 1;
+                if std::mem::take(&mut lost) {
+                    eprintln!("{}: the robot is seen again", frame.source);
+                }
+            }
+            Err(e) if !lost => {
+                eprintln!(
+                    "{}: no pose ({e}); nothing is published until the robot is seen again",
+                    frame.source
+                );
+                lost = true;
+            }
+            Err(_) => {}
+        }
+        if let Some(period) = period {
+            tick += period;
+            std::thread::sleep(tick.saturating_duration_since(Instant::now()));
+        }
+    }
+    println!(
+        "published {published} pose(s) from {frames_read} frame(s); {} without the robot",
+        frames_read - published
+    );
     Ok(ExitCode::SUCCESS)
 }

@@ -1,5 +1,6 @@
 //! `semnav render-frame` (a synthetic overhead frame of a scenario) and `semnav perceive` (a frame to
-//! the world part of a scenario): thin wrappers over `semnav-vision`.
+//! the world part of a scenario): thin wrappers over `semnav-vision`, and the vision set-up they share
+//! with `semnav ros camera`.
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -83,6 +84,16 @@ pub struct PerceiveArgs {
     /// a one-stage "go to the nearest goal" mission.
     #[arg(long, value_name = "SCENARIO")]
     scenario: Option<PathBuf>,
+    #[command(flatten)]
+    setup: VisionSetupArgs,
+    /// Print what was seen as JSON.
+    #[arg(long)]
+    json: bool,
+}
+
+/// How frames are read: the vision set-up file and the camera's intrinsics.
+#[derive(Args)]
+pub struct VisionSetupArgs {
     /// The vision set-up (YAML: arena_m, corner_tags, robot, intrinsics, apriltag, segment); defaults
     /// match `render-frame`.
     #[arg(long, value_name = "FILE")]
@@ -94,9 +105,31 @@ pub struct PerceiveArgs {
     /// Read the robot's tag through the floor homography (no intrinsics): centimetres off for a raised tag.
     #[arg(long)]
     no_intrinsics: bool,
-    /// Print what was seen as JSON.
-    #[arg(long)]
-    json: bool,
+}
+
+impl VisionSetupArgs {
+    /// The perceiver for frames of `frame_px` (width, height) of an arena of `arena_m` (used when no
+    /// config file is given). A bad set-up is the user's input error.
+    pub fn perceiver(&self, arena_m: [f64; 2], frame_px: (u32, u32)) -> anyhow::Result<Perceiver> {
+        let mut config = match &self.config {
+            Some(path) => {
+                let text =
+                    std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
+                serde_norway::from_str::<VisionConfig>(&text)
+                    .map_err(|e| BadInput(anyhow::anyhow!("{}: {e}", path.display())))?
+            }
+            None => VisionConfig::for_arena(arena_m),
+        };
+        if self.no_intrinsics {
+            config.intrinsics = None;
+        } else if config.intrinsics.is_none() {
+            config.intrinsics = Some(Intrinsics::centred(self.focal_px, frame_px.0, frame_px.1));
+        }
+        Perceiver::new(config).map_err(|e| match e {
+            VisionError::Config(_) => anyhow::Error::new(BadInput(e.into())),
+            other => other.into(),
+        })
+    }
 }
 
 /// Run `semnav perceive`.
@@ -107,26 +140,9 @@ pub fn run_perceive(args: &PerceiveArgs) -> anyhow::Result<ExitCode> {
         .map(|p| scenario::load(p, &ParseOptions::default()))
         .transpose()
         .map_err(|e| BadInput(e.into()))?;
-    let mut config = match &args.config {
-        Some(path) => {
-            let text =
-                std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
-            serde_norway::from_str::<VisionConfig>(&text)
-                .map_err(|e| BadInput(anyhow::anyhow!("{}: {e}", path.display())))?
-        }
-        None => VisionConfig::for_arena(base.as_ref().map_or([1.0, 1.0], |b| b.scene.arena.size_m)),
-    };
     let image = read_image(&args.frame).map_err(|e| BadInput(e.into()))?;
-    if config.intrinsics.is_none() && !args.no_intrinsics {
-        config.intrinsics = Some(Intrinsics::centred(args.focal_px, image.width(), image.height()));
-    }
-    if args.no_intrinsics {
-        config.intrinsics = None;
-    }
-    let mut perceiver = Perceiver::new(config).map_err(|e| match e {
-        VisionError::Config(_) => anyhow::Error::new(BadInput(e.into())),
-        other => other.into(),
-    })?;
+    let arena_m = base.as_ref().map_or([1.0, 1.0], |b| b.scene.arena.size_m);
+    let mut perceiver = args.setup.perceiver(arena_m, image.dimensions())?;
     let seen = perceiver
         .perceive(&image)
         .with_context(|| format!("perceiving {}", args.frame.display()))?;

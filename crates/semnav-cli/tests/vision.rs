@@ -167,3 +167,35 @@ fn perceive_reads_a_vision_config() {
         "{err}"
     );
 }
+
+/// `semnav ros camera` rejects what it cannot read before it joins any ROS graph (its publishing is
+/// tested in `semnav-ros`'s interop tests, in their own network namespace).
+#[test]
+fn ros_camera_rejects_bad_input_before_joining_the_graph() {
+    let empty = tempfile::tempdir().unwrap();
+    let dir = empty.path().to_str().unwrap();
+    let cases: [(&[&str], &str); 4] = [
+        (&["ros", "camera", "--frames", dir], dir),
+        (
+            &["ros", "camera", "--frames", dir, "--fps", "0"],
+            "--fps must be a positive number",
+        ),
+        (
+            &["ros", "camera", "--frames", dir, "--arena-m", "1", "-2"],
+            "--arena-m must be two positive lengths",
+        ),
+        (
+            &["ros", "camera", "--device", "/dev/video-none"],
+            "/dev/video-none",
+        ),
+    ];
+    for (args, names) in cases {
+        let o = semnav(args);
+        let err = text(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+        assert!(err.contains(names), "{args:?}: {err}");
+    }
+    let o = semnav(&["ros", "camera"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(text(&o.stderr).contains("--frames"), "{}", text(&o.stderr));
+}

@@ -22,5 +22,5 @@ pub use body::{BodyError, RosBody};
 pub use config::{ConfigError, RosConfig, Topics};
 pub use goals::{goals_json, parse_goals, GoalSpec, GoalsError};
 pub use node::{GoalsHeard, HeardPose, RosError, RosNode};
-pub use robot::RobotLink;
+pub use robot::{PosePublisher, RobotLink};
 pub use sink::RosSink;

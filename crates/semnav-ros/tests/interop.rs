@@ -3,7 +3,8 @@
 //! rclpy "robot" that publishes its pose and goals gets a `/plan` per stage that starts at its pose and
 //! ends at its goals; the mission re-plans from wherever the peer says it is. The simulated robot node
 //! walks a whole mission over the graph, and so does the Bittle driver node over a pty to a simulated
-//! OpenCat device. Poses that stop coming stop the robot.
+//! OpenCat device. Poses that stop coming stop the robot. The overhead camera's poses, read from
+//! rendered frames, reach the mission node.
 //!
 //! DDS traffic must not leave the machine, so these run only where `scripts/ros-interop` sets them up: in
 //! a network namespace with only loopback, with `SEMNAV_ROS_PEERS_PYTHON` naming the peers' Python.
@@ -27,7 +28,7 @@ use semnav_core::scene::{Goal, Scenario};
 use semnav_mission::{run_mission, Body, Control, Mode, NoLog, StageEnd};
 use semnav_ros::bittle_driver::{run_bittle_driver, DriverParams};
 use semnav_ros::sim_robot::{run_sim_robot, SimRobotParams};
-use semnav_ros::{convert, BodyError, RobotLink, RosBody, RosConfig, RosNode, RosSink};
+use semnav_ros::{convert, BodyError, PosePublisher, RobotLink, RosBody, RosConfig, RosNode, RosSink};
 use semnav_sim::{FollowParams, GaitModel, MotionNoise, SimBittle};
 
 fn peers_python() -> Option<PathBuf> {
@@ -414,4 +415,76 @@ fn poses_that_stop_coming_stop_the_robot() {
         last = Some(plan);
     }
     assert_eq!(last, Some(Vec::new()));
+}
+
+#[test]
+fn the_cameras_poses_from_frames_reach_the_mission_node() {
+    use semnav_core::scene::Pose2;
+    use semnav_vision::camera::Intrinsics;
+    use semnav_vision::frames::FileFrames;
+    use semnav_vision::render::{render, RenderOptions};
+    use semnav_vision::track::PoseStream;
+    use semnav_vision::{Perceiver, VisionConfig};
+
+    let Some(_python) = peers_python() else { return };
+    let domain_id = 48;
+    let scenario = example("two-stage");
+    let mut vision = VisionConfig::for_arena(scenario.scene.arena.size_m);
+    vision.intrinsics = Some(Intrinsics::centred(850.0, 1280, 720));
+    // The robot seen at three places along its way.
+    let truth: Vec<Pose2> = (0..3)
+        .map(|k| Pose2 {
+            position: Point2::new(0.2 + 0.15 * f64::from(k), 0.3 + 0.1 * f64::from(k)),
+            heading_rad: 0.4 * f64::from(k),
+        })
+        .collect();
+    let dir = tempfile::tempdir().unwrap();
+    for (k, pose) in truth.iter().enumerate() {
+        let mut scene = scenario.scene.clone();
+        scene.robot.pose = *pose;
+        let options = RenderOptions {
+            seed: k as u64,
+            ..RenderOptions::default()
+        };
+        render(&scene, &vision, &options)
+            .image
+            .save(dir.path().join(format!("frame-{k}.png")))
+            .unwrap();
+    }
+    let mut stream = PoseStream::new(
+        FileFrames::from_dir(dir.path()).unwrap(),
+        Perceiver::new(vision).unwrap(),
+    );
+    let camera = PosePublisher::new(
+        RosConfig {
+            domain_id: Some(domain_id),
+            ..RosConfig::default()
+        },
+        "overhead_camera",
+    )
+    .unwrap();
+    let mission = node(domain_id);
+    for (k, want) in truth.iter().enumerate() {
+        let seen = stream.next_pose().unwrap().unwrap().pose.unwrap().pose;
+        // Best effort: publish until the mission node has heard this frame's pose.
+        let until = Instant::now() + Duration::from_secs(20);
+        let heard = loop {
+            camera.publish(seen).unwrap();
+            std::thread::sleep(Duration::from_millis(50));
+            match mission.latest_pose() {
+                Some(h)
+                    if h.pose.position.distance(seen.position) < 1e-9
+                        && (h.pose.heading_rad - seen.heading_rad).abs() < 1e-9 =>
+                {
+                    break h.pose
+                }
+                _ if Instant::now() > until => panic!("frame {k}: the pose never arrived"),
+                _ => {}
+            }
+        };
+        let error_m = heard.position.distance(want.position);
+        assert!(error_m < 0.002, "frame {k}: {error_m} m from the truth");
+        assert!((heard.heading_rad - want.heading_rad).sin().abs() < 1f64.to_radians());
+    }
+    assert!(stream.next_pose().unwrap().is_none());
 }

@@ -25,6 +25,12 @@ pub trait FrameSource {
     fn next_frame(&mut self) -> Result<Option<Frame>, VisionError>;
 }
 
+impl<F: FrameSource + ?Sized> FrameSource for Box<F> {
+    fn next_frame(&mut self) -> Result<Option<Frame>, VisionError> {
+        (**self).next_frame()
+    }
+}
+
 /// Read one image file as RGB.
 pub fn read_image(path: &Path) -> Result<RgbImage, VisionError> {
     image::open(path)
@@ -127,5 +133,32 @@ impl FrameSource for SyntheticFrames {
             image: render(&self.scene, &self.config, &options).image,
             source: format!("synthetic seed {seed}"),
         }))
+    }
+}
+
+/// A frame already taken (to look at its size before setting perception up), then the rest of its
+/// source.
+#[derive(Debug)]
+pub struct Prepended<F> {
+    first: Option<Frame>,
+    rest: F,
+}
+
+impl<F: FrameSource> Prepended<F> {
+    /// `first`, then the frames of `rest`.
+    pub fn new(first: Frame, rest: F) -> Self {
+        Prepended {
+            first: Some(first),
+            rest,
+        }
+    }
+}
+
+impl<F: FrameSource> FrameSource for Prepended<F> {
+    fn next_frame(&mut self) -> Result<Option<Frame>, VisionError> {
+        match self.first.take() {
+            Some(frame) => Ok(Some(frame)),
+            None => self.rest.next_frame(),
+        }
     }
 }
