@@ -11,6 +11,13 @@
 //! distance from obstacles: 21/21 on sequential second stages, where a question about the path's
 //! clearance and extra length was answered yes every time (11/21).
 //!
+//! The questions are compact: no "Answer yes or no." (the system message says it), and the buffer
+//! question opens with what the robot knows and the mission, as the goal questions do, so the model's
+//! cache holds that much of it. Against the longer wording, on `semnav eval semantic sequential
+//! --trials 20 --reasoner local --jobs 1 --seed 1` in one session: toxic 85 % (was 60 %), battery 70 %
+//! (75 %), crowded and sequential 100 % (100 %), buffer agreement 100 %; latency p50 3.04 s on toxic
+//! (4.07 s).
+//!
 //! Any [`FirstTokenScorer`] can answer (the OpenAI-compatible backend with `logprobs`; an embedded model
 //! later). Each question is one [`Attempt`] in the record, its raw answer the yes and no log
 //! probabilities.
@@ -127,9 +134,13 @@ fn render(template: &str, values: minijinja::Value) -> Result<Prompt, PromptErro
     })
 }
 
-/// The buffer question: does the mission ask for distance from obstacles?
-fn buffer_question(instruction: &str) -> Result<Prompt, PromptError> {
-    render(BUFFER_TEMPLATE, context! { instruction => instruction.trim() })
+/// The buffer question: does the mission ask for distance from obstacles? It opens as the goal
+/// questions do (what the robot knows, the mission), so that much of it is cached.
+fn buffer_question(context: Option<&str>, instruction: &str) -> Result<Prompt, PromptError> {
+    render(
+        BUFFER_TEMPLATE,
+        context! { context => context.map(str::trim), instruction => instruction.trim() },
+    )
 }
 
 fn surroundings(c: &Candidate) -> &str {
@@ -206,7 +217,7 @@ impl Reasoner for YesNoReasoner {
                 .filter(|c| c.goal_id == tight.goal_id)
                 .max_by_key(|c| c.buffer_cells);
             if let Some(wide) = wide.filter(|w| w.buffer_cells > tight.buffer_cells) {
-                let prompt = buffer_question(instruction)?;
+                let prompt = buffer_question(request.input.context, instruction)?;
                 let label = format!("buffer {} for goal {}", wide.buffer_cells, tight.goal_id);
                 let odds = self.ask(&label, &prompt, &mut attempts, &mut model).await;
                 prompts.push(prompt.user);
