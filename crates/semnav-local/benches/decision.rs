@@ -5,6 +5,9 @@
 //! the user cache: `scripts/fetch-model`; `SEMNAV_MODEL` names another). Benchmarks:
 //! - `toxic-spill/stage-1`: the two-goal toxic decision, each iteration after a different prompt (the
 //!   cache holds nothing of it): a cold decision.
+//! - `toxic-spill/stage-1-running`: the same decision right after another example's (`low-battery`), as
+//!   in a process that has decided before: only the system message, common to every question, is
+//!   cached.
 //! - `two-stage/stage-2-warm`: the second stage's decision right after the first stage's (as in a
 //!   mission: the shared prefix is cached) against `two-stage/stage-2-cold`: the same decision after an
 //!   unrelated prompt. Their ratio is what prefix reuse saves.
@@ -80,6 +83,20 @@ fn bench(c: &mut Criterion) {
             let mut total = Duration::ZERO;
             for k in 0..iters {
                 evict(k);
+                let started = Instant::now();
+                decide(&request(&toxic, &toxic_sets, 0));
+                total += started.elapsed();
+            }
+            total
+        });
+    });
+    let battery = example("low-battery");
+    let battery_sets = stages(&battery);
+    group.bench_function("toxic-spill/stage-1-running", |b| {
+        b.iter_custom(|iters| {
+            let mut total = Duration::ZERO;
+            for _ in 0..iters {
+                decide(&request(&battery, &battery_sets, 0));
                 let started = Instant::now();
                 decide(&request(&toxic, &toxic_sets, 0));
                 total += started.elapsed();

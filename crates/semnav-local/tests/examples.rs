@@ -49,10 +49,11 @@ fn policy() -> AskPolicy {
     }
 }
 
-/// Not met yet (so ignored, run it with `--ignored`): on 2026-12-15 the default model chose goal A on
-/// `low-battery` (both goals' yes log-odds within 0.2 of each other); every other stage held.
+/// Every stage of every example, with the default model. The margins are thin (on 2026-12-15 the
+/// closest, `toxic-spill`, was 0.075 nat between the goals' scores; `low-battery` 0.24), so each stage's
+/// answers are printed (`--nocapture`). Decoding is greedy on a fixed thread count: the same build gives
+/// the same logits.
 #[tokio::test]
-#[ignore = "fails on low-battery stage 1: the embedded-model issue's accuracy target is not met yet"]
 async fn the_default_model_makes_the_expected_choice_in_every_stage_of_every_example() {
     let Some(file) = common::model_file() else { return };
     let model = LocalModel::load(&file, 2).unwrap();
@@ -66,6 +67,19 @@ async fn the_default_model_makes_the_expected_choice_in_every_stage_of_every_exa
                 .as_ref()
                 .expect("no fallback with a working model");
             let chosen = &set.candidates[d.candidate];
+            let answers: Vec<String> = record
+                .attempts
+                .iter()
+                .filter_map(|a| a.raw_answer.clone())
+                .collect();
+            eprintln!(
+                "{} stage {}: goal {} buffer {}; {}",
+                s.name,
+                k + 1,
+                chosen.goal_id,
+                d.buffer_cells,
+                answers.join("; ")
+            );
             let buffer_ok = expect.buffer_cells.is_none_or(|b| b == d.buffer_cells);
             if chosen.goal_id != expect.goal || !buffer_ok {
                 wrong.push(format!(

@@ -13,10 +13,12 @@
 //!
 //! The questions are compact: no "Answer yes or no." (the system message says it), and the buffer
 //! question opens with what the robot knows and the mission, as the goal questions do, so the model's
-//! cache holds that much of it. Against the longer wording, on `semnav eval semantic sequential
-//! --trials 20 --reasoner local --jobs 1 --seed 1` in one session: toxic 85 % (was 60 %), battery 70 %
-//! (75 %), crowded and sequential 100 % (100 %), buffer agreement 100 %; latency p50 3.04 s on toxic
-//! (4.07 s).
+//! cache holds that much of it. A goal's label is a sentence of its own ("Goal B is the charging
+//! dock."). On `semnav eval semantic sequential --trials 20 --reasoner local --jobs 1 --seed 1`, in one
+//! session: toxic 85 %, battery 75 % (label 10/10, description 5/10), crowded and sequential 100 %, buffer
+//! agreement 100 %, latency p50 3.16 s on toxic; the compact wording with the label in brackets: battery
+//! 70 % (9/10, 5/10), the rest the same; the longer wording before it: toxic 60 %, battery 75 %, crowded
+//! and sequential 100 %, p50 4.07 s on toxic.
 //!
 //! Any [`FirstTokenScorer`] can answer (the OpenAI-compatible backend with `logprobs`; an embedded model
 //! later). Each question is one [`Attempt`] in the record, its raw answer the yes and no log
