@@ -11,7 +11,7 @@
 use std::cell::Cell as StdCell;
 use std::hint::black_box;
 use std::path::{Path, PathBuf};
-use std::time::{Duration, Instant};
+use std::time::Instant;
 
 use criterion::{criterion_group, Criterion, Throughput};
 use semnav_core::astar::{octile_cost, SearchArena, DIAGONAL_COST, STRAIGHT_COST};
@@ -22,6 +22,10 @@ use semnav_core::movingai::{self, Query};
 use semnav_core::planner::Planner;
 use semnav_core::scenario::{self, ParseOptions};
 use semnav_core::scene::{PlannerConfig, Scene};
+
+#[path = "support/median.rs"]
+mod median;
+use median::median_of;
 
 fn data_dir() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/data/movingai")
@@ -196,18 +200,6 @@ fn bench_candidates(c: &mut Criterion) {
     group.sample_size(10);
     group.bench_function("warehouse-20m-1cm", |b| b.iter(|| candidate_set(&wh, &wh_config)));
     group.finish();
-}
-
-fn median_of<F: FnMut()>(runs: usize, mut f: F) -> Duration {
-    let mut times: Vec<Duration> = (0..runs)
-        .map(|_| {
-            let t = Instant::now();
-            f();
-            t.elapsed()
-        })
-        .collect();
-    times.sort();
-    times[runs / 2]
 }
 
 /// The summary table: both planners on every query of each map, once each, in this process.

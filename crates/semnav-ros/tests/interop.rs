@@ -25,7 +25,7 @@ use semnav_core::grid::{CellState, OccupancyGrid};
 use semnav_core::raster::rasterize;
 use semnav_core::scenario::{self, ParseOptions};
 use semnav_core::scene::{Goal, Scenario};
-use semnav_mission::{run_mission, Body, Control, Mode, NoLog, StageEnd};
+use semnav_mission::{run_mission, Body, Control, MissionRun, Mode, NoLog, StageEnd};
 use semnav_ros::bittle_driver::{run_bittle_driver, DriverParams};
 use semnav_ros::sim_robot::{run_sim_robot, SimRobotParams};
 use semnav_ros::{convert, BodyError, PosePublisher, RobotLink, RosBody, RosConfig, RosNode, RosSink};
@@ -90,6 +90,25 @@ fn lines(child: std::process::Child) -> Vec<Value> {
 fn example(name: &str) -> Scenario {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("../../examples/{name}.yaml"));
     scenario::load(&path, &ParseOptions::default()).unwrap()
+}
+
+/// The mission node walks `scenario` in A* mode, following the robot by the poses `whose` publishes;
+/// both stages must complete.
+fn walk_through_the_graph(node: &RosNode, scenario: &Scenario, whose: &str) -> MissionRun {
+    let mut body = RosBody::new(node, scenario.scene.robot.pose);
+    assert!(
+        body.wait_for_pose(Duration::from_secs(20)),
+        "no pose from {whose}"
+    );
+    let mut log = NoLog;
+    let mut sink = RosSink::new(node, &mut log);
+    let run = tokio::runtime::Builder::new_current_thread()
+        .build()
+        .unwrap()
+        .block_on(run_mission(scenario, Mode::Astar, &mut body, &mut sink))
+        .unwrap();
+    assert!(run.completed(2), "{run:?} {:?}", body.take_error());
+    run
 }
 
 /// What a peer must report of `grid`.
@@ -264,19 +283,7 @@ fn the_simulated_robot_node_walks_the_mission_the_semnav_node_plans() {
         };
         run_sim_robot(&link, &scene, &mut bittle, &FollowParams::default(), &params).unwrap()
     });
-    let mut body = RosBody::new(&node, scenario.scene.robot.pose);
-    assert!(
-        body.wait_for_pose(Duration::from_secs(20)),
-        "no pose from the simulated robot"
-    );
-    let mut log = NoLog;
-    let mut sink = RosSink::new(&node, &mut log);
-    let run = tokio::runtime::Builder::new_current_thread()
-        .build()
-        .unwrap()
-        .block_on(run_mission(&scenario, Mode::Astar, &mut body, &mut sink))
-        .unwrap();
-    assert!(run.completed(2), "{run:?} {:?}", body.take_error());
+    let run = walk_through_the_graph(&node, &scenario, "the simulated robot");
     // The track came over the pose topic: it ends at each stage's goal, within the tolerance.
     for stage in &run.stages {
         let execution = stage.execution.as_ref().unwrap();
@@ -336,19 +343,7 @@ fn the_bittle_driver_node_walks_the_mission_over_serial() {
         };
         run_bittle_driver(&graph, &mut serial, &params, &mut |e| eprintln!("driver: {e:?}")).unwrap();
     });
-    let mut body = RosBody::new(&node, scenario.scene.robot.pose);
-    assert!(
-        body.wait_for_pose(Duration::from_secs(20)),
-        "no pose from the camera thread"
-    );
-    let mut log = NoLog;
-    let mut sink = RosSink::new(&node, &mut log);
-    let run = tokio::runtime::Builder::new_current_thread()
-        .build()
-        .unwrap()
-        .block_on(run_mission(&scenario, Mode::Astar, &mut body, &mut sink))
-        .unwrap();
-    assert!(run.completed(2), "{run:?} {:?}", body.take_error());
+    walk_through_the_graph(&node, &scenario, "the camera thread");
     let tokens = device.tokens();
     eprintln!("tokens: {tokens:?}");
     for token in ["kwkF", "kbalance"] {

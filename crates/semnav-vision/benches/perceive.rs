@@ -9,7 +9,7 @@
 
 use std::hint::black_box;
 use std::path::Path;
-use std::time::{Duration, Instant};
+use std::time::Duration;
 
 use criterion::{criterion_group, Criterion};
 use semnav_core::scenario::{load, ParseOptions};
@@ -17,6 +17,10 @@ use semnav_vision::camera::Intrinsics;
 use semnav_vision::render::{render, Light, RenderOptions};
 use semnav_vision::segment::rectify;
 use semnav_vision::{Perceiver, VisionConfig};
+
+#[path = "../../semnav-core/benches/support/median.rs"]
+mod median;
+use median::median_of;
 
 fn frame() -> (image::RgbImage, VisionConfig) {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/toxic-spill.yaml");
@@ -29,18 +33,6 @@ fn frame() -> (image::RgbImage, VisionConfig) {
         ..RenderOptions::default()
     };
     (render(&scenario.scene, &config, &options).image, config)
-}
-
-fn median_of(mut f: impl FnMut(), runs: usize) -> Duration {
-    let mut times: Vec<Duration> = (0..runs)
-        .map(|_| {
-            let t = Instant::now();
-            f();
-            t.elapsed()
-        })
-        .collect();
-    times.sort();
-    times[runs / 2]
 }
 
 fn benches(c: &mut Criterion) {
@@ -67,19 +59,16 @@ fn benches(c: &mut Criterion) {
     });
     group.finish();
 
-    let full = median_of(|| drop(perceiver.perceive(&image).unwrap()), 30);
-    let tags = median_of(|| drop(perceiver.detect_tags(&image).unwrap()), 30);
-    let warp = median_of(
-        || {
-            drop(rectify(
-                &image,
-                &calibration.floor_to_image,
-                config.arena_m,
-                config.segment.rectified_m_per_px,
-            ))
-        },
-        30,
-    );
+    let full = median_of(30, || drop(perceiver.perceive(&image).unwrap()));
+    let tags = median_of(30, || drop(perceiver.detect_tags(&image).unwrap()));
+    let warp = median_of(30, || {
+        drop(rectify(
+            &image,
+            &calibration.floor_to_image,
+            config.arena_m,
+            config.segment.rectified_m_per_px,
+        ))
+    });
     let ms = |d: Duration| d.as_secs_f64() * 1000.0;
     println!("\nsummary (medians of 30, one thread):");
     println!("  whole frame       {:7.2} ms  (target < 50 ms)", ms(full));

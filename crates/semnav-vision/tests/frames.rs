@@ -4,12 +4,15 @@
 
 mod common;
 
+use semnav_core::geometry::Point2;
+use semnav_core::scene::{Pose2, Scene};
 use semnav_vision::frames::{FileFrames, FrameSource, SyntheticFrames};
 use semnav_vision::render::{Light, RenderOptions};
-use semnav_vision::{Perceiver, VisionError};
+use semnav_vision::track::PoseStream;
+use semnav_vision::{Perceiver, VisionConfig, VisionError};
 
-#[test]
-fn directory_and_synthetic_frames() {
+/// The first example, its vision set-up, and realistic light without supersampling.
+fn first_example_in_real_light() -> (Scene, VisionConfig, RenderOptions) {
     let scene = common::examples().remove(0).scene;
     let config = common::config_for(&scene);
     let options = RenderOptions {
@@ -17,6 +20,22 @@ fn directory_and_synthetic_frames() {
         supersample: 1,
         ..RenderOptions::default()
     };
+    (scene, config, options)
+}
+
+/// Paint floor over the square of `half_px` around `centre_px` (hiding a tag).
+fn cover_with_floor(image: &mut image::RgbImage, centre_px: [f64; 2], half_px: u32) {
+    let [u, v] = [centre_px[0] as u32, centre_px[1] as u32];
+    for y in (v - half_px)..(v + half_px) {
+        for x in (u - half_px)..(u + half_px) {
+            image.put_pixel(x, y, image::Rgb([170, 162, 151]));
+        }
+    }
+}
+
+#[test]
+fn directory_and_synthetic_frames() {
+    let (scene, config, options) = first_example_in_real_light();
     let mut synthetic = SyntheticFrames::new(scene.clone(), config.clone(), options, 0..2);
     let dir = tempfile::tempdir().unwrap();
     let mut n = 0;
@@ -69,11 +88,7 @@ fn a_hidden_calibration_tag_is_named() {
         .camera
         .project([tag.center_m[0], tag.center_m[1], 0.0])
         .unwrap();
-    for y in (v as u32 - 30)..(v as u32 + 30) {
-        for x in (u as u32 - 30)..(u as u32 + 30) {
-            image.put_pixel(x, y, image::Rgb([170, 162, 151]));
-        }
-    }
+    cover_with_floor(&mut image, [u, v], 30);
     let err = Perceiver::new(config).unwrap().perceive(&image).unwrap_err();
     assert!(
         matches!(
@@ -116,18 +131,7 @@ fn the_raised_tag_needs_the_intrinsics() {
 
 #[test]
 fn a_pose_stream_follows_the_robot_frame_by_frame_and_goes_on_past_a_frame_without_it() {
-    use semnav_core::geometry::Point2;
-    use semnav_core::scene::Pose2;
-    use semnav_vision::frames::FileFrames;
-    use semnav_vision::track::PoseStream;
-
-    let scene = common::examples().remove(0).scene;
-    let config = common::config_for(&scene);
-    let options = RenderOptions {
-        light: Light::Real,
-        supersample: 1,
-        ..RenderOptions::default()
-    };
+    let (scene, config, options) = first_example_in_real_light();
     // The robot walks a diagonal, turning as it goes; frame 2 has its tag covered.
     let truth: Vec<Pose2> = (0..4)
         .map(|k| Pose2 {
@@ -153,11 +157,7 @@ fn a_pose_stream_follows_the_robot_frame_by_frame_and_goes_on_past_a_frame_witho
                 .camera
                 .project([pose.position.x, pose.position.y, config.robot.height_m])
                 .unwrap();
-            for y in (v as u32 - 40)..(v as u32 + 40) {
-                for x in (u as u32 - 40)..(u as u32 + 40) {
-                    image.put_pixel(x, y, image::Rgb([170, 162, 151]));
-                }
-            }
+            cover_with_floor(&mut image, [u, v], 40);
         }
         image.save(dir.path().join(format!("frame-{k}.png"))).unwrap();
     }
