@@ -1,27 +1,31 @@
 //! The decomposed yes/no reasoner: instead of asking a small model to pick an index from a list, ask
 //! short questions per goal with that goal's surroundings in plain words, and compare the likelihoods of
 //! "yes"; then one question on the buffer for the chosen goal. The decision is valid by construction
-//! (only existing candidates can come out), and one question per goal cannot favour a list position.
+//! (only existing candidates can come out), and questions about one goal at a time cannot favour a list
+//! position.
 //!
-//! Each goal is asked twice, "does going to goal B satisfy the mission?" and "... go against the
-//! mission?", and scored by the first log-odds of yes less the second's: a small model's leaning to
-//! answer yes to a wording, or about a goal letter, cancels. Measured with Qwen2.5-Coder-1.5B on 60
-//! generated two-goal scenarios (toxic, battery, crowded; labelled and described): 56/60 with the pair,
-//! 51-53/60 with the first question alone. The buffer question asks only whether the mission asks for
-//! distance from obstacles: 21/21 on sequential second stages, where a question about the path's
-//! clearance and extra length was answered yes every time (11/21).
+//! Each goal is asked three questions. Two have the goal last, next to the question: "does going to
+//! goal B satisfy the mission?" and "... go against the mission?", counted as the first's yes log-odds
+//! less the second's (a small model's leaning to answer yes to a wording, or about a goal letter,
+//! cancels); they find the goal by its label. The third has what the robot knows last: "Mission: ...
+//! Next to goal B there is ... What the robot knows: ... Given what the robot knows, can the robot do
+//! what the mission asks at goal B?"; it finds the goal a description points to ("the charging station
+//! is the goal with a round obstacle"), which the first two miss. A goal's score is the sum. Measured
+//! with Qwen2.5-Coder-1.5B through llama-cpp-python on 180 generated scenarios (seed 7; toxic, battery,
+//! crowded; 30 labelled and 30 described each): the pair alone 154/180 (described toxic 21/30,
+//! described battery 15/30), the third alone 163/180 (labelled toxic 22/30, labelled battery 23/30),
+//! the sum 178/180; six orderings and eight wordings of the third were tried, and one with what the
+//! robot knows both first and last (132-154/180). The buffer question asks only whether the mission
+//! asks for distance from obstacles: 21/21 on sequential second stages, where a question about the
+//! path's clearance and extra length was answered yes every time (11/21).
 //!
-//! The questions are compact: no "Answer yes or no." (the system message says it), and the buffer
-//! question opens with what the robot knows and the mission, as the goal questions do, so the model's
-//! cache holds that much of it. A goal's label is a sentence of its own ("Goal B is the charging
-//! dock."). On `semnav eval semantic sequential --trials 20 --reasoner local --jobs 1 --seed 1`, in one
-//! session: toxic 85 %, battery 75 % (label 10/10, description 5/10), crowded and sequential 100 %, buffer
-//! agreement 100 %, latency p50 3.16 s on toxic; the compact wording with the label in brackets: battery
-//! 70 % (9/10, 5/10), the rest the same; the longer wording before it: toxic 60 %, battery 75 %, crowded
-//! and sequential 100 %, p50 4.07 s on toxic.
+//! The questions are compact: no "Answer yes or no." (the system message says it); the pair and the
+//! buffer question open with what the robot knows and the mission, the third with the mission, so the
+//! model's cache holds that much of the next question. A goal's label is a sentence of its own ("Goal B
+//! is the charging dock.").
 //!
-//! Any [`FirstTokenScorer`] can answer (the OpenAI-compatible backend with `logprobs`; an embedded model
-//! later). Each question is one [`Attempt`] in the record, its raw answer the yes and no log
+//! Any [`FirstTokenScorer`] can answer (the OpenAI-compatible backend with `logprobs`, the embedded model
+//! of `semnav-local`). Each question is one [`Attempt`] in the record, its raw answer the yes and no log
 //! probabilities.
 
 use std::time::Instant;
@@ -42,11 +46,44 @@ use crate::reasoner::{
 pub const GOAL_TEMPLATE: &str = include_str!("../templates/yesno_goal.j2");
 /// The goal question's negated twin.
 pub const GOAL_AGAINST_TEMPLATE: &str = include_str!("../templates/yesno_goal_against.j2");
+/// The goal question with what the robot knows last, next to the question.
+pub const GOAL_KNOWLEDGE_TEMPLATE: &str = include_str!("../templates/yesno_goal_knowledge.j2");
 /// The buffer question's template.
 pub const BUFFER_TEMPLATE: &str = include_str!("../templates/yesno_buffer.j2");
 /// The system message of every question.
 pub const SYSTEM: &str =
     "You are the decision module of a small four-legged robot. Answer with one word: yes or no.";
+
+/// One question asked about each goal: its template, the sign its yes log-odds count with, and how
+/// the record names it.
+struct Question {
+    template: &'static str,
+    sign: f64,
+    wording: &'static str,
+}
+
+/// The questions about each goal, in the order they are asked: the one with what the robot knows last
+/// first (its prompts share the mission), then the pair with the goal last (sharing what the robot
+/// knows and the mission with each other and with the buffer question after them).
+const QUESTIONS: [&[Question]; 2] = [
+    &[Question {
+        template: GOAL_KNOWLEDGE_TEMPLATE,
+        sign: 1.0,
+        wording: "is where the mission can be done, given what the robot knows",
+    }],
+    &[
+        Question {
+            template: GOAL_TEMPLATE,
+            sign: 1.0,
+            wording: "satisfies the mission",
+        },
+        Question {
+            template: GOAL_AGAINST_TEMPLATE,
+            sign: -1.0,
+            wording: "goes against the mission",
+        },
+    ],
+];
 
 /// The most likely first tokens of an answer.
 #[derive(Debug, Clone, PartialEq)]
@@ -177,27 +214,30 @@ impl Reasoner for YesNoReasoner {
             // One goal: nothing to ask.
             best = Some((only, 0.0));
         }
-        for c in goals.iter().filter(|_| goals.len() > 1) {
-            let values = context! {
-                context => request.input.context.map(str::trim),
-                instruction => instruction.trim(),
-                goal => c.goal_id.clone(),
-                label => c.goal_label.clone(),
-                surroundings => surroundings(c),
-            };
-            let mut score = 0.0;
-            for (template, sign, wording) in [
-                (GOAL_TEMPLATE, 1.0, "satisfies"),
-                (GOAL_AGAINST_TEMPLATE, -1.0, "goes against"),
-            ] {
-                let prompt = render(template, values.clone())?;
-                let label = format!("goal {} {wording} the mission", c.goal_id);
-                match self.ask(&label, &prompt, &mut attempts, &mut model).await {
-                    Some(o) => score += sign * o,
-                    None => failed = true,
+        // Each goal's score sums its questions' signed log-odds. The questions are asked wording by
+        // wording (a pair's two together), so that each shares the longest prefix with the one before.
+        let mut scores = vec![0.0; goals.len()];
+        for wordings in QUESTIONS.iter().filter(|_| goals.len() > 1) {
+            for (c, score) in goals.iter().zip(scores.iter_mut()) {
+                let values = context! {
+                    context => request.input.context.map(str::trim),
+                    instruction => instruction.trim(),
+                    goal => c.goal_id.clone(),
+                    label => c.goal_label.clone(),
+                    surroundings => surroundings(c),
+                };
+                for question in *wordings {
+                    let prompt = render(question.template, values.clone())?;
+                    let label = format!("goal {} {}", c.goal_id, question.wording);
+                    match self.ask(&label, &prompt, &mut attempts, &mut model).await {
+                        Some(o) => *score += question.sign * o,
+                        None => failed = true,
+                    }
+                    prompts.push(prompt.user);
                 }
-                prompts.push(prompt.user);
             }
+        }
+        for (c, score) in goals.iter().zip(scores).filter(|_| goals.len() > 1) {
             if best.is_none_or(|(_, b)| score > b) {
                 best = Some((c, score));
             }
