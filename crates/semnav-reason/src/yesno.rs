@@ -15,7 +15,10 @@
 //! crowded; 30 labelled and 30 described each): the pair alone 154/180 (described toxic 21/30,
 //! described battery 15/30), the third alone 163/180 (labelled toxic 22/30, labelled battery 23/30),
 //! the sum 178/180; six orderings and eight wordings of the third were tried, and one with what the
-//! robot knows both first and last (132-154/180). The buffer question asks only whether the mission
+//! robot knows both first and last (132-154/180). On `semnav eval semantic sequential --trials 20
+//! --reasoner local --jobs 1 --seed 1`: toxic 100 %, battery 90 % (description 8/10), crowded and
+//! sequential 100 %, decision p50 5.3-6.7 s; the pair alone in the same harness: toxic 85 %, battery
+//! 75 %, p50 3.1-4.3 s. The buffer question asks only whether the mission
 //! asks for distance from obstacles: 21/21 on sequential second stages, where a question about the
 //! path's clearance and extra length was answered yes every time (11/21).
 //!
