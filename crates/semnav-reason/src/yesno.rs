@@ -18,9 +18,9 @@
 //! robot knows both first and last (132-154/180). On `semnav eval semantic sequential --trials 20
 //! --reasoner local --jobs 1 --seed 1`: toxic 100 %, battery 90 % (description 8/10), crowded and
 //! sequential 100 %, decision p50 5.3-6.7 s; the pair alone in the same harness: toxic 85 %, battery
-//! 75 %, p50 3.1-4.3 s. The buffer question asks only whether the mission
-//! asks for distance from obstacles: 21/21 on sequential second stages, where a question about the
-//! path's clearance and extra length was answered yes every time (11/21).
+//! 75 %, p50 3.1-4.3 s. The buffer question asks only whether the mission asks for distance from
+//! obstacles: 21/21 on sequential second stages, where a question about the path's clearance and extra
+//! length was answered yes every time (11/21).
 //!
 //! The questions are compact: no "Answer yes or no." (the system message says it); the pair and the
 //! buffer question open with what the robot knows and the mission, the third with the mission, so the

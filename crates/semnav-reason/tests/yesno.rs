@@ -1,7 +1,6 @@
 //! The yes/no reasoner against a mock OpenAI-compatible server that reports first-token log
 //! probabilities: three questions per goal, the goal whose signed yes log-odds sum highest wins, then one
-//! buffer question;
-//! a server without logprobs falls back and the record says so.
+//! buffer question; a server without logprobs falls back and the record says so.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
 use std::path::Path;
