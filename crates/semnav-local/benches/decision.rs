@@ -44,6 +44,18 @@ fn unrelated(k: u64) -> Prompt {
     }
 }
 
+/// The time `measured` takes over `iters` runs, each after `before(k)`, which is not timed.
+fn timed_after(iters: u64, mut before: impl FnMut(u64), mut measured: impl FnMut()) -> Duration {
+    let mut total = Duration::ZERO;
+    for k in 0..iters {
+        before(k);
+        let started = Instant::now();
+        measured();
+        total += started.elapsed();
+    }
+    total
+}
+
 fn bench(c: &mut Criterion) {
     let file: PathBuf = match catalog::resolve(None) {
         Ok(f) if f.path.exists() => f.path,
@@ -79,56 +91,40 @@ fn bench(c: &mut Criterion) {
     let toxic = example("toxic-spill");
     let toxic_sets = stages(&toxic);
     group.bench_function("toxic-spill/stage-1", |b| {
-        b.iter_custom(|iters| {
-            let mut total = Duration::ZERO;
-            for k in 0..iters {
-                evict(k);
-                let started = Instant::now();
-                decide(&request(&toxic, &toxic_sets, 0));
-                total += started.elapsed();
-            }
-            total
-        });
+        b.iter_custom(|iters| timed_after(iters, evict, || decide(&request(&toxic, &toxic_sets, 0))));
     });
     let battery = example("low-battery");
     let battery_sets = stages(&battery);
     group.bench_function("toxic-spill/stage-1-running", |b| {
         b.iter_custom(|iters| {
-            let mut total = Duration::ZERO;
-            for _ in 0..iters {
-                decide(&request(&battery, &battery_sets, 0));
-                let started = Instant::now();
-                decide(&request(&toxic, &toxic_sets, 0));
-                total += started.elapsed();
-            }
-            total
+            timed_after(
+                iters,
+                |_| decide(&request(&battery, &battery_sets, 0)),
+                || decide(&request(&toxic, &toxic_sets, 0)),
+            )
         });
     });
     let two = example("two-stage");
     let two_sets = stages(&two);
     group.bench_function("two-stage/stage-2-warm", |b| {
         b.iter_custom(|iters| {
-            let mut total = Duration::ZERO;
-            for _ in 0..iters {
-                decide(&request(&two, &two_sets, 0));
-                let started = Instant::now();
-                decide(&request(&two, &two_sets, 1));
-                total += started.elapsed();
-            }
-            total
+            timed_after(
+                iters,
+                |_| decide(&request(&two, &two_sets, 0)),
+                || decide(&request(&two, &two_sets, 1)),
+            )
         });
     });
     group.bench_function("two-stage/stage-2-cold", |b| {
         b.iter_custom(|iters| {
-            let mut total = Duration::ZERO;
-            for k in 0..iters {
-                decide(&request(&two, &two_sets, 0));
-                evict(k);
-                let started = Instant::now();
-                decide(&request(&two, &two_sets, 1));
-                total += started.elapsed();
-            }
-            total
+            timed_after(
+                iters,
+                |k| {
+                    decide(&request(&two, &two_sets, 0));
+                    evict(k);
+                },
+                || decide(&request(&two, &two_sets, 1)),
+            )
         });
     });
     group.finish();

@@ -49,8 +49,8 @@ fn policy() -> AskPolicy {
     }
 }
 
-/// Every stage of every example, with the default model. The margins are thin (on 2026-12-15 the
-/// closest, `toxic-spill`, was 0.075 nat between the goals' scores; `low-battery` 0.24), so each stage's
+/// Every stage of every example, with the default model. The margins are thin (on 2026-12-15, with three
+/// questions per goal, the closest, `low-battery`, was 0.35 nat between the goals' scores), so each stage's
 /// answers are printed (`--nocapture`). Decoding is greedy on a fixed thread count: the same build gives
 /// the same logits.
 #[tokio::test]
