@@ -55,6 +55,7 @@ fn policy() -> AskPolicy {
 /// the same logits.
 #[tokio::test]
 async fn the_default_model_makes_the_expected_choice_in_every_stage_of_every_example() {
+    let _cores = common::model_cores().await;
     let Some(file) = common::model_file() else { return };
     let model = LocalModel::load(&file, 2).unwrap();
     let reasoner = YesNoReasoner::new("local", Box::new(model), policy());
@@ -106,6 +107,7 @@ async fn the_default_model_makes_the_expected_choice_in_every_stage_of_every_exa
 
 #[tokio::test]
 async fn grammar_constrained_answers_are_valid_on_the_first_try_on_every_example() {
+    let _cores = common::model_cores().await;
     let Some(file) = common::model_file() else { return };
     let model = LocalModel::load(&file, 2).unwrap();
     let reasoner = ModelReasoner::new(Box::new(model), PromptTemplates::default(), policy());

@@ -21,6 +21,7 @@ fn question(goal: &str) -> Prompt {
 
 #[tokio::test]
 async fn first_tokens_are_a_distribution_and_the_cache_changes_nothing() {
+    let _cores = common::model_cores().await;
     let Some(file) = common::model_file() else { return };
     let model = LocalModel::load(&file, 2).unwrap();
     let a = model.first_tokens(&question("A")).await.unwrap();
@@ -61,6 +62,7 @@ async fn first_tokens_are_a_distribution_and_the_cache_changes_nothing() {
 #[tokio::test]
 async fn whole_answers_are_scored_and_a_shared_start_changes_nothing() {
     use semnav_reason::likelihood::AnswerScorer;
+    let _cores = common::model_cores().await;
     let Some(file) = common::model_file() else { return };
     let model = LocalModel::load(&file, 2).unwrap();
     let prompt = Prompt {

@@ -3,6 +3,19 @@
 use std::path::PathBuf;
 
 use semnav_local::catalog;
+use tokio::sync::{Mutex, MutexGuard};
+
+/// Held by each test that runs the model. The tests of one binary run in parallel, and two models
+/// decoding on two threads each over two cores run several times slower than one after the other: in CI
+/// (2026-12-15) the grammar test's 580-token prompts took 34-60 s each beside the yes/no test, and its
+/// first two attempts hit the 60 s answer timeout.
+static MODEL_CORES: Mutex<()> = Mutex::const_new(());
+
+/// Waits until no other test of this binary runs the model; hold the guard for the whole test.
+#[allow(dead_code, reason = "grammar.rs has one model test: nothing to wait for")]
+pub async fn model_cores() -> MutexGuard<'static, ()> {
+    MODEL_CORES.lock().await
+}
 
 /// The default model (or `SEMNAV_MODEL`'s), or `None` after printing the command that fetches it. With
 /// `SEMNAV_REQUIRE_MODEL=1` (as `.ci/run` sets) a missing model fails the test instead.
