@@ -16,6 +16,8 @@
 pub mod catalog;
 #[cfg(feature = "local")]
 mod model;
+#[cfg(feature = "local")]
+mod prompt_tree;
 
 #[cfg(feature = "local")]
 pub use model::{LocalError, LocalModel};

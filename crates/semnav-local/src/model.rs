@@ -23,8 +23,13 @@ use semnav_reason::prompt::Prompt;
 use semnav_reason::reasoner::{Backend, BackendError, Reply, TokenUsage};
 use semnav_reason::yesno::{FirstTokenScorer, FirstTokens};
 
+use crate::prompt_tree::PromptTree;
+
 /// Tokens decoded per batch.
 const BATCH: usize = 512;
+/// Prompts decoded together at most (cache sequences): the yes/no reasoner asks three questions per
+/// goal; more prompts are decoded in groups of this many.
+const SEQUENCES: usize = 16;
 /// Context length, tokens: the questions are a few hundred.
 const CONTEXT: u32 = 4096;
 /// First tokens reported.
@@ -48,17 +53,21 @@ pub enum LocalError {
 
 /// What the worker is asked.
 enum Task {
-    /// The likeliest first tokens of the answer.
-    FirstTokens,
-    /// An answer generated greedily under a GBNF grammar, at most `max_tokens` long.
-    Generate { grammar: String, max_tokens: usize },
-    /// The log-likelihood of each of these answers.
-    Score { answers: Vec<String> },
+    /// The likeliest first tokens of the answer to each prompt.
+    FirstTokens { prompts: Vec<Prompt> },
+    /// An answer to `prompt` generated greedily under a GBNF grammar, at most `max_tokens` long.
+    Generate {
+        prompt: Prompt,
+        grammar: String,
+        max_tokens: usize,
+    },
+    /// The log-likelihood of each of these answers to `prompt`.
+    Score { prompt: Prompt, answers: Vec<String> },
 }
 
 /// What the worker answers.
 enum Outcome {
-    FirstTokens(FirstTokens),
+    FirstTokens(Vec<FirstTokens>),
     Generated {
         text: String,
         tokens: TokenUsage,
@@ -70,7 +79,6 @@ enum Outcome {
 }
 
 struct Job {
-    prompt: Prompt,
     task: Task,
     reply: tokio::sync::oneshot::Sender<Result<Outcome, String>>,
 }
@@ -162,7 +170,10 @@ fn worker(
         .with_n_ctx(NonZeroU32::new(CONTEXT))
         .with_n_batch(BATCH as u32)
         .with_n_threads(threads)
-        .with_n_threads_batch(threads);
+        .with_n_threads_batch(threads)
+        // Prompts decoded together share the cells of their common tokens.
+        .with_n_seq_max(SEQUENCES as u32)
+        .with_kv_unified(true);
     let session = model
         .chat_template(None)
         .map_err(|e| format!("the model has no chat template: {e}"))
@@ -189,7 +200,7 @@ fn worker(
         return;
     }
     for job in queue {
-        let result = session.run(&job.prompt, job.task);
+        let result = session.run(job.task);
         let _ = job.reply.send(result);
     }
 }
@@ -208,12 +219,34 @@ fn log_normaliser(logits: &[f32]) -> f64 {
 }
 
 impl Session<'_> {
-    fn run(&mut self, prompt: &Prompt, task: Task) -> Result<Outcome, String> {
-        let tokens = self.prompt_tokens(prompt)?;
+    fn run(&mut self, task: Task) -> Result<Outcome, String> {
         match task {
-            Task::FirstTokens => self.first_tokens(&tokens).map(Outcome::FirstTokens),
-            Task::Generate { grammar, max_tokens } => self.generate(tokens, &grammar, max_tokens),
-            Task::Score { answers } => self.score(&tokens, &answers),
+            Task::FirstTokens { prompts } => {
+                let tokens = prompts
+                    .iter()
+                    .map(|p| self.prompt_tokens(p))
+                    .collect::<Result<Vec<_>, _>>()?;
+                let mut all = Vec::with_capacity(tokens.len());
+                for group in tokens.chunks(SEQUENCES) {
+                    match group {
+                        [one] => all.push(self.first_tokens(one)?),
+                        _ => all.extend(self.first_tokens_together(group)?),
+                    }
+                }
+                Ok(Outcome::FirstTokens(all))
+            }
+            Task::Generate {
+                prompt,
+                grammar,
+                max_tokens,
+            } => {
+                let tokens = self.prompt_tokens(&prompt)?;
+                self.generate(tokens, &grammar, max_tokens)
+            }
+            Task::Score { prompt, answers } => {
+                let tokens = self.prompt_tokens(&prompt)?;
+                self.score(&tokens, &answers)
+            }
         }
     }
 
@@ -290,7 +323,76 @@ impl Session<'_> {
     fn first_tokens(&mut self, tokens: &[LlamaToken]) -> Result<FirstTokens, String> {
         let mut logits = Vec::new();
         self.decode(tokens, tokens.len() - 1, |_, l| logits = l.to_vec())?;
-        let log_sum = log_normaliser(&logits);
+        Ok(self.top_tokens(&logits, tokens.len()))
+    }
+
+    /// The first tokens after several prompts, decoded together as a tree: a token that prompts agree
+    /// on up to it is decoded once, in all their cache sequences. The prefix common to all (the system
+    /// message, for the yes/no questions) is reused if the cache holds all of it and otherwise decoded on
+    /// its own from the start; the rest of the tree follows in batches of [`BATCH`] tokens. Each
+    /// prompt's logits thus do not depend on what was decoded before (llama.cpp's sums depend on how a
+    /// prompt is split into batches). The cache is left holding the last prompt, in sequence 0.
+    fn first_tokens_together(&mut self, prompts: &[Vec<LlamaToken>]) -> Result<Vec<FirstTokens>, String> {
+        let first = &prompts[0];
+        // The common prefix, short of each prompt's last token (whose logits are wanted).
+        let common = (0..first.len())
+            .take_while(|&i| prompts.iter().all(|p| i + 1 < p.len() && p[i] == first[i]))
+            .count();
+        let kv = |e: llama_cpp_2::context::kv_cache::KvCacheConversionError| e.to_string();
+        if self.cached.get(..common) != Some(&first[..common]) {
+            self.context.clear_kv_cache();
+            self.cached.clear();
+            self.decode(&first[..common], common.saturating_sub(1), |_, _| {})?;
+        }
+        self.context
+            .clear_kv_cache_seq(Some(0), Some(common as u32), None)
+            .map_err(kv)?;
+        self.cached.truncate(common);
+        for seq in 1..prompts.len() as i32 {
+            self.context
+                .copy_kv_cache_seq(0, seq, Some(0), Some(common as u32))
+                .map_err(kv)?;
+        }
+        let tree = PromptTree::new(prompts, common).ok_or("a prompt ends inside the shared prefix")?;
+        let mut logits: Vec<Option<Vec<f32>>> = vec![None; tree.nodes.len()];
+        let mut batch = LlamaBatch::new(BATCH, prompts.len() as i32);
+        for (start, chunk) in tree.nodes.chunks(BATCH).enumerate().map(|(k, c)| (k * BATCH, c)) {
+            batch.clear();
+            for node in chunk {
+                batch
+                    .add(node.token, node.position as i32, &node.sequences, node.last)
+                    .map_err(|e| e.to_string())?;
+            }
+            self.context
+                .decode(&mut batch)
+                .map_err(|e| format!("decode: {e}"))?;
+            for (i, _) in chunk.iter().enumerate().filter(|(_, n)| n.last) {
+                logits[start + i] = Some(self.context.get_logits_ith(i as i32).to_vec());
+            }
+        }
+        // Keep the last prompt only, as sequence 0.
+        let last = prompts.len() as i32 - 1;
+        self.context.llama_kv_cache_seq_keep(last);
+        self.context.copy_kv_cache_seq(last, 0, None, None).map_err(kv)?;
+        self.context
+            .clear_kv_cache_seq(Some(last as u32), None, None)
+            .map_err(kv)?;
+        self.cached.clone_from(&prompts[prompts.len() - 1]);
+        tree.last_nodes
+            .iter()
+            .zip(prompts)
+            .map(|(&node, p)| {
+                let l = logits[node]
+                    .as_deref()
+                    .ok_or("no logits for a prompt's last token")?;
+                Ok(self.top_tokens(l, p.len()))
+            })
+            .collect()
+    }
+
+    /// The [`TOP`] likeliest next tokens after a prompt of `prompt_len` tokens, from its last logits.
+    fn top_tokens(&self, logits: &[f32], prompt_len: usize) -> FirstTokens {
+        let log_sum = log_normaliser(logits);
         let mut order: Vec<usize> = (0..logits.len()).collect();
         let nth = TOP.min(order.len() - 1);
         order.select_nth_unstable_by(nth, |a, b| logits[*b].total_cmp(&logits[*a]));
@@ -305,11 +407,11 @@ impl Session<'_> {
                 (piece, f64::from(logits[i]) - log_sum)
             })
             .collect();
-        Ok(FirstTokens {
+        FirstTokens {
             top,
             model: self.name.clone(),
-            tokens: Some(usage(tokens.len(), 0)),
-        })
+            tokens: Some(usage(prompt_len, 0)),
+        }
     }
 
     /// Greedy decoding under `grammar` until the model ends its answer (the grammar lets it end only
@@ -387,14 +489,10 @@ impl Session<'_> {
 }
 
 impl LocalModel {
-    async fn ask(&self, prompt: &Prompt, task: Task) -> Result<Outcome, BackendError> {
+    async fn ask(&self, task: Task) -> Result<Outcome, BackendError> {
         let (reply, answer) = tokio::sync::oneshot::channel();
         self.jobs
-            .send(Job {
-                prompt: prompt.clone(),
-                task,
-                reply,
-            })
+            .send(Job { task, reply })
             .map_err(|_| BackendError::Failed("the model thread has stopped".into()))?;
         answer
             .await
@@ -410,8 +508,19 @@ impl FirstTokenScorer for LocalModel {
     }
 
     async fn first_tokens(&self, prompt: &Prompt) -> Result<FirstTokens, BackendError> {
-        match self.ask(prompt, Task::FirstTokens).await? {
-            Outcome::FirstTokens(first) => Ok(first),
+        let mut all = self.first_tokens_of_all(std::slice::from_ref(prompt)).await?;
+        all.pop()
+            .ok_or_else(|| BackendError::Failed("the model thread answered nothing".into()))
+    }
+
+    /// All prompts in one job: decoded together as a tree of tokens (see the session's
+    /// `first_tokens_together`).
+    async fn first_tokens_of_all(&self, prompts: &[Prompt]) -> Result<Vec<FirstTokens>, BackendError> {
+        let task = Task::FirstTokens {
+            prompts: prompts.to_vec(),
+        };
+        match self.ask(task).await? {
+            Outcome::FirstTokens(all) if all.len() == prompts.len() => Ok(all),
             _ => Err(BackendError::Failed(
                 "the model thread answered another question".into(),
             )),
@@ -429,10 +538,11 @@ impl Backend for LocalModel {
     async fn complete(&self, prompt: &Prompt, schema: &Value) -> Result<Reply, BackendError> {
         let grammar = gbnf(schema).map_err(|e| BackendError::Failed(e.to_string()))?;
         let task = Task::Generate {
+            prompt: prompt.clone(),
             grammar,
             max_tokens: MAX_ANSWER_TOKENS,
         };
-        match self.ask(prompt, task).await? {
+        match self.ask(task).await? {
             Outcome::Generated { text, tokens } => Ok(Reply {
                 text,
                 model: self.name.clone(),
@@ -453,9 +563,10 @@ impl AnswerScorer for LocalModel {
 
     async fn score(&self, prompt: &Prompt, answers: &[String]) -> Result<Scores, BackendError> {
         let task = Task::Score {
+            prompt: prompt.clone(),
             answers: answers.to_vec(),
         };
-        match self.ask(prompt, task).await? {
+        match self.ask(task).await? {
             Outcome::Scores {
                 log_likelihoods,
                 tokens,

@@ -92,3 +92,30 @@ async fn whole_answers_are_scored_and_a_shared_start_changes_nothing() {
         "{alone:?} vs {first:?}"
     );
 }
+
+#[tokio::test]
+async fn prompts_decoded_together_answer_as_alone_and_do_not_depend_on_the_cache() {
+    let _cores = common::model_cores().await;
+    let Some(file) = common::model_file() else { return };
+    let model = LocalModel::load(&file, 2).unwrap();
+    // Three questions sharing the system message and most of the user message, one repeated.
+    let prompts = [question("A"), question("B"), question("C"), question("A")];
+    let together = model.first_tokens_of_all(&prompts).await.unwrap();
+    assert_eq!(together.len(), 4);
+    assert_eq!(together[0], together[3], "one prompt, one answer");
+    // Each as a single prompt (decoding only its tail on the cached prefix): the same answers up to
+    // llama.cpp's summation order (see above).
+    for (prompt, t) in prompts.iter().zip(&together) {
+        let alone = model.first_tokens(prompt).await.unwrap();
+        assert_eq!(t.top[0].0, alone.top[0].0);
+        let drift = (t.yes_log_odds() - alone.yes_log_odds()).abs();
+        assert!(drift < 0.15, "{drift}: {:?} vs {:?}", t.top, alone.top);
+    }
+    // Together again, after other prompts filled the cache: the common prefix is reused whole and the
+    // rest is decoded as before, so the answers are the same to the bit.
+    let again = model.first_tokens_of_all(&prompts).await.unwrap();
+    assert_eq!(again, together);
+    // And a single prompt after them reuses the last one's cache (nothing breaks).
+    let after = model.first_tokens(&question("A")).await.unwrap();
+    assert!(after.yes_log_odds() > 0.0, "{:?}", after.top);
+}

@@ -113,7 +113,8 @@ pub struct Attempt {
     pub raw_answer: Option<String>,
     /// Why it was not accepted (validation or backend error), if it was not.
     pub error: Option<String>,
-    /// Wall time of the call, seconds.
+    /// Wall time of the call, seconds; of questions asked together in one call (the yes/no
+    /// reasoner's), an equal share of it.
     pub latency_s: f64,
     /// Tokens, if reported.
     pub tokens: Option<TokenUsage>,

@@ -129,6 +129,16 @@ pub trait FirstTokenScorer: Send + Sync {
     fn name(&self) -> &str;
     /// The likeliest first tokens of the answer to `prompt`.
     async fn first_tokens(&self, prompt: &Prompt) -> Result<FirstTokens, BackendError>;
+    /// The likeliest first tokens of the answers to each of `prompts`, in their order. By default one
+    /// call after the other; a backend that can decode the prompts together, sharing what they have in
+    /// common, does that instead.
+    async fn first_tokens_of_all(&self, prompts: &[Prompt]) -> Result<Vec<FirstTokens>, BackendError> {
+        let mut all = Vec::with_capacity(prompts.len());
+        for prompt in prompts {
+            all.push(self.first_tokens(prompt).await?);
+        }
+        Ok(all)
+    }
 }
 
 /// The yes/no reasoner.
@@ -166,6 +176,50 @@ impl YesNoReasoner {
         .await?;
         *model = Some(first.model.clone());
         Some(first.yes_log_odds())
+    }
+
+    /// Ask several questions in one call ([`FirstTokenScorer::first_tokens_of_all`]), retried whole on
+    /// failure, each call under the deadline of as many single questions: their log-odds of yes, in
+    /// order. An answered call is recorded as one [`Attempt`] per question, labelled `labels[i]`, each
+    /// with an equal share of the call's wall time.
+    async fn ask_all(
+        &self,
+        labels: &[String],
+        prompts: &[Prompt],
+        attempts: &mut Vec<Attempt>,
+        model: &mut Option<String>,
+    ) -> Option<Vec<f64>> {
+        let count = u32::try_from(prompts.len()).unwrap_or(u32::MAX).max(1);
+        let policy = AskPolicy {
+            call_deadline: self.policy.call_deadline.saturating_mul(count),
+            ..self.policy
+        };
+        let mut call = Vec::new();
+        let all = call_until_answered(
+            &policy,
+            &format!("{count} questions asked together"),
+            &mut call,
+            || self.scorer.first_tokens_of_all(prompts),
+            |_| (String::new(), None),
+        )
+        .await;
+        let Some(all) = all.filter(|a| a.len() == prompts.len()) else {
+            attempts.append(&mut call);
+            return None;
+        };
+        // The failed calls as they were, then the answered one split into its questions.
+        let answered = call.pop().map_or(0.0, |a| a.latency_s);
+        attempts.append(&mut call);
+        for (label, first) in labels.iter().zip(&all) {
+            attempts.push(Attempt {
+                raw_answer: Some(format!("{label}: yes/no log-odds {:.3}", first.yes_log_odds())),
+                error: None,
+                latency_s: answered / f64::from(count),
+                tokens: first.tokens,
+            });
+        }
+        *model = all.first().map(|f| f.model.clone());
+        Some(all.iter().map(FirstTokens::yes_log_odds).collect())
     }
 }
 
@@ -217,11 +271,15 @@ impl Reasoner for YesNoReasoner {
             // One goal: nothing to ask.
             best = Some((only, 0.0));
         }
-        // Each goal's score sums its questions' signed log-odds. The questions are asked wording by
-        // wording (a pair's two together), so that each shares the longest prefix with the one before.
+        // Each goal's score sums its questions' signed log-odds. All are asked in one call, in the
+        // order of `QUESTIONS` (a backend that asks one after the other then shares the longest prefix
+        // with the question before).
         let mut scores = vec![0.0; goals.len()];
+        let mut asked: Vec<(usize, f64)> = Vec::new();
+        let mut labels = Vec::new();
+        let mut questions = Vec::new();
         for wordings in QUESTIONS.iter().filter(|_| goals.len() > 1) {
-            for (c, score) in goals.iter().zip(scores.iter_mut()) {
+            for (k, c) in goals.iter().enumerate() {
                 let values = context! {
                     context => request.input.context.map(str::trim),
                     instruction => instruction.trim(),
@@ -230,16 +288,23 @@ impl Reasoner for YesNoReasoner {
                     surroundings => surroundings(c),
                 };
                 for question in *wordings {
-                    let prompt = render(question.template, values.clone())?;
-                    let label = format!("goal {} {}", c.goal_id, question.wording);
-                    match self.ask(&label, &prompt, &mut attempts, &mut model).await {
-                        Some(o) => *score += question.sign * o,
-                        None => failed = true,
-                    }
-                    prompts.push(prompt.user);
+                    questions.push(render(question.template, values.clone())?);
+                    labels.push(format!("goal {} {}", c.goal_id, question.wording));
+                    asked.push((k, question.sign));
                 }
             }
         }
+        if !questions.is_empty() {
+            match self.ask_all(&labels, &questions, &mut attempts, &mut model).await {
+                Some(odds) => {
+                    for ((k, sign), o) in asked.iter().zip(odds) {
+                        scores[*k] += sign * o;
+                    }
+                }
+                None => failed = true,
+            }
+        }
+        prompts.extend(questions.into_iter().map(|q| q.user));
         for (c, score) in goals.iter().zip(scores).filter(|_| goals.len() > 1) {
             if best.is_none_or(|(_, b)| score > b) {
                 best = Some((c, score));
