@@ -1,4 +1,4 @@
-//! One decision of the embedded default model (the `local` reasoner: three yes/no questions per goal, then
+//! One decision of the embedded default model (the `local` reasoner: two yes/no questions per goal, then
 //! one on the buffer) on the paper-size examples, and what reusing the cached prompt prefix saves.
 //!
 //! Run with `cargo bench -p semnav-local --features local --bench decision` (the model file must be in

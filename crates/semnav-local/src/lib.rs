@@ -7,8 +7,10 @@
 //! schema ([`semnav_reason::reasoner::Backend`], so the decision and raw modes get valid answers by
 //! construction), and the log-likelihood of given answers ([`semnav_reason::likelihood::AnswerScorer`]). The model and its context live on one worker thread (llama.cpp contexts are not `Send`);
 //! calls queue to it. The KV cache keeps the tokens of the previous prompt, and a prompt that starts with
-//! the same tokens (the same system message and scene; the questions of one decision differ only at the
-//! end) decodes only what is new.
+//! the same tokens (the same system message and scene) decodes only what is new. Several first-token
+//! questions asked together (the yes/no reasoner's goal questions) are decoded in one pass as a tree of
+//! tokens (module `prompt_tree`): what they share is decoded once, and their answers do not depend on what
+//! was asked before.
 //!
 //! Without the feature the crate holds only the [`catalog`] of known models, so the workspace builds
 //! without cmake.

@@ -4,32 +4,34 @@
 //! (only existing candidates can come out), and questions about one goal at a time cannot favour a list
 //! position.
 //!
-//! Each goal is asked three questions. Two have the goal last, next to the question: "does going to
-//! goal B satisfy the mission?" and "... go against the mission?", counted as the first's yes log-odds
-//! less the second's (a small model's leaning to answer yes to a wording, or about a goal letter,
-//! cancels); they find the goal by its label. The third has what the robot knows last: "Mission: ...
-//! Next to goal B there is ... What the robot knows: ... Given what the robot knows, can the robot do
-//! what the mission asks at goal B?"; it finds the goal a description points to ("the charging station
-//! is the goal with a round obstacle"), which the first two miss. A goal's score is the sum. Measured
-//! with Qwen2.5-Coder-1.5B through llama-cpp-python on 180 generated scenarios (seed 7; toxic, battery,
-//! crowded; 30 labelled and 30 described each): the pair alone 154/180 (described toxic 21/30,
-//! described battery 15/30), the third alone 163/180 (labelled toxic 22/30, labelled battery 23/30),
-//! the sum 178/180; six orderings and eight wordings of the third were tried, and one with what the
-//! robot knows both first and last (132-154/180). On `semnav eval semantic sequential --trials 20
-//! --reasoner local --jobs 1 --seed 1`: toxic 100 %, battery 90 % (description 8/10), crowded and
-//! sequential 100 %, decision p50 5.3-6.7 s; the pair alone in the same harness: toxic 85 %, battery
-//! 75 %, p50 3.1-4.3 s. The buffer question asks only whether the mission asks for distance from
-//! obstacles: 21/21 on sequential second stages, where a question about the path's clearance and extra
-//! length was answered yes every time (11/21).
+//! Each goal is asked two questions. One has the goal last, next to the question: "does going to goal
+//! B satisfy the mission?"; it finds the goal by its label. The other has what the robot knows last:
+//! "Mission: ... Next to goal B there is ... What the robot knows: ... Given what the robot knows, can
+//! the robot do what the mission asks at goal B?"; it finds the goal a description points to ("the
+//! charging station is the goal with a round obstacle"), which the first misses. A goal's score is the
+//! sum of their yes log-odds. Measured with Qwen2.5-Coder-1.5B through llama-cpp-python on 180
+//! generated scenarios (`scripts/yesno-lab`, seed 7; toxic, battery, crowded; 30 labelled and 30
+//! described each): the first alone 151/180 (described toxic 21/30, described battery 14/30), the
+//! second alone 161/180 (labelled toxic 21/30, labelled battery 23/30), the sum 177/180. Each leans to a
+//! goal letter, the first to A and the second to B (on 32 of them by 0.08 and 0.10 nat, against gaps
+//! of 0.10 and 0.19 between the right goal and the wrong one), and the sum cancels much of that. A negated twin of the first ("... go against the
+//! mission?", counted negatively) was asked too until 2026-12-15: its answers did not tell the right
+//! goal from the wrong one (mean yes log-odds 0.562 on both, 32 scenarios), and the sum with it was
+//! 176/180. Six orderings and eight wordings of the second were tried, and one with what the robot
+//! knows both first and last (132-154/180). The buffer question asks only whether the mission asks for
+//! distance from obstacles: 21/21 on sequential second stages, where a question about the path's
+//! clearance and extra length was answered yes every time (11/21).
 //!
-//! The questions are compact: no "Answer yes or no." (the system message says it); the pair and the
-//! buffer question open with what the robot knows and the mission, the third with the mission, so the
-//! model's cache holds that much of the next question. A goal's label is a sentence of its own ("Goal B
-//! is the charging dock.").
+//! The questions are compact: no "Answer yes or no." (the system message says it); the first and the
+//! buffer question open with what the robot knows and the mission, the second with the mission. A goal's
+//! label is a sentence of its own ("Goal B is the charging dock.").
 //!
 //! Any [`FirstTokenScorer`] can answer (the OpenAI-compatible backend with `logprobs`, the embedded model
-//! of `semnav-local`). Each question is one [`Attempt`] in the record, its raw answer the yes and no log
-//! probabilities.
+//! of `semnav-local`). The goal questions go to it in one call
+//! ([`FirstTokenScorer::first_tokens_of_all`]): a server is asked them one after the other, in an order
+//! where each shares the longest start with the one before; the embedded model decodes them together,
+//! what they share once. Each question is one [`Attempt`] in the record (questions asked together share
+//! the call's time equally), its raw answer the yes and no log probabilities.
 
 use std::time::Instant;
 
@@ -47,8 +49,6 @@ use crate::reasoner::{
 
 /// The goal question's template.
 pub const GOAL_TEMPLATE: &str = include_str!("../templates/yesno_goal.j2");
-/// The goal question's negated twin.
-pub const GOAL_AGAINST_TEMPLATE: &str = include_str!("../templates/yesno_goal_against.j2");
 /// The goal question with what the robot knows last, next to the question.
 pub const GOAL_KNOWLEDGE_TEMPLATE: &str = include_str!("../templates/yesno_goal_knowledge.j2");
 /// The buffer question's template.
@@ -57,35 +57,24 @@ pub const BUFFER_TEMPLATE: &str = include_str!("../templates/yesno_buffer.j2");
 pub const SYSTEM: &str =
     "You are the decision module of a small four-legged robot. Answer with one word: yes or no.";
 
-/// One question asked about each goal: its template, the sign its yes log-odds count with, and how
-/// the record names it.
+/// One question asked about each goal: its template, and how the record names it.
 struct Question {
     template: &'static str,
-    sign: f64,
     wording: &'static str,
 }
 
 /// The questions about each goal, in the order they are asked: the one with what the robot knows last
-/// first (its prompts share the mission), then the pair with the goal last (sharing what the robot
-/// knows and the mission with each other and with the buffer question after them).
-const QUESTIONS: [&[Question]; 2] = [
-    &[Question {
+/// (its prompts share the mission), then the one with the goal last (sharing what the robot knows and
+/// the mission with the buffer question after it).
+const QUESTIONS: [Question; 2] = [
+    Question {
         template: GOAL_KNOWLEDGE_TEMPLATE,
-        sign: 1.0,
         wording: "is where the mission can be done, given what the robot knows",
-    }],
-    &[
-        Question {
-            template: GOAL_TEMPLATE,
-            sign: 1.0,
-            wording: "satisfies the mission",
-        },
-        Question {
-            template: GOAL_AGAINST_TEMPLATE,
-            sign: -1.0,
-            wording: "goes against the mission",
-        },
-    ],
+    },
+    Question {
+        template: GOAL_TEMPLATE,
+        wording: "satisfies the mission",
+    },
 ];
 
 /// The most likely first tokens of an answer.
@@ -271,14 +260,14 @@ impl Reasoner for YesNoReasoner {
             // One goal: nothing to ask.
             best = Some((only, 0.0));
         }
-        // Each goal's score sums its questions' signed log-odds. All are asked in one call, in the
-        // order of `QUESTIONS` (a backend that asks one after the other then shares the longest prefix
-        // with the question before).
+        // Each goal's score sums its questions' log-odds. All are asked in one call, question by
+        // question (a backend that asks one after the other then shares the longest prefix with the
+        // question before).
         let mut scores = vec![0.0; goals.len()];
-        let mut asked: Vec<(usize, f64)> = Vec::new();
+        let mut asked: Vec<usize> = Vec::new();
         let mut labels = Vec::new();
         let mut questions = Vec::new();
-        for wordings in QUESTIONS.iter().filter(|_| goals.len() > 1) {
+        for question in QUESTIONS.iter().filter(|_| goals.len() > 1) {
             for (k, c) in goals.iter().enumerate() {
                 let values = context! {
                     context => request.input.context.map(str::trim),
@@ -287,18 +276,16 @@ impl Reasoner for YesNoReasoner {
                     label => c.goal_label.clone(),
                     surroundings => surroundings(c),
                 };
-                for question in *wordings {
-                    questions.push(render(question.template, values.clone())?);
-                    labels.push(format!("goal {} {}", c.goal_id, question.wording));
-                    asked.push((k, question.sign));
-                }
+                questions.push(render(question.template, values)?);
+                labels.push(format!("goal {} {}", c.goal_id, question.wording));
+                asked.push(k);
             }
         }
         if !questions.is_empty() {
             match self.ask_all(&labels, &questions, &mut attempts, &mut model).await {
                 Some(odds) => {
-                    for ((k, sign), o) in asked.iter().zip(odds) {
-                        scores[*k] += sign * o;
+                    for (k, o) in asked.iter().zip(odds) {
+                        scores[*k] += o;
                     }
                 }
                 None => failed = true,

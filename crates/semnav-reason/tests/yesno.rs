@@ -1,5 +1,5 @@
 //! The yes/no reasoner against a mock OpenAI-compatible server that reports first-token log
-//! probabilities: three questions per goal, the goal whose signed yes log-odds sum highest wins, then one
+//! probabilities: two questions per goal, the goal whose yes log-odds sum highest wins, then one
 //! buffer question; a server without logprobs falls back and the record says so.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
@@ -94,7 +94,7 @@ async fn the_likeliest_yes_wins_and_the_buffer_is_asked_for_that_goal() {
     let chosen = &set.candidates[d.candidate];
     assert_eq!((chosen.goal_id.as_str(), d.buffer_cells), ("B", 10), "{r:?}");
     assert_eq!(chosen.buffer_cells, d.buffer_cells, "a candidate that exists");
-    assert_eq!(r.attempts.len(), 7, "three questions per goal, one on the buffer");
+    assert_eq!(r.attempts.len(), 5, "two questions per goal, one on the buffer");
     let answers: Vec<&str> = r
         .attempts
         .iter()
@@ -106,9 +106,7 @@ async fn the_likeliest_yes_wins_and_the_buffer_is_asked_for_that_goal() {
             "goal A is where the mission can be done, given what the robot knows: yes/no log-odds -1.800",
             "goal B is where the mission can be done, given what the robot knows: yes/no log-odds -1.800",
             "goal A satisfies the mission: yes/no log-odds -1.800",
-            "goal A goes against the mission: yes/no log-odds -1.800",
             "goal B satisfies the mission: yes/no log-odds 2.400",
-            "goal B goes against the mission: yes/no log-odds -1.800",
             "buffer 10 for goal B: yes/no log-odds 1.600",
         ]
     );
