@@ -14,13 +14,16 @@
 //! described each): the first alone 151/180 (described toxic 21/30, described battery 14/30), the
 //! second alone 161/180 (labelled toxic 21/30, labelled battery 23/30), the sum 177/180. Each leans to a
 //! goal letter, the first to A and the second to B (on 32 of them by 0.08 and 0.10 nat, against gaps
-//! of 0.10 and 0.19 between the right goal and the wrong one), and the sum cancels much of that. A negated twin of the first ("... go against the
-//! mission?", counted negatively) was asked too until 2026-12-15: its answers did not tell the right
-//! goal from the wrong one (mean yes log-odds 0.562 on both, 32 scenarios), and the sum with it was
-//! 176/180. Six orderings and eight wordings of the second were tried, and one with what the robot
-//! knows both first and last (132-154/180). The buffer question asks only whether the mission asks for
-//! distance from obstacles: 21/21 on sequential second stages, where a question about the path's
-//! clearance and extra length was answered yes every time (11/21).
+//! of 0.10 and 0.19 between the right goal and the wrong one), and the sum cancels much of that. A
+//! negated twin of the first ("... go against the mission?", counted negatively) was asked too until
+//! 2026-12-15: its answers did not tell the right goal from the wrong one (mean yes log-odds 0.562 on
+//! both, 32 scenarios), and the sum with it was 176/180. Six orderings and eight wordings of the second
+//! were tried, and one with what the robot knows both first and last (132-154/180). On `semnav eval
+//! semantic sequential --trials 20 --reasoner local --jobs 1 --seed 1`: every family 100 %, decision
+//! p50 1.9-5.2 s; with `--trials 30 --seed 2`: toxic 93 %, battery 90 %, crowded and sequential 100 %.
+//! The buffer question asks only whether the mission asks for distance from obstacles: 21/21 on
+//! sequential second stages, where a question about the path's clearance and extra length was answered
+//! yes every time (11/21).
 //!
 //! The questions are compact: no "Answer yes or no." (the system message says it); the first and the
 //! buffer question open with what the robot knows and the mission, the second with the mission. A goal's
