@@ -331,8 +331,19 @@ impl Session<'_> {
     /// message, for the yes/no questions) is reused if the cache holds all of it and otherwise decoded on
     /// its own from the start; the rest of the tree follows in batches of [`BATCH`] tokens. Each
     /// prompt's logits thus do not depend on what was decoded before (llama.cpp's sums depend on how a
-    /// prompt is split into batches). The cache is left holding the last prompt, in sequence 0.
+    /// prompt is split into batches). The cache is left holding the last prompt, in sequence 0, or, after
+    /// a failure, nothing.
     fn first_tokens_together(&mut self, prompts: &[Vec<LlamaToken>]) -> Result<Vec<FirstTokens>, String> {
+        let answers = self.decode_tree(prompts);
+        if answers.is_err() {
+            // Sequences other than 0 may hold cells now: start afresh.
+            self.context.clear_kv_cache();
+            self.cached.clear();
+        }
+        answers
+    }
+
+    fn decode_tree(&mut self, prompts: &[Vec<LlamaToken>]) -> Result<Vec<FirstTokens>, String> {
         let first = &prompts[0];
         // The common prefix, short of each prompt's last token (whose logits are wanted).
         let common = (0..first.len())

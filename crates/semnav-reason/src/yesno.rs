@@ -195,18 +195,25 @@ impl YesNoReasoner {
             |_| (String::new(), None),
         )
         .await;
-        let Some(all) = all.filter(|a| a.len() == prompts.len()) else {
-            attempts.append(&mut call);
+        // The failed calls as they were, then the answered one split into its questions.
+        let answered = all.as_ref().and_then(|_| call.pop());
+        attempts.append(&mut call);
+        let (Some(all), Some(answered)) = (all, answered) else {
             return None;
         };
-        // The failed calls as they were, then the answered one split into its questions.
-        let answered = call.pop().map_or(0.0, |a| a.latency_s);
-        attempts.append(&mut call);
+        if all.len() != prompts.len() {
+            attempts.push(Attempt {
+                raw_answer: None,
+                error: Some(format!("{count} questions asked together: {} answers", all.len())),
+                ..answered
+            });
+            return None;
+        }
         for (label, first) in labels.iter().zip(&all) {
             attempts.push(Attempt {
                 raw_answer: Some(format!("{label}: yes/no log-odds {:.3}", first.yes_log_odds())),
                 error: None,
-                latency_s: answered / f64::from(count),
+                latency_s: answered.latency_s / f64::from(count),
                 tokens: first.tokens,
             });
         }
