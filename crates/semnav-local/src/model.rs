@@ -132,6 +132,10 @@ struct Session<'m> {
     template: LlamaChatTemplate,
     /// Tokens whose keys and values are in the cache, in order.
     cached: Vec<LlamaToken>,
+    /// How many of the cached tokens were decoded as one batch from position 0, as the common prefix
+    /// of prompts decoded together, and are still cached: their keys and values do not depend on what
+    /// else was decoded.
+    segment: usize,
     name: String,
 }
 
@@ -186,6 +190,7 @@ fn worker(
                 context,
                 template,
                 cached: Vec::new(),
+                segment: 0,
                 name: name.to_string(),
             })
         });
@@ -297,6 +302,7 @@ impl Session<'_> {
             .clear_kv_cache_seq(Some(0), Some(shared as u32), None)
             .map_err(|e| e.to_string())?;
         self.cached.truncate(shared);
+        self.segment = self.segment.min(shared);
         let mut batch = LlamaBatch::new(BATCH, 1);
         for (start, chunk) in tokens[shared..]
             .chunks(BATCH)
@@ -328,8 +334,9 @@ impl Session<'_> {
 
     /// The first tokens after several prompts, decoded together as a tree: a token that prompts agree
     /// on up to it is decoded once, in all their cache sequences. The prefix common to all (the system
-    /// message, for the yes/no questions) is reused if the cache holds all of it and otherwise decoded on
-    /// its own from the start; the rest of the tree follows in batches of [`BATCH`] tokens. Each
+    /// message, for the yes/no questions) is reused if the cache holds all of it as it was decoded for
+    /// an earlier call like this one (on its own, from the start), and otherwise decoded so; the rest of
+    /// the tree follows in batches of [`BATCH`] tokens. Each
     /// prompt's logits thus do not depend on what was decoded before (llama.cpp's sums depend on how a
     /// prompt is split into batches). The cache is left holding the last prompt, in sequence 0, or, after
     /// a failure, nothing.
@@ -339,6 +346,7 @@ impl Session<'_> {
             // Sequences other than 0 may hold cells now: start afresh.
             self.context.clear_kv_cache();
             self.cached.clear();
+            self.segment = 0;
         }
         answers
     }
@@ -350,10 +358,11 @@ impl Session<'_> {
             .take_while(|&i| prompts.iter().all(|p| i + 1 < p.len() && p[i] == first[i]))
             .count();
         let kv = |e: llama_cpp_2::context::kv_cache::KvCacheConversionError| e.to_string();
-        if self.cached.get(..common) != Some(&first[..common]) {
+        if self.segment != common || self.cached.get(..common) != Some(&first[..common]) {
             self.context.clear_kv_cache();
             self.cached.clear();
             self.decode(&first[..common], common.saturating_sub(1), |_, _| {})?;
+            self.segment = common;
         }
         self.context
             .clear_kv_cache_seq(Some(0), Some(common as u32), None)

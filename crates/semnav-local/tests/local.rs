@@ -111,11 +111,18 @@ async fn prompts_decoded_together_answer_as_alone_and_do_not_depend_on_the_cache
         let drift = (t.yes_log_odds() - alone.yes_log_odds()).abs();
         assert!(drift < 0.15, "{drift}: {:?} vs {:?}", t.top, alone.top);
     }
-    // Together again, after other prompts filled the cache: the common prefix is reused whole and the
-    // rest is decoded as before, so the answers are the same to the bit.
+    // Together again, after the cache was filled otherwise: with a prompt that shares nothing, then
+    // with one question decoded whole (the system message in one batch with the rest). The common
+    // prefix is decoded on its own again and the rest as before, so the answers are the same to the bit.
+    let unrelated = Prompt {
+        system: "Count.".into(),
+        user: "Say yes.".into(),
+    };
+    model.first_tokens(&unrelated).await.unwrap();
+    model.first_tokens(&question("B")).await.unwrap();
     let again = model.first_tokens_of_all(&prompts).await.unwrap();
     assert_eq!(again, together);
-    // And a single prompt after them reuses the last one's cache (nothing breaks).
-    let after = model.first_tokens(&question("A")).await.unwrap();
-    assert!(after.yes_log_odds() > 0.0, "{:?}", after.top);
+    // And right after them too, the common prefix now reused from the cache.
+    let once_more = model.first_tokens_of_all(&prompts).await.unwrap();
+    assert_eq!(once_more, together);
 }
