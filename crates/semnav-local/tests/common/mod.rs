@@ -12,7 +12,10 @@ use tokio::sync::{Mutex, MutexGuard};
 static MODEL_CORES: Mutex<()> = Mutex::const_new(());
 
 /// Waits until no other test of this binary runs the model; hold the guard for the whole test.
-#[allow(dead_code, reason = "grammar.rs has one model test: nothing to wait for")]
+#[allow(
+    dead_code,
+    reason = "grammar.rs (one model test) and the semnav crate's cli tests include this module without it"
+)]
 pub async fn model_cores() -> MutexGuard<'static, ()> {
     MODEL_CORES.lock().await
 }
