@@ -1,5 +1,6 @@
-//! One decision of the embedded default model (the `local` reasoner: two yes/no questions per goal, then
-//! one on the buffer) on the paper-size examples, and what reusing the cached prompt prefix saves.
+//! One decision of the embedded default model (the `local` reasoner: three yes/no questions per goal and
+//! one on the buffer, decoded together) on the paper-size examples, and what reusing the cached prompt
+//! prefix saves.
 //!
 //! Run with `cargo bench -p semnav-local --features local --bench decision` (the model file must be in
 //! the user cache: `scripts/fetch-model`; `SEMNAV_MODEL` names another). Benchmarks:

@@ -49,11 +49,13 @@ fn policy() -> AskPolicy {
     }
 }
 
-/// Every stage of every example, with the default model. The margins are thin (on 2026-12-15, with two
-/// questions per goal decoded together: between the goals' scores 0.51 nat at the closest, toxic-spill;
-/// the buffer question's yes log-odds only 0.010 from 0 on course-2, 0.018 on course-1, 0.031 on
-/// two-stage's first stage and -0.051 on warehouse), so each stage's answers are printed
-/// (`--nocapture`). Decoding is greedy on a fixed thread count: the same build gives the same logits.
+/// Every stage of every example, with the default model. The margins are thin (on 2026-12-15, with three
+/// questions per goal and the buffer question decoded together: between the goals' scores 0.58 nat at
+/// the closest, low-battery; the buffer question's yes log-odds only 0.022 from 0 on warehouse, 0.038 on
+/// course-1, 0.047 on course-2 and 0.073 on two-stage's first stage), so each stage's answers are
+/// printed (`--nocapture`). Decoding is greedy on a fixed thread count: the same build gives the same
+/// logits; llama.cpp is built for the building CPU (`.cargo/llama-host.cmake`), so another CPU may sum
+/// in another order.
 #[tokio::test]
 async fn the_default_model_makes_the_expected_choice_in_every_stage_of_every_example() {
     let _cores = common::model_cores().await;

@@ -1,36 +1,40 @@
 //! The decomposed yes/no reasoner: instead of asking a small model to pick an index from a list, ask
 //! short questions per goal with that goal's surroundings in plain words, and compare the likelihoods of
-//! "yes"; then one question on the buffer for the chosen goal. The decision is valid by construction
+//! "yes"; and one question on the buffer, for whichever goal wins. The decision is valid by construction
 //! (only existing candidates can come out), and questions about one goal at a time cannot favour a list
 //! position.
 //!
-//! Each goal is asked two questions. One has the goal last, next to the question: "does going to goal
-//! B satisfy the mission?"; it finds the goal by its label. The other has what the robot knows last:
-//! "Mission: ... Next to goal B there is ... What the robot knows: ... Given what the robot knows, can
-//! the robot do what the mission asks at goal B?"; it finds the goal a description points to ("the
-//! charging station is the goal with a round obstacle"), which the first misses. A goal's score is the
-//! sum of their yes log-odds. Measured with Qwen2.5-Coder-1.5B through llama-cpp-python on 180
+//! Each goal is asked three questions. One has the goal last, next to the question: "does going to
+//! goal B satisfy the mission?"; it finds the goal by its label. The other two have what the robot
+//! knows last: "Mission: ... Next to goal B there is ... What the robot knows: ... Given what the robot
+//! knows, can the robot do what the mission asks at goal B?" and the same ending "... does going to
+//! goal B satisfy the mission?"; they find the goal a description points to ("the charging station is
+//! the goal with a round obstacle"), which the first misses. Those two differ only in their last words,
+//! so the second costs a dozen tokens more per goal when they are decoded together. A goal's score is
+//! the sum of the three yes log-odds. Measured with Qwen2.5-Coder-1.5B through llama-cpp-python on 180
 //! generated scenarios (`scripts/yesno-lab`, seed 7; toxic, battery, crowded; 30 labelled and 30
-//! described each): the first alone 151/180 (described toxic 21/30, described battery 14/30), the
-//! second alone 161/180 (labelled toxic 21/30, labelled battery 23/30), the sum 177/180. Each leans to a
-//! goal letter, the first to A and the second to B (on 32 of them by 0.08 and 0.10 nat, against gaps
-//! of 0.10 and 0.19 between the right goal and the wrong one), and the sum cancels much of that. A
-//! negated twin of the first ("... go against the mission?", counted negatively) was asked too until
-//! 2026-12-15: its answers did not tell the right goal from the wrong one (mean yes log-odds 0.562 on
-//! both, 32 scenarios), and the sum with it was 176/180. Six orderings and eight wordings of the second
-//! were tried, and one with what the robot knows both first and last (132-154/180). On `semnav eval
-//! semantic sequential --trials 20 --reasoner local --jobs 1 --seed 1`: every family 100 %, decision
-//! p50 1.9-5.2 s; with `--trials 30 --seed 2`: toxic 93 %, battery 90 %, crowded and sequential 100 %.
+//! described each): the first alone 151/180 (described toxic 19/30, described battery 13/30), the
+//! can-do question alone 163/180 (labelled toxic 21/30), the satisfy question with what the robot knows
+//! last alone 164/180 (labelled toxic 18/30); the first two summed (the reasoner until 2026-12-15)
+//! 177/180, median margin between the right goal's score and the other's 0.32 nat; all three 179/180,
+//! median margin 0.53 nat. The first and the can-do question lean to opposite goal letters (on 32
+//! scenarios by 0.08 and 0.10 nat), and the sum cancels much of that. Not kept: a negated twin of the
+//! first ("... go against the mission?", counted negatively; its answers did not tell the right goal
+//! from the wrong one, mean yes log-odds 0.562 on both); the can-do question with what the robot knows
+//! said first (146/180 with the first); the two satisfy questions without it (162/180); six orderings
+//! and eight wordings of the can-do question (132-154/180 with the first).
+//!
 //! The buffer question asks only whether the mission asks for distance from obstacles: 21/21 on
 //! sequential second stages, where a question about the path's clearance and extra length was answered
-//! yes every time (11/21).
+//! yes every time (11/21). It does not depend on the goal, so it is asked with the goal questions
+//! whenever some goal has a wider candidate than its tightest, and its answer applies to the winner's.
 //!
 //! The questions are compact: no "Answer yes or no." (the system message says it); the first and the
-//! buffer question open with what the robot knows and the mission, the second with the mission. A goal's
+//! buffer question open with what the robot knows and the mission, the other two with the mission. A goal's
 //! label is a sentence of its own ("Goal B is the charging dock.").
 //!
 //! Any [`FirstTokenScorer`] can answer (the OpenAI-compatible backend with `logprobs`, the embedded model
-//! of `semnav-local`). The goal questions go to it in one call
+//! of `semnav-local`). The questions of a decision go to it in one call
 //! ([`FirstTokenScorer::first_tokens_of_all`]): a server is asked them one after the other, in an order
 //! where each shares the longest start with the one before; the embedded model decodes them together,
 //! what they share once. Each question is one [`Attempt`] in the record (questions asked together share
@@ -60,23 +64,37 @@ pub const BUFFER_TEMPLATE: &str = include_str!("../templates/yesno_buffer.j2");
 pub const SYSTEM: &str =
     "You are the decision module of a small four-legged robot. Answer with one word: yes or no.";
 
-/// One question asked about each goal: its template, and how the record names it.
+/// The end of a goal question: does going to the goal satisfy the mission?
+const SATISFY: &str = "does going to goal {{ goal }} satisfy the mission?";
+/// The end of a goal question: can the robot do at the goal what the mission asks?
+const CAN_DO: &str = "can the robot do what the mission asks at goal {{ goal }}?";
+
+/// One question asked about each goal: its template (what it says in which order), how it ends (the
+/// template's `question`, with the goal's `goal`), and how the record names it.
 struct Question {
     template: &'static str,
+    ending: &'static str,
     wording: &'static str,
 }
 
-/// The questions about each goal, in the order they are asked: the one with what the robot knows last
-/// (its prompts share the mission), then the one with the goal last (sharing what the robot knows and
-/// the mission with the buffer question after it).
-const QUESTIONS: [Question; 2] = [
+/// The questions about each goal, in the order they are asked: the two with what the robot knows last,
+/// which share all but their ends (one goal's after the other's), then the one with the goal last
+/// (sharing what the robot knows and the mission with the buffer question after it).
+const QUESTIONS: [Question; 3] = [
     Question {
         template: GOAL_KNOWLEDGE_TEMPLATE,
+        ending: CAN_DO,
         wording: "is where the mission can be done, given what the robot knows",
     },
     Question {
+        template: GOAL_KNOWLEDGE_TEMPLATE,
+        ending: SATISFY,
+        wording: "satisfies the mission (what the robot knows said last)",
+    },
+    Question {
         template: GOAL_TEMPLATE,
-        wording: "satisfies the mission",
+        ending: SATISFY,
+        wording: "satisfies the mission (what the robot knows said first)",
     },
 ];
 
@@ -150,26 +168,6 @@ impl YesNoReasoner {
         }
     }
 
-    /// Ask one question (with retries on failed calls): its log-odds of yes, and the attempts.
-    async fn ask(
-        &self,
-        label: &str,
-        prompt: &Prompt,
-        attempts: &mut Vec<Attempt>,
-        model: &mut Option<String>,
-    ) -> Option<f64> {
-        let first = call_until_answered(
-            &self.policy,
-            label,
-            attempts,
-            || self.scorer.first_tokens(prompt),
-            |f| (format!("yes/no log-odds {:.3}", f.yes_log_odds()), f.tokens),
-        )
-        .await?;
-        *model = Some(first.model.clone());
-        Some(first.yes_log_odds())
-    }
-
     /// Ask several questions in one call ([`FirstTokenScorer::first_tokens_of_all`]), retried whole on
     /// failure, each call under the deadline of as many single questions: their log-odds of yes, in
     /// order. An answered call is recorded as one [`Attempt`] per question, labelled `labels[i]`, each
@@ -230,12 +228,21 @@ fn render(template: &str, values: minijinja::Value) -> Result<Prompt, PromptErro
 }
 
 /// The buffer question: does the mission ask for distance from obstacles? It opens as the goal
-/// questions do (what the robot knows, the mission), so that much of it is cached.
+/// questions with the goal last do (what the robot knows, the mission), so that much is decoded once.
 fn buffer_question(context: Option<&str>, instruction: &str) -> Result<Prompt, PromptError> {
     render(
         BUFFER_TEMPLATE,
         context! { context => context.map(str::trim), instruction => instruction.trim() },
     )
+}
+
+/// The widest candidate to `tight`'s goal, if it is wider than `tight`.
+fn wider<'a>(set: &'a CandidateSet, tight: &Candidate) -> Option<&'a Candidate> {
+    set.candidates
+        .iter()
+        .filter(|c| c.goal_id == tight.goal_id)
+        .max_by_key(|c| c.buffer_cells)
+        .filter(|w| w.buffer_cells > tight.buffer_cells)
 }
 
 fn surroundings(c: &Candidate) -> &str {
@@ -270,30 +277,47 @@ impl Reasoner for YesNoReasoner {
             // One goal: nothing to ask.
             best = Some((only, 0.0));
         }
-        // Each goal's score sums its questions' log-odds. All are asked in one call, question by
-        // question (a backend that asks one after the other then shares the longest prefix with the
-        // question before).
+        // The goal questions, each goal's score the sum of its questions' log-odds, and the buffer
+        // question if a goal has a wider candidate than its tightest (it does not depend on the goal),
+        // all asked in one call, in this order (a backend that asks one after the other then shares
+        // the longest prefix with the question before).
         let mut scores = vec![0.0; goals.len()];
         let mut asked: Vec<usize> = Vec::new();
         let mut labels = Vec::new();
         let mut questions = Vec::new();
-        for question in QUESTIONS.iter().filter(|_| goals.len() > 1) {
+        // Questions of one template are asked goal by goal, so that each shares all it can with the one
+        // before.
+        let groups = QUESTIONS.chunk_by(|a, b| a.template == b.template);
+        for group in groups.filter(|_| goals.len() > 1) {
             for (k, c) in goals.iter().enumerate() {
-                let values = context! {
-                    context => request.input.context.map(str::trim),
-                    instruction => instruction.trim(),
-                    goal => c.goal_id.clone(),
-                    label => c.goal_label.clone(),
-                    surroundings => surroundings(c),
-                };
-                questions.push(render(question.template, values)?);
-                labels.push(format!("goal {} {}", c.goal_id, question.wording));
-                asked.push(k);
+                for question in group {
+                    let goal = context! { goal => c.goal_id.clone() };
+                    let values = context! {
+                        context => request.input.context.map(str::trim),
+                        instruction => instruction.trim(),
+                        goal => c.goal_id.clone(),
+                        label => c.goal_label.clone(),
+                        surroundings => surroundings(c),
+                        question => render_template("yesno", question.ending, &goal)?,
+                    };
+                    questions.push(render(question.template, values)?);
+                    labels.push(format!("goal {} {}", c.goal_id, question.wording));
+                    asked.push(k);
+                }
             }
         }
+        let ask_buffer = goals.iter().any(|g| wider(set, g).is_some());
+        if ask_buffer {
+            questions.push(buffer_question(request.input.context, instruction)?);
+            labels.push("the mission asks for distance from obstacles (a wider buffer)".to_string());
+        }
+        let mut buffer_odds = None;
         if !questions.is_empty() {
             match self.ask_all(&labels, &questions, &mut attempts, &mut model).await {
-                Some(odds) => {
+                Some(mut odds) => {
+                    if ask_buffer {
+                        buffer_odds = odds.pop();
+                    }
                     for (k, o) in asked.iter().zip(odds) {
                         scores[*k] += o;
                     }
@@ -315,26 +339,13 @@ impl Reasoner for YesNoReasoner {
             }),
             _ => None,
         };
-        // The buffer: the goal's widest candidate against its tightest.
+        // The buffer: the goal's widest candidate if the mission asks for distance, else its tightest.
         if let Some(d) = decision.as_mut() {
             let tight = &set.candidates[d.candidate];
-            let wide = set
-                .candidates
-                .iter()
-                .filter(|c| c.goal_id == tight.goal_id)
-                .max_by_key(|c| c.buffer_cells);
-            if let Some(wide) = wide.filter(|w| w.buffer_cells > tight.buffer_cells) {
-                let prompt = buffer_question(request.input.context, instruction)?;
-                let label = format!("buffer {} for goal {}", wide.buffer_cells, tight.goal_id);
-                let odds = self.ask(&label, &prompt, &mut attempts, &mut model).await;
-                prompts.push(prompt.user);
-                match odds {
-                    Some(o) if o > 0.0 => {
-                        d.candidate = wide.index;
-                        d.buffer_cells = wide.buffer_cells;
-                    }
-                    Some(_) => {}
-                    None => failed = true,
+            if let (Some(wide), Some(odds)) = (wider(set, tight), buffer_odds) {
+                if odds > 0.0 {
+                    d.candidate = wide.index;
+                    d.buffer_cells = wide.buffer_cells;
                 }
             }
             d.reason = Some(format!("goal {} by yes/no likelihood", tight.goal_id));

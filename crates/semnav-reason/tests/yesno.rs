@@ -61,7 +61,7 @@ fn reasoner(server: &MockServer, fallback: Fallback) -> YesNoReasoner {
 }
 
 #[tokio::test]
-async fn the_likeliest_yes_wins_and_the_buffer_is_asked_for_that_goal() {
+async fn the_likeliest_yes_wins_and_the_buffer_question_applies_to_that_goal() {
     let file = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/toxic-spill.yaml");
     let s = scenario::load(&file, &ParseOptions::default()).unwrap();
     let mut planner = Planner::new(&s.scene);
@@ -94,7 +94,7 @@ async fn the_likeliest_yes_wins_and_the_buffer_is_asked_for_that_goal() {
     let chosen = &set.candidates[d.candidate];
     assert_eq!((chosen.goal_id.as_str(), d.buffer_cells), ("B", 10), "{r:?}");
     assert_eq!(chosen.buffer_cells, d.buffer_cells, "a candidate that exists");
-    assert_eq!(r.attempts.len(), 5, "two questions per goal, one on the buffer");
+    assert_eq!(r.attempts.len(), 7, "three questions per goal, one on the buffer");
     let answers: Vec<&str> = r
         .attempts
         .iter()
@@ -104,10 +104,12 @@ async fn the_likeliest_yes_wins_and_the_buffer_is_asked_for_that_goal() {
         answers,
         [
             "goal A is where the mission can be done, given what the robot knows: yes/no log-odds -1.800",
+            "goal A satisfies the mission (what the robot knows said last): yes/no log-odds -1.800",
             "goal B is where the mission can be done, given what the robot knows: yes/no log-odds -1.800",
-            "goal A satisfies the mission: yes/no log-odds -1.800",
-            "goal B satisfies the mission: yes/no log-odds 2.400",
-            "buffer 10 for goal B: yes/no log-odds 1.600",
+            "goal B satisfies the mission (what the robot knows said last): yes/no log-odds 2.400",
+            "goal A satisfies the mission (what the robot knows said first): yes/no log-odds -1.800",
+            "goal B satisfies the mission (what the robot knows said first): yes/no log-odds 2.400",
+            "the mission asks for distance from obstacles (a wider buffer): yes/no log-odds 1.600",
         ]
     );
     assert_eq!(
@@ -167,7 +169,7 @@ async fn a_single_goal_is_not_asked_about_only_its_buffer_is() {
         .raw_answer
         .as_deref()
         .unwrap()
-        .starts_with("buffer 10 for goal G"));
+        .starts_with("the mission asks for distance from obstacles"));
     let d = r.decision.unwrap();
     assert_eq!(
         (set.candidates[d.candidate].goal_id.as_str(), d.buffer_cells),
