@@ -8,9 +8,10 @@
 //! construction), and the log-likelihood of given answers ([`semnav_reason::likelihood::AnswerScorer`]). The model and its context live on one worker thread (llama.cpp contexts are not `Send`);
 //! calls queue to it. The KV cache keeps the tokens of the previous prompt, and a prompt that starts with
 //! the same tokens (the same system message and scene) decodes only what is new. Several first-token
-//! questions asked together (the yes/no reasoner's goal questions) are decoded in one pass as a tree of
-//! tokens (module `prompt_tree`): what they share is decoded once, and their answers do not depend on what
-//! was asked before.
+//! questions asked together (the yes/no reasoner's questions of a decision) are decoded in one pass as a
+//! tree of tokens (module `prompt_tree`): what they share is decoded once, and their answers do not depend
+//! on what was asked before. llama.cpp is compiled for the building CPU, without AMX
+//! (`.cargo/llama-host.cmake` in the workspace).
 //!
 //! Without the feature the crate holds only the [`catalog`] of known models, so the workspace builds
 //! without cmake.
