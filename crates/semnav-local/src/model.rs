@@ -27,8 +27,8 @@ use crate::prompt_tree::PromptTree;
 
 /// Tokens decoded per batch.
 const BATCH: usize = 512;
-/// Prompts decoded together at most (cache sequences): the yes/no reasoner asks two questions per
-/// goal; more prompts are decoded in groups of this many.
+/// Prompts decoded together at most (cache sequences): the yes/no reasoner asks three questions per
+/// goal and one on the buffer; more prompts are decoded in groups of this many.
 const SEQUENCES: usize = 16;
 /// Context length, tokens: the questions are a few hundred.
 const CONTEXT: u32 = 4096;

@@ -290,16 +290,16 @@ impl Reasoner for YesNoReasoner {
         let groups = QUESTIONS.chunk_by(|a, b| a.template == b.template);
         for group in groups.filter(|_| goals.len() > 1) {
             for (k, c) in goals.iter().enumerate() {
+                let values = context! {
+                    context => request.input.context.map(str::trim),
+                    instruction => instruction.trim(),
+                    goal => c.goal_id.clone(),
+                    label => c.goal_label.clone(),
+                    surroundings => surroundings(c),
+                };
                 for question in group {
-                    let goal = context! { goal => c.goal_id.clone() };
-                    let values = context! {
-                        context => request.input.context.map(str::trim),
-                        instruction => instruction.trim(),
-                        goal => c.goal_id.clone(),
-                        label => c.goal_label.clone(),
-                        surroundings => surroundings(c),
-                        question => render_template("yesno", question.ending, &goal)?,
-                    };
+                    let ending = render_template("yesno", question.ending, &values)?;
+                    let values = context! { question => ending, ..values.clone() };
                     questions.push(render(question.template, values)?);
                     labels.push(format!("goal {} {}", c.goal_id, question.wording));
                     asked.push(k);
