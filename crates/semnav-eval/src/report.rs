@@ -378,6 +378,7 @@ mod tests {
             fallbacks: 0,
             tokens: Some(10),
             end: "reached".into(),
+            decisions: Vec::new(),
         }
     }
 

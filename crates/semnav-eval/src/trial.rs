@@ -8,7 +8,7 @@ use serde::{Deserialize, Serialize};
 use semnav_core::scene::Scenario;
 use semnav_mission::raw::Waypointer;
 use semnav_mission::{run_mission, score, MissionError, Mode, NoLog, StageEnd};
-use semnav_reason::reasoner::Reasoner;
+use semnav_reason::reasoner::{DecisionRecord, Reasoner};
 use semnav_sim::{FollowParams, GaitModel, MotionNoise, SimBittle, SimBody};
 
 /// Who is evaluated.
@@ -90,6 +90,11 @@ pub struct TrialRecord {
     pub tokens: Option<u64>,
     /// How the last stage run ended (`reached`, `collided`, `no_plan`, ...).
     pub end: String,
+    /// The hybrid mode's decision records, stage by stage (its prompts, each call's raw answer, the
+    /// fallback): what to read when a trial failed. Empty in the other modes; absent from files written
+    /// before it was recorded.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub decisions: Vec<DecisionRecord>,
 }
 
 impl TrialRecord {
@@ -212,6 +217,7 @@ pub async fn run_trial(
         fallbacks,
         tokens,
         end: run.stages.last().map(|s| end_name(&s.end)).unwrap_or_default(),
+        decisions: run.stages.into_iter().filter_map(|s| s.record).collect(),
     })
 }
 

@@ -53,6 +53,24 @@ fn an_interrupted_run_resumes_to_the_same_tables() {
     let whole = dir.path().join("whole.jsonl");
     let all = run_eval(&suites, &contenders, &options(), &whole, false, &mut |_, _, _| {}).unwrap();
     assert_eq!(all.len(), (6 + 4 + 3) * 2 * 3);
+    // A hybrid trial keeps its decision records, stage by stage, and they read back as written; the
+    // planner alone and the raw mode have none.
+    let read = read_results(&whole).unwrap();
+    assert_eq!(read, all);
+    for t in &read {
+        let stages: Vec<usize> = t.decisions.iter().map(|d| d.stage).collect();
+        if t.mode == "hybrid" {
+            assert_eq!(stages, (1..=stages.len()).collect::<Vec<_>>(), "{t:?}");
+            assert!(!stages.is_empty() && stages.len() <= t.stages, "{t:?}");
+            assert!(t.decisions.iter().all(|d| d.scenario == t.scenario), "{t:?}");
+        } else {
+            assert!(stages.is_empty(), "{t:?}");
+        }
+    }
+    assert!(
+        read.iter().any(|t| t.decisions.len() == 2),
+        "a sequential mission's two stages"
+    );
 
     // The same run killed after 20 trials, in the middle of writing the 21st line.
     let cut = dir.path().join("cut.jsonl");
