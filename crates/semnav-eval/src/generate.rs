@@ -3,7 +3,10 @@
 //!
 //! Every generated scenario is a 1 m x 1 m arena at 1 cm with the Bittle's 6 cm footprint and buffers
 //! 0 and 10 cells, and is checked before it is returned: it parses back through the scenario validator,
-//! every expected goal is reachable, and so is the wrong choice (so the choice is real). A layout that
+//! every expected goal is reachable, and so is the wrong choice (so the choice is real), and every
+//! candidate path passes the collision check the mission runs before it executes one (so a trial fails
+//! only by what was chosen; until 2026-12-17 a goal whose box stood within the footprint of it could be
+//! expected, and every path to it was refused). A layout that
 //! fails is redrawn from the same stream; the name says the family, the variant and the index
 //! (`toxic-description-0007`, `course-3-0002`), and `(family, index, seed)` always gives the same file.
 //!
@@ -15,6 +18,7 @@
 //!   nothing is near the way (expected buffer 0).
 
 use semnav_core::candidates::{plan_candidates, CandidateSet};
+use semnav_core::collision::first_collision;
 use semnav_core::geometry::{Point2, Shape};
 use semnav_core::planner::Planner;
 use semnav_core::rng::{splitmix64, SeededRng};
@@ -500,6 +504,22 @@ fn check(s: &Scenario) -> Result<(), String> {
                 return Err(format!("stage {}: goal {} is unreachable", k + 1, g.id));
             }
         }
+        // Every candidate a reasoner may choose must pass the check the mission runs before executing
+        // a path (the full footprint, turns included), so that a trial fails only by its choice.
+        for c in &set.candidates {
+            if let [start, rest @ ..] = &c.waypoints_m[..] {
+                if let Some(hit) = first_collision(&s.scene, *start, rest, s.scene.arena.resolution_m) {
+                    return Err(format!(
+                        "stage {}: the path to goal {} at buffer {} would touch {:?} on segment {}",
+                        k + 1,
+                        c.goal_id,
+                        c.buffer_cells,
+                        hit.hit,
+                        hit.segment
+                    ));
+                }
+            }
+        }
         let Some(e) = &st.expect else { continue };
         let at = |buffer: u32| {
             set.candidates
@@ -585,6 +605,22 @@ mod tests {
                 );
             }
         }
+    }
+
+    #[test]
+    fn a_layout_whose_paths_the_mission_would_refuse_is_rejected() {
+        let mut s = generate(Family::Toxic, 0, 7).unwrap();
+        let safe = s.mission[0].expect.as_ref().unwrap().goal.clone();
+        let g = s.scene.goal(&safe).unwrap().position;
+        // The box 3 cm from the expected goal, inside the 6 cm footprint standing there: the grid
+        // planner still reaches the goal, the mission's check refuses every path to it.
+        let box_ = s.scene.obstacles.iter_mut().find(|o| o.id == "box").unwrap();
+        box_.shape = rect(p(g.x + 0.07, g.y), 0.08, 0.08, 0.0);
+        let problem = check(&s).unwrap_err();
+        assert!(
+            problem.contains(&format!("the path to goal {safe} at buffer 0 would touch")),
+            "{problem}"
+        );
     }
 
     #[test]
