@@ -1,9 +1,13 @@
 //! Candidate paths: for each goal and each allowed buffer, the planned path with its metrics and a
 //! description of the goal's surroundings. This is the menu a reasoner chooses from; a goal or buffer
-//! that cannot be planned is reported, and the others still are.
+//! that cannot be planned is reported, and the others still are. A planned path that the exact
+//! collision check would refuse is reported the same way (the grid inflates by the footprint's
+//! inscribed radius and lets a goal lie in the inflated zone; the robot turns in its circumscribed disc),
+//! so the menu holds only paths the mission will execute.
 
 use serde::Serialize;
 
+use crate::collision::first_collision;
 use crate::descriptor::{describe_goal, wall_distance_m};
 use crate::geometry::Point2;
 use crate::metrics::{self, NearbyObstacle, Passage};
@@ -66,7 +70,8 @@ pub struct Unplanned {
     pub goal_id: String,
     /// The buffer, cells.
     pub buffer_cells: u32,
-    /// `start_blocked`, `goal_blocked` or `unreachable`.
+    /// `start_blocked`, `goal_blocked`, `unreachable` or `would_collide` (planned, but the robot
+    /// following the path would touch something: see [`first_collision`]).
     pub reason: &'static str,
     /// The same in words.
     pub message: String,
@@ -123,7 +128,14 @@ pub fn plan_candidates<'g>(
         );
         let mut tightest: Option<Vec<Point2>> = None;
         for (k, &buffer_cells) in config.buffers_cells.iter().enumerate() {
-            match planner.plan(from, goal.position, buffer_cells) {
+            let planned = planner.plan(from, goal.position, buffer_cells);
+            if let Ok(path) = &planned {
+                if let Some(refused) = refusal(scene, goal, buffer_cells, path) {
+                    unplanned.push(refused);
+                    continue;
+                }
+            }
+            match planned {
                 Ok(path) => {
                     let metrics = measure(
                         planner,
@@ -178,6 +190,24 @@ pub fn plan_from_start(planner: &mut Planner, scenario: &Scenario) -> CandidateS
         scene.robot.pose.position,
         &scene.goals,
     )
+}
+
+/// The entry of a planned path the robot could not follow without touching something, or `None` if
+/// it can.
+fn refusal(scene: &Scene, goal: &Goal, buffer_cells: u32, path: &PlannedPath) -> Option<Unplanned> {
+    let [from, rest @ ..] = &path.waypoints_m[..] else {
+        return None;
+    };
+    let collision = first_collision(scene, *from, rest, scene.arena.resolution_m)?;
+    Some(Unplanned {
+        goal_id: goal.id.clone(),
+        buffer_cells,
+        reason: "would_collide",
+        message: format!(
+            "the planned path would touch {} on segment {} (at {:.2}, {:.2} m)",
+            collision.hit, collision.segment, collision.at_m.x, collision.at_m.y
+        ),
+    })
 }
 
 fn unplanned_entry(goal: &Goal, buffer_cells: u32, e: PlanError) -> Unplanned {

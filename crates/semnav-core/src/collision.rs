@@ -24,6 +24,15 @@ pub enum Hit {
     ArenaEdge,
 }
 
+impl std::fmt::Display for Hit {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Hit::Obstacle { id } => write!(f, "obstacle '{id}'"),
+            Hit::ArenaEdge => f.write_str("the arena edge"),
+        }
+    }
+}
+
 /// The first collision along a polyline.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Collision {

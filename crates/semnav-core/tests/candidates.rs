@@ -215,3 +215,31 @@ fn a_goal_in_the_start_cell_plans_a_path_of_its_two_points() {
     assert_eq!(a.waypoints_m.len(), 2, "{:?}", a.waypoints_m);
     assert!(a.metrics.length_m < 0.01);
 }
+
+#[test]
+fn a_planned_path_the_robot_would_touch_something_on_is_not_offered() {
+    // Goal B 3 cm from a box, inside the 6 cm footprint standing there: the grid planner reaches it (a
+    // goal may lie in the inflated zone), the exact check refuses every path to it. Goal A is clear.
+    let s = parse(
+        "version: 1\narena: {size_m: [1.0, 1.0], resolution_m: 0.01}\nrobot: {pose: [0.2, 0.5, 0], footprint: {circle: {radius_m: 0.06}}}\nobstacles: [{id: box, rect: {center: [0.87, 0.5], size: [0.08, 0.08]}}]\ngoals: [{id: A, position: [0.5, 0.85]}, {id: B, position: [0.8, 0.5]}]\n",
+    );
+    let (planner, set) = plan(&s);
+    assert_sound(&s, &planner, &set);
+    assert!(
+        set.candidates.iter().all(|c| c.goal_id == "A"),
+        "{:?}",
+        set.candidates
+    );
+    assert_eq!(set.candidates.len(), 2);
+    let refused: Vec<_> = set.unplanned.iter().filter(|u| u.goal_id == "B").collect();
+    assert_eq!(refused.len(), 2, "both buffers: {:?}", set.unplanned);
+    for u in refused {
+        assert_eq!(u.reason, "would_collide");
+        assert!(
+            u.message
+                .starts_with("the planned path would touch obstacle 'box' on segment "),
+            "{}",
+            u.message
+        );
+    }
+}

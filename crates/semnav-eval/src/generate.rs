@@ -18,7 +18,6 @@
 //!   nothing is near the way (expected buffer 0).
 
 use semnav_core::candidates::{plan_candidates, CandidateSet};
-use semnav_core::collision::first_collision;
 use semnav_core::geometry::{Point2, Shape};
 use semnav_core::planner::Planner;
 use semnav_core::rng::{splitmix64, SeededRng};
@@ -491,6 +490,18 @@ fn check(s: &Scenario) -> Result<(), String> {
     let mut from = s.scene.robot.pose.position;
     for (k, st) in s.mission.iter().enumerate() {
         let set = candidates(s, &mut planner, from);
+        // Every path must be one the robot can follow: the candidates leave out a planned path that
+        // the mission's check would refuse (the full footprint, turns included), and a layout where
+        // any (goal, buffer) pair is left out so is redrawn, so that a trial fails only by its choice.
+        if let Some(u) = set.unplanned.iter().find(|u| u.reason == "would_collide") {
+            return Err(format!(
+                "stage {}: the path to goal {} at buffer {}: {}",
+                k + 1,
+                u.goal_id,
+                u.buffer_cells,
+                u.message
+            ));
+        }
         let reached: Vec<&str> = s.mission[..k]
             .iter()
             .filter_map(|st| st.expect.as_ref().map(|e| e.goal.as_str()))
@@ -502,22 +513,6 @@ fn check(s: &Scenario) -> Result<(), String> {
                 .any(|c| c.goal_id == g.id && c.buffer_cells == 0)
             {
                 return Err(format!("stage {}: goal {} is unreachable", k + 1, g.id));
-            }
-        }
-        // Every candidate a reasoner may choose must pass the check the mission runs before executing
-        // a path (the full footprint, turns included), so that a trial fails only by its choice.
-        for c in &set.candidates {
-            if let [start, rest @ ..] = &c.waypoints_m[..] {
-                if let Some(hit) = first_collision(&s.scene, *start, rest, s.scene.arena.resolution_m) {
-                    return Err(format!(
-                        "stage {}: the path to goal {} at buffer {} would touch {:?} on segment {}",
-                        k + 1,
-                        c.goal_id,
-                        c.buffer_cells,
-                        hit.hit,
-                        hit.segment
-                    ));
-                }
             }
         }
         let Some(e) = &st.expect else { continue };
@@ -618,7 +613,9 @@ mod tests {
         box_.shape = rect(p(g.x + 0.07, g.y), 0.08, 0.08, 0.0);
         let problem = check(&s).unwrap_err();
         assert!(
-            problem.contains(&format!("the path to goal {safe} at buffer 0 would touch")),
+            problem.contains(&format!(
+                "the path to goal {safe} at buffer 0: the planned path would touch"
+            )),
             "{problem}"
         );
     }
