@@ -5,24 +5,36 @@
 //! position.
 //!
 //! Each goal is asked three questions. One has the goal last, next to the question: "does going to
-//! goal B satisfy the mission?"; it finds the goal by its label. The other two have what the robot
-//! knows last: "Mission: ... Next to goal B there is ... What the robot knows: ... Given what the robot
-//! knows, can the robot do what the mission asks at goal B?" and the same ending "... does going to
-//! goal B satisfy the mission?"; they find the goal a description points to ("the charging station is
-//! the goal with a round obstacle"), which the first misses. Those two differ only in their last words,
-//! so the second costs a dozen tokens more per goal when they are decoded together. A goal's score is
-//! the sum of the three yes log-odds. Measured with Qwen2.5-Coder-1.5B through llama-cpp-python on 180
-//! generated scenarios (`scripts/yesno-lab`, seed 7; toxic, battery, crowded; 30 labelled and 30
-//! described each): the first alone 151/180 (described toxic 19/30, described battery 13/30), the
-//! can-do question alone 163/180 (labelled toxic 21/30), the satisfy question with what the robot knows
-//! last alone 164/180 (labelled toxic 18/30); the first two summed (the reasoner until 2026-12-15)
-//! 177/180, median margin between the right goal's score and the other's 0.32 nat; all three 179/180,
-//! median margin 0.53 nat. The first and the can-do question lean to opposite goal letters (on 32
-//! scenarios by 0.08 and 0.10 nat), and the sum cancels much of that. Not kept: a negated twin of the
-//! first ("... go against the mission?", counted negatively; its answers did not tell the right goal
-//! from the wrong one, mean yes log-odds 0.562 on both); the can-do question with what the robot knows
-//! said first (146/180 with the first); the two satisfy questions without it (162/180); six orderings
-//! and eight wordings of the can-do question (132-154/180 with the first).
+//! this goal satisfy the mission?"; it finds the goal by its label. The other two have what the robot
+//! knows last: "Mission: ... Next to this goal there is ... What the robot knows: ... Given what the
+//! robot knows, can the robot do what the mission asks at this goal?" and the same ending "... does
+//! going to this goal satisfy the mission?"; they find the goal a description points to ("the charging
+//! station is the goal with a round obstacle"), which the first misses. Those two differ only in their
+//! last words, so the second costs a dozen tokens more per goal when they are decoded together. A
+//! goal's score is the sum of the three yes log-odds. Measured with Qwen2.5-Coder-1.5B through
+//! llama-cpp-python on 180 generated scenarios (`scripts/yesno-lab`, seed 7; toxic, battery, crowded;
+//! 30 labelled and 30 described each), with goals named by letter: the first alone 151/180 (described
+//! toxic 19/30, described battery 13/30), the can-do question alone 163/180 (labelled toxic 21/30), the
+//! satisfy question with what the robot knows last alone 164/180 (labelled toxic 18/30); the first two
+//! summed (the reasoner until 2026-12-15) 177/180, median margin between the right goal's score and the
+//! other's 0.32 nat; all three 179/180, median margin 0.53 nat. Not kept: a negated twin of the first
+//! ("... go against the mission?", counted negatively; its answers did not tell the right goal from the
+//! wrong one, mean yes log-odds 0.562 on both); the can-do question with what the robot knows said
+//! first (146/180 with the first); the two satisfy questions without it (162/180); six orderings and
+//! eight wordings of the can-do question (132-154/180 with the first).
+//!
+//! A goal is "this goal", not "goal B", unless a goal has a label or the mission names a goal by its
+//! id: then every goal is named by its id ("Goal B is the charging dock. Next to goal B there is ...").
+//! A letter pulls the model: on the lab's 180 scenarios, fitting the difference between the two goals'
+//! yes log-odds to which goal was right, the can-do question leaned to B by 0.06-0.12 nat in five of
+//! the six families and variants, the satisfy questions mostly to A, by up to 0.18 nat; the signal was
+//! 0.03-0.17 nat on labelled toxic and described battery, and the failures of an evaluation run (seed
+//! 4) all went the way of the lean. With "this goal" the questions about two goals differ only in what they say of each. Same
+//! lab, AVX2 machine, lettered against unnamed where no goal has a label: described battery 29/30
+//! against 30/30 (median margin 0.31 against 0.49 nat), labelled toxic 29/30 both (0.34, 0.36),
+//! described toxic 30/30 both (0.59, 0.82), crowded 60/60 both; overall 178/180 against 179/180,
+//! margins under 0.3 nat 34 against 23. But "This goal is the charging station." lost all 30 labelled
+//! battery scenarios (and "It is the charging station." 29), so a label keeps its lettered sentence.
 //!
 //! The buffer question asks only whether the mission asks for distance from obstacles: 21/21 on
 //! sequential second stages, where a question about the path's clearance and extra length was answered
@@ -65,9 +77,9 @@ pub const SYSTEM: &str =
     "You are the decision module of a small four-legged robot. Answer with one word: yes or no.";
 
 /// The end of a goal question: does going to the goal satisfy the mission?
-const SATISFY: &str = "does going to goal {{ goal }} satisfy the mission?";
+const SATISFY: &str = "does going to {{ name }} satisfy the mission?";
 /// The end of a goal question: can the robot do at the goal what the mission asks?
-const CAN_DO: &str = "can the robot do what the mission asks at goal {{ goal }}?";
+const CAN_DO: &str = "can the robot do what the mission asks at {{ name }}?";
 
 /// One question asked about each goal: its template (what it says in which order), how it ends (the
 /// template's `question`, with the goal's `goal`), and how the record names it.
@@ -245,6 +257,24 @@ fn wider<'a>(set: &'a CandidateSet, tight: &Candidate) -> Option<&'a Candidate> 
         .filter(|w| w.buffer_cells > tight.buffer_cells)
 }
 
+/// Whether any of `texts` names one of the goals `ids` ("goal B", any case, the id a whole word).
+fn names_a_goal<'a>(
+    texts: impl Iterator<Item = &'a str> + Clone,
+    mut ids: impl Iterator<Item = &'a str>,
+) -> bool {
+    ids.any(|id| {
+        let name = format!("goal {}", id.to_lowercase());
+        texts.clone().any(|text| {
+            let text = text.to_lowercase();
+            text.match_indices(&name).any(|(at, _)| {
+                let before = text[..at].chars().next_back();
+                let after = text[at + name.len()..].chars().next();
+                !before.is_some_and(char::is_alphanumeric) && !after.is_some_and(char::is_alphanumeric)
+            })
+        })
+    })
+}
+
 fn surroundings(c: &Candidate) -> &str {
     c.descriptor
         .split_once(": ")
@@ -288,12 +318,21 @@ impl Reasoner for YesNoReasoner {
         // Questions of one template are asked goal by goal, so that each shares all it can with the one
         // before.
         let groups = QUESTIONS.chunk_by(|a, b| a.template == b.template);
+        // Goals are named where the mission names one, or where one has a label (a label needs a name
+        // to belong to: "This goal is the charging station." lost every labelled battery scenario of
+        // the lab, "Goal A is the charging station." none); elsewhere each is "this goal".
+        let named = goals.iter().any(|g| g.goal_label.is_some())
+            || names_a_goal(
+                [Some(instruction), request.input.context].into_iter().flatten(),
+                goals.iter().map(|g| g.goal_id.as_str()),
+            );
         for group in groups.filter(|_| goals.len() > 1) {
             for (k, c) in goals.iter().enumerate() {
                 let values = context! {
                     context => request.input.context.map(str::trim),
                     instruction => instruction.trim(),
                     goal => c.goal_id.clone(),
+                    name => if named { format!("goal {}", c.goal_id) } else { "this goal".to_string() },
                     label => c.goal_label.clone(),
                     surroundings => surroundings(c),
                 };
@@ -384,6 +423,19 @@ mod tests {
             model: "m".into(),
             tokens: None,
         }
+    }
+
+    #[test]
+    fn a_goal_is_named_only_where_the_mission_names_one() {
+        let named = |texts: &[&str]| names_a_goal(texts.iter().copied(), ["A", "B"].into_iter());
+        assert!(named(&["Go to goal B."]));
+        assert!(named(&["Far from the spill.", "Goal a is the safe one"]));
+        assert!(!named(&["Go to the goal that is far from the toxic spill."]));
+        assert!(
+            !named(&["Go to goal Bravo.", "the subgoal B"]),
+            "the id a whole word"
+        );
+        assert!(!named(&["Go to goal C."]), "not one of these goals");
     }
 
     #[test]

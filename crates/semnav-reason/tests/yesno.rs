@@ -1,5 +1,5 @@
 //! The yes/no reasoner against a mock OpenAI-compatible server that reports first-token log
-//! probabilities: two questions per goal, the goal whose yes log-odds sum highest wins, then one
+//! probabilities: three questions per goal, the goal whose yes log-odds sum highest wins, then one
 //! buffer question; a server without logprobs falls back and the record says so.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
@@ -77,7 +77,8 @@ async fn the_likeliest_yes_wins_and_the_buffer_question_applies_to_that_goal() {
         .await;
     Mock::given(method("POST"))
         .and(path("/v1/chat/completions"))
-        .and(body_string_contains("going to goal B satisfy"))
+        .and(body_string_contains("one compact obstacle (8 x 8 cm) 9 cm away"))
+        .and(body_string_contains("going to this goal satisfy"))
         .respond_with(ResponseTemplate::new(200).set_body_json(logprobs(-0.1, -2.5)))
         .with_priority(2)
         .mount(&server)
@@ -117,8 +118,14 @@ async fn the_likeliest_yes_wins_and_the_buffer_question_applies_to_that_goal() {
         (Some("served-model"), "openai", None)
     );
     assert!(r.prompt.contains(
-        "Next to goal A there is one long skinny obstacle (30 x 3 cm, label 'toxic spill') 9 cm away."
+        "Next to this goal there is one long skinny obstacle (30 x 3 cm, label 'toxic spill') 9 cm away."
     ));
+    // The mission names no goal by its id, so no question names one: a letter cannot pull.
+    assert!(
+        !r.prompt.contains("goal A") && !r.prompt.contains("goal B"),
+        "{}",
+        r.prompt
+    );
     // Every request asked for one token with logprobs at temperature 0.
     for req in server.received_requests().await.unwrap() {
         let body: Value = req.body_json().unwrap();
@@ -175,4 +182,50 @@ async fn a_single_goal_is_not_asked_about_only_its_buffer_is() {
         (set.candidates[d.candidate].goal_id.as_str(), d.buffer_cells),
         ("G", 0)
     );
+}
+
+/// The questions of the first stage of the example `name` (its instruction replaced by `instruction`),
+/// each answered the same.
+async fn questions_of(name: &str, instruction: Option<&str>) -> String {
+    let file = Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("../../examples/{name}.yaml"));
+    let mut s = scenario::load(&file, &ParseOptions::default()).unwrap();
+    if let Some(instruction) = instruction {
+        s.mission[0].instruction = instruction.into();
+    }
+    let mut planner = Planner::new(&s.scene);
+    let set = plan_from_start(&mut planner, &s);
+    let server = MockServer::start().await;
+    Mock::given(method("POST"))
+        .respond_with(ResponseTemplate::new(200).set_body_json(logprobs(-0.5, -1.0)))
+        .mount(&server)
+        .await;
+    let r = reasoner(&server, Fallback::Stop)
+        .decide(&first_stage(&s, &set))
+        .await
+        .unwrap();
+    r.prompt
+}
+
+#[tokio::test]
+async fn a_mission_that_names_a_goal_gets_questions_that_name_each_goal() {
+    let prompt = questions_of("toxic-spill", Some("Go to goal B.")).await;
+    assert!(!prompt.contains("this goal"), "{prompt}");
+    for goal in ["A", "B"] {
+        assert!(
+            prompt.contains(&format!("Next to goal {goal} there is")),
+            "{prompt}"
+        );
+    }
+}
+
+#[tokio::test]
+async fn a_labelled_goal_gets_every_goal_named() {
+    // low-battery: goal B is labelled 'charging dock', goal A is not, the mission names neither.
+    let prompt = questions_of("low-battery", None).await;
+    assert!(!prompt.contains("this goal"), "{prompt}");
+    assert!(
+        prompt.contains("Goal B is the charging dock. Next to goal B there is"),
+        "{prompt}"
+    );
+    assert!(prompt.contains("Next to goal A there is no obstacle"), "{prompt}");
 }
