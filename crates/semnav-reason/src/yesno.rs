@@ -29,12 +29,13 @@
 //! yes log-odds to which goal was right, the can-do question leaned to B by 0.06-0.12 nat in five of
 //! the six families and variants, the satisfy questions mostly to A, by up to 0.18 nat; the signal was
 //! 0.03-0.17 nat on labelled toxic and described battery, and the failures of an evaluation run (seed
-//! 4) all went the way of the lean. With "this goal" the questions about two goals differ only in what they say of each. Same
-//! lab, AVX2 machine, lettered against unnamed where no goal has a label: described battery 29/30
-//! against 30/30 (median margin 0.31 against 0.49 nat), labelled toxic 29/30 both (0.34, 0.36),
-//! described toxic 30/30 both (0.59, 0.82), crowded 60/60 both; overall 178/180 against 179/180,
-//! margins under 0.3 nat 34 against 23. But "This goal is the charging station." lost all 30 labelled
-//! battery scenarios (and "It is the charging station." 29), so a label keeps its lettered sentence.
+//! 4) all went the way of the lean. With "this goal" the questions about two goals differ only in what
+//! they say of each. Same lab, AVX2 machine, lettered against unnamed where no goal has a label:
+//! described battery 29/30 against 30/30 (median margin 0.31 against 0.49 nat), labelled toxic 29/30
+//! both (0.34, 0.36), described toxic 30/30 both (0.59, 0.82), crowded 60/60 both; overall 178/180
+//! against 179/180, margins under 0.3 nat 34 against 23. But "This goal is the charging station." lost
+//! all 30 labelled battery scenarios (and "It is the charging station." 29), so a label keeps its
+//! lettered sentence.
 //!
 //! The buffer question asks only whether the mission asks for distance from obstacles: 21/21 on
 //! sequential second stages, where a question about the path's clearance and extra length was answered
@@ -328,11 +329,16 @@ impl Reasoner for YesNoReasoner {
             );
         for group in groups.filter(|_| goals.len() > 1) {
             for (k, c) in goals.iter().enumerate() {
+                let name = if named {
+                    format!("goal {}", c.goal_id)
+                } else {
+                    "this goal".to_string()
+                };
                 let values = context! {
                     context => request.input.context.map(str::trim),
                     instruction => instruction.trim(),
                     goal => c.goal_id.clone(),
-                    name => if named { format!("goal {}", c.goal_id) } else { "this goal".to_string() },
+                    name => name,
                     label => c.goal_label.clone(),
                     surroundings => surroundings(c),
                 };
