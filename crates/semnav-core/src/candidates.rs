@@ -128,15 +128,12 @@ pub fn plan_candidates<'g>(
         );
         let mut tightest: Option<Vec<Point2>> = None;
         for (k, &buffer_cells) in config.buffers_cells.iter().enumerate() {
-            let planned = planner.plan(from, goal.position, buffer_cells);
-            if let Ok(path) = &planned {
-                if let Some(refused) = refusal(scene, goal, buffer_cells, path) {
-                    unplanned.push(refused);
-                    continue;
-                }
-            }
-            match planned {
+            match planner.plan(from, goal.position, buffer_cells) {
                 Ok(path) => {
+                    if let Some(refused) = refusal(scene, goal, buffer_cells, &path) {
+                        unplanned.push(refused);
+                        continue;
+                    }
                     let metrics = measure(
                         planner,
                         scene,

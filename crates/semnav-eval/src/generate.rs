@@ -3,8 +3,8 @@
 //!
 //! Every generated scenario is a 1 m x 1 m arena at 1 cm with the Bittle's 6 cm footprint and buffers
 //! 0 and 10 cells, and is checked before it is returned: it parses back through the scenario validator,
-//! every expected goal is reachable, and so is the wrong choice (so the choice is real), and every
-//! candidate path passes the collision check the mission runs before it executes one (so a trial fails
+//! every expected goal is reachable, and so is the wrong choice (so the choice is real), and no planned
+//! path is refused by the collision check the mission runs before it executes one (so a trial fails
 //! only by what was chosen; until 2026-12-17 a goal whose box stood within the footprint of it could be
 //! expected, and every path to it was refused). A layout that fails is redrawn from the same stream;
 //! the name says the family, the variant and the index (`toxic-description-0007`, `course-3-0002`),
