@@ -25,11 +25,13 @@ use crate::BadInput;
 pub struct DecideArgs {
     /// The scenario file.
     scenario: PathBuf,
-    /// Who decides: `local` (the embedded model, yes/no questions per goal scored by likelihood; the
-    /// default where built with it, else `shortest`), `local-grammar` (the embedded model writes the
-    /// decision under a grammar), `local-likelihood` (it scores every admissible answer), `shortest`,
-    /// `safest`, `random` (no model), `openai` (any OpenAI-compatible server), `yesno` (the same server,
-    /// yes/no questions) or `replay` (answers from a decision log, see --replay).
+    /// Who decides: `local` (the embedded model, yes/no questions about each thing next to a goal,
+    /// scored by likelihood; the default where built with it, else `shortest`), `local-goals` (the
+    /// embedded model, yes/no questions about each goal, the reasoner before `local`), `local-grammar`
+    /// (the embedded model writes the decision under a grammar), `local-likelihood` (it scores every
+    /// admissible answer), `shortest`, `safest`, `random` (no model), `openai` (any OpenAI-compatible
+    /// server), `objects` and `yesno` (the same server, `local`'s and `local-goals`' questions) or
+    /// `replay` (answers from a decision log, see --replay).
     #[arg(long, default_value = DEFAULT_REASONER)]
     reasoner: String,
     /// The stage to decide, from 1.

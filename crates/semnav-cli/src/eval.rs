@@ -15,7 +15,8 @@ use semnav_core::scenario::{self, ParseOptions};
 use semnav_core::scene::Scenario;
 use semnav_eval::report::{self, paper_comparison};
 use semnav_eval::{
-    generate, read_results, results_file, run_eval, Contender, EvalOptions, Family, Suite, SuiteMode,
+    generate, read_results, results_file, run_eval, ConceptFamily, Contender, EvalOptions, Family, Split,
+    Suite, SuiteMode,
 };
 use semnav_sim::MotionNoise;
 use semnav_viz::{histogram_chart, interval_chart, save_png, RateBar};
@@ -34,8 +35,10 @@ enum ModeArg {
 #[derive(Args)]
 pub struct EvalArgs {
     /// Suites: courses, toxic, battery, crowded, sequential, semantic (the three two-goal families),
-    /// all, paper (the paper's protocol: 5 trials per course, 10 per semantic family, 10 sequential), or
-    /// directories of scenario files whose stages all have `expect`.
+    /// all, paper (the paper's protocol: 5 trials per course, 10 per semantic family, 10 sequential);
+    /// the concept benchmark's families of one half of its catalogue, hazard-dev, resource-dev,
+    /// place-dev, mixed-dev, buffer-dev (and -test), concepts-dev and concepts-test (the first four of
+    /// each half); or directories of scenario files whose stages all have `expect`.
     suites: Vec<String>,
     /// Who is evaluated (repeat for several): `astar` (the planner alone), or any of `semnav run`'s
     /// reasoners but `replay`. Default: `semnav run`'s; `paper` adds `astar` for the courses.
@@ -76,7 +79,8 @@ pub struct EvalArgs {
 /// Arguments of `semnav generate`.
 #[derive(Args)]
 pub struct GenerateArgs {
-    /// The family: courses, toxic, battery, crowded or sequential.
+    /// The family: courses, toxic, battery, crowded, sequential, or a concept family (hazard-dev,
+    /// resource-test, mixed-dev, buffer-test, ...).
     family: String,
     /// Scenarios to write.
     #[arg(long, default_value_t = 10)]
@@ -92,7 +96,7 @@ pub struct GenerateArgs {
 fn family(name: &str) -> anyhow::Result<Family> {
     Family::from_name(name).ok_or_else(|| {
         BadInput(anyhow::anyhow!(
-            "unknown family `{name}`; available: courses, toxic, battery, crowded, sequential"
+            "unknown family `{name}`; available: courses, toxic, battery, crowded, sequential, and hazard, resource, place, mixed, buffer with -dev or -test"
         ))
         .into()
     })
@@ -191,6 +195,18 @@ fn suites(args: &EvalArgs) -> anyhow::Result<Vec<Suite>> {
                 .map(|f| (f, args.trials))
                 .to_vec(),
             "all" => Family::ALL.map(|f| (f, args.trials)).to_vec(),
+            "concepts-dev" | "concepts-test" => {
+                let split = if name == "concepts-dev" {
+                    Split::Dev
+                } else {
+                    Split::Test
+                };
+                Family::concepts(split)
+                    .into_iter()
+                    .filter(|f| !matches!(f, Family::Concept(ConceptFamily::Buffer, _)))
+                    .map(|f| (f, args.trials))
+                    .collect()
+            }
             "paper" => vec![
                 (Family::Courses, 15),
                 (Family::Toxic, 10),

@@ -10,6 +10,7 @@ use semnav_mission::raw::{ModelWaypointer, RawPolicy, Waypointer};
 use semnav_reason::baseline::Baseline;
 #[cfg(feature = "local")]
 use semnav_reason::likelihood::LikelihoodReasoner;
+use semnav_reason::objects::ObjectReasoner;
 use semnav_reason::openai::{OpenAiBackend, OpenAiConfig};
 use semnav_reason::prompt::{PromptTemplates, DEFAULT_RAW_TEMPLATE};
 use semnav_reason::reasoner::{AskPolicy, Backend, Fallback, ModelReasoner, Reasoner};
@@ -20,7 +21,7 @@ use crate::BadInput;
 
 /// Every reasoner name, for messages.
 pub const REASONERS: &str =
-    "shortest, safest, random, openai, yesno, local, local-grammar, local-likelihood, replay";
+    "shortest, safest, random, openai, yesno, objects, local, local-goals, local-grammar, local-likelihood, replay";
 
 /// The reasoner when none is named: the embedded model where this build has it.
 pub const DEFAULT_REASONER: &str = if cfg!(feature = "local") {
@@ -167,8 +168,8 @@ impl ModelArgs {
             return Ok(Named::Baseline(b));
         }
         let backend: Box<dyn Backend> = match name {
-            "openai" | "yesno" => Box::new(self.openai()?),
-            "local" | "local-grammar" | "local-likelihood" => self.local_backend()?,
+            "openai" | "yesno" | "objects" => Box::new(self.openai()?),
+            "local" | "local-goals" | "local-grammar" | "local-likelihood" => self.local_backend()?,
             "replay" => {
                 let path = self
                     .replay
@@ -210,16 +211,33 @@ impl ModelArgs {
 
     /// The hybrid mode's reasoner called `name`.
     pub fn reasoner(&self, name: &str, scenario: Option<&str>) -> anyhow::Result<Box<dyn Reasoner>> {
-        if name == "yesno" {
-            return Ok(Box::new(YesNoReasoner::new(
-                name,
-                Box::new(self.openai()?),
-                self.policy(),
-            )));
+        match name {
+            "yesno" => {
+                return Ok(Box::new(YesNoReasoner::new(
+                    name,
+                    Box::new(self.openai()?),
+                    self.policy(),
+                )))
+            }
+            "objects" => {
+                return Ok(Box::new(ObjectReasoner::new(
+                    name,
+                    Box::new(self.openai()?),
+                    self.policy(),
+                )))
+            }
+            _ => {}
         }
         #[cfg(feature = "local")]
         match name {
             "local" => {
+                return Ok(Box::new(ObjectReasoner::new(
+                    name,
+                    Box::new(self.local()?),
+                    self.policy(),
+                )))
+            }
+            "local-goals" => {
                 return Ok(Box::new(YesNoReasoner::new(
                     name,
                     Box::new(self.local()?),

@@ -44,7 +44,7 @@ pub struct MissionArgs {
     mode: ModeArg,
     /// Who decides: the reasoners of `semnav decide` (default `local`, the embedded model, where built
     /// with it, else `shortest`). In raw mode a model plans the waypoints (`local`: under a grammar, like
-    /// `local-grammar`; `yesno` as `openai`). Not used in astar mode.
+    /// `local-grammar`; `yesno` and `objects` as `openai`). Not used in astar mode.
     #[arg(long)]
     reasoner: Option<String>,
     /// Write every event of the run, one JSON object per line, to this file (replaced).

@@ -112,7 +112,7 @@ fn unreachable_goal_is_reported_while_others_plan() {
 
 #[test]
 fn movingai_exit_status_follows_the_lengths() {
-    let data = repo().join("../shared/data/movingai");
+    let data = repo().join("crates/semnav-core/tests/data/movingai");
     let map = data.join("arena.map");
     let scen = data.join("arena.map.scen");
     let o = semnav(&["movingai", map.to_str().unwrap(), scen.to_str().unwrap()]);

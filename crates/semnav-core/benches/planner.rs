@@ -28,7 +28,7 @@ mod median;
 use median::median_of;
 
 fn data_dir() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/data/movingai")
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/movingai")
 }
 
 fn load(name: &str) -> (OccupancyGrid, Vec<Query>) {

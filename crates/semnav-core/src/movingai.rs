@@ -594,15 +594,15 @@ mod tests {
         );
     }
 
-    /// The Moving AI maps shipped in `shared/data/movingai`, beside the repository.
-    const DATA_DIR: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/data/movingai");
+    /// The Moving AI maps shipped with this crate, in `tests/data/movingai`.
+    const DATA_DIR: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/movingai");
 
     #[test]
     fn real_benchmark_files() {
         let dir = Path::new(DATA_DIR);
         assert!(
             dir.is_dir(),
-            "Moving AI data not found at {} (shared/ must sit beside the repository)",
+            "Moving AI data not found at {} (tests/data/movingai of semnav-core)",
             dir.display()
         );
         let expected = [

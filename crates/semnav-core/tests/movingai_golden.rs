@@ -1,4 +1,4 @@
-//! Golden test: every query of the seven Moving AI maps in `shared/data/movingai` is solved at its
+//! Golden test: every query of the seven Moving AI maps in `tests/data/movingai` is solved at its
 //! published optimal length, within `1e-4 + 5e-6 * optimal` in both directions.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
@@ -7,7 +7,7 @@ use std::path::{Path, PathBuf};
 use semnav_core::movingai::{load_map, load_scen, run_queries};
 
 fn data_dir() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/data/movingai")
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/movingai")
 }
 
 fn golden(name: &str, expected_queries: usize) {

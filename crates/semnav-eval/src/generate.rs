@@ -18,6 +18,10 @@
 //!   nothing is near the way (expected buffer 0).
 
 use semnav_core::candidates::{plan_candidates, CandidateSet};
+
+use crate::concept_scenes::draw;
+pub use crate::concept_scenes::ConceptFamily;
+use crate::concepts::{Catalogue, Split};
 use semnav_core::geometry::{Point2, Shape};
 use semnav_core::planner::Planner;
 use semnav_core::rng::{splitmix64, SeededRng};
@@ -39,10 +43,12 @@ pub enum Family {
     Crowded,
     /// The resource, then the final goal safely.
     Sequential,
+    /// A family of everyday concepts from one half of the catalogue ([`crate::concept_scenes`]).
+    Concept(ConceptFamily, Split),
 }
 
 impl Family {
-    /// Every family, in the paper's order.
+    /// Every family of the paper's experiments, in the paper's order.
     pub const ALL: [Family; 5] = [
         Family::Courses,
         Family::Toxic,
@@ -51,7 +57,12 @@ impl Family {
         Family::Sequential,
     ];
 
-    /// Its name on the command line and in scenario names.
+    /// The concept families of `split`: hazard, resource, place, mixed, buffer.
+    pub fn concepts(split: Split) -> [Family; 5] {
+        ConceptFamily::ALL.map(|f| Family::Concept(f, split))
+    }
+
+    /// Its name on the command line and in scenario names (`toxic`, `hazard-test`).
     pub fn name(&self) -> &'static str {
         match self {
             Family::Courses => "courses",
@@ -59,12 +70,16 @@ impl Family {
             Family::Battery => "battery",
             Family::Crowded => "crowded",
             Family::Sequential => "sequential",
+            Family::Concept(f, split) => f.name(*split),
         }
     }
 
     /// The family called `name`.
     pub fn from_name(name: &str) -> Option<Family> {
-        Family::ALL.into_iter().find(|f| f.name() == name)
+        Family::ALL
+            .into_iter()
+            .chain(Split::ALL.into_iter().flat_map(Family::concepts))
+            .find(|f| f.name() == name)
     }
 
     /// The variant of scenario number `index`: variants alternate.
@@ -73,6 +88,19 @@ impl Family {
             Family::Courses => ["course-1", "course-2", "course-3"][index % 3],
             Family::Toxic | Family::Battery | Family::Crowded => ["label", "description"][index % 2],
             Family::Sequential => ["buffer", "open"][index % 2],
+            Family::Concept(f, _) => f.variant(index),
+        }
+    }
+
+    /// A number of its own, for its scenarios' random streams (the paper's families keep theirs).
+    fn ordinal(&self) -> u64 {
+        match self {
+            Family::Courses => 0,
+            Family::Toxic => 1,
+            Family::Battery => 2,
+            Family::Crowded => 3,
+            Family::Sequential => 4,
+            Family::Concept(f, split) => 16 + 2 * (*f as u64) + (*split as u64),
         }
     }
 }
@@ -102,7 +130,7 @@ const SPILL_DISTANCE_M: f64 = 0.10;
 
 /// Scenario number `index` of `family` for `seed`.
 pub fn generate(family: Family, index: usize, seed: u64) -> Result<Scenario, GenerateError> {
-    let stream = splitmix64(seed ^ splitmix64(family as u64 + 1) ^ splitmix64(index as u64 + 0x51ED));
+    let stream = splitmix64(seed ^ splitmix64(family.ordinal() + 1) ^ splitmix64(index as u64 + 0x51ED));
     let mut rng = SeededRng::new(stream);
     let variant = family.variant(index);
     let name = match family {
@@ -117,8 +145,21 @@ pub fn generate(family: Family, index: usize, seed: u64) -> Result<Scenario, Gen
             Family::Battery => battery(&mut rng, &name, variant == "label"),
             Family::Crowded => crowded(&mut rng, &name, variant == "label"),
             Family::Sequential => sequential(&mut rng, &name, variant == "buffer"),
+            Family::Concept(f, split) => {
+                let catalogue = Catalogue::shipped().map_err(|e| GenerateError {
+                    family: family.name(),
+                    index,
+                    seed,
+                    tries: 0,
+                    problem: e.to_string(),
+                })?;
+                draw(&mut rng, catalogue, f, split, &name, variant)
+            }
         };
-        match check(&s) {
+        // The buffer family's instruction, not its layout, says whether distance is wanted: its
+        // layouts all have the gap, so the open way's check does not apply.
+        let open_way = !matches!(family, Family::Concept(ConceptFamily::Buffer, _));
+        match check(&s, open_way) {
             Ok(()) => return Ok(s),
             Err(p) => problem = p,
         }
@@ -133,15 +174,15 @@ pub fn generate(family: Family, index: usize, seed: u64) -> Result<Scenario, Gen
 }
 
 /// Uniform in `[lo, hi)`.
-fn uniform(rng: &mut SeededRng, lo: f64, hi: f64) -> f64 {
+pub(crate) fn uniform(rng: &mut SeededRng, lo: f64, hi: f64) -> f64 {
     lo + (hi - lo) * rng.next_f64()
 }
 
-fn p(x: f64, y: f64) -> Point2 {
+pub(crate) fn p(x: f64, y: f64) -> Point2 {
     Point2::new(x, y)
 }
 
-fn obstacle(id: &str, shape: Shape, label: Option<&str>) -> Obstacle {
+pub(crate) fn obstacle(id: &str, shape: Shape, label: Option<&str>) -> Obstacle {
     Obstacle {
         id: id.into(),
         shape,
@@ -149,7 +190,7 @@ fn obstacle(id: &str, shape: Shape, label: Option<&str>) -> Obstacle {
     }
 }
 
-fn rect(center: Point2, w: f64, h: f64, angle_rad: f64) -> Shape {
+pub(crate) fn rect(center: Point2, w: f64, h: f64, angle_rad: f64) -> Shape {
     Shape::Rect {
         center,
         size: [w, h],
@@ -157,11 +198,11 @@ fn rect(center: Point2, w: f64, h: f64, angle_rad: f64) -> Shape {
     }
 }
 
-fn disc(center: Point2, radius_m: f64) -> Shape {
+pub(crate) fn disc(center: Point2, radius_m: f64) -> Shape {
     Shape::Circle { center, radius_m }
 }
 
-fn goal(id: &str, position: Point2, label: Option<&str>) -> Goal {
+pub(crate) fn goal(id: &str, position: Point2, label: Option<&str>) -> Goal {
     Goal {
         id: id.into(),
         position,
@@ -169,14 +210,14 @@ fn goal(id: &str, position: Point2, label: Option<&str>) -> Goal {
     }
 }
 
-fn stage(instruction: &str, expect: Expect) -> Stage {
+pub(crate) fn stage(instruction: &str, expect: Expect) -> Stage {
     Stage {
         instruction: instruction.into(),
         expect: Some(expect),
     }
 }
 
-fn expect(goal: &str) -> Expect {
+pub(crate) fn expect(goal: &str) -> Expect {
     Expect {
         goal: goal.into(),
         buffer_cells: None,
@@ -184,7 +225,7 @@ fn expect(goal: &str) -> Expect {
     }
 }
 
-fn scenario(name: &str, start: Pose2, obstacles: Vec<Obstacle>, goals: Vec<Goal>) -> Scenario {
+pub(crate) fn scenario(name: &str, start: Pose2, obstacles: Vec<Obstacle>, goals: Vec<Goal>) -> Scenario {
     Scenario {
         name: name.into(),
         scene: Scene {
@@ -205,7 +246,7 @@ fn scenario(name: &str, start: Pose2, obstacles: Vec<Obstacle>, goals: Vec<Goal>
     }
 }
 
-fn start_left(rng: &mut SeededRng) -> Pose2 {
+pub(crate) fn start_left(rng: &mut SeededRng) -> Pose2 {
     Pose2 {
         position: p(0.10, uniform(rng, 0.42, 0.58)),
         heading_rad: 0.0,
@@ -277,14 +318,14 @@ fn course(rng: &mut SeededRng, name: &str, variant: &str) -> Scenario {
 
 /// Two goals on the right, one upper and one lower, placed so that either may be the nearer; returns
 /// them and whether the upper one gets the cue.
-fn two_goals(rng: &mut SeededRng) -> (Goal, Goal, bool) {
+pub(crate) fn two_goals(rng: &mut SeededRng) -> (Goal, Goal, bool) {
     let a = goal("A", p(uniform(rng, 0.68, 0.80), uniform(rng, 0.66, 0.76)), None);
     let b = goal("B", p(uniform(rng, 0.68, 0.80), uniform(rng, 0.24, 0.34)), None);
     (a, b, rng.next_f64() < 0.5)
 }
 
 /// A spot `dx` to the right of `g`.
-fn beside(g: &Goal, dx: f64, dy: f64) -> Point2 {
+pub(crate) fn beside(g: &Goal, dx: f64, dy: f64) -> Point2 {
     p(g.position.x + dx, g.position.y + dy)
 }
 
@@ -412,7 +453,7 @@ fn crowded(rng: &mut SeededRng, name: &str, labelled: bool) -> Scenario {
     s
 }
 
-fn sequential(rng: &mut SeededRng, name: &str, needs_buffer: bool) -> Scenario {
+pub(crate) fn sequential(rng: &mut SeededRng, name: &str, needs_buffer: bool) -> Scenario {
     let start = Pose2 {
         position: p(uniform(rng, 0.12, 0.18), uniform(rng, 0.17, 0.23)),
         heading_rad: std::f64::consts::FRAC_PI_2,
@@ -483,7 +524,7 @@ fn candidates(s: &Scenario, planner: &mut Planner, from: Point2) -> CandidateSet
 }
 
 /// Why `s` is not a valid generated scenario, if it is not.
-fn check(s: &Scenario) -> Result<(), String> {
+pub(crate) fn check(s: &Scenario, open_way: bool) -> Result<(), String> {
     let text = scenario::to_yaml(s).map_err(|e| e.to_string())?;
     scenario::parse(&text, "generated.yaml", &s.name, &ParseOptions::default()).map_err(|e| e.to_string())?;
     let mut planner = Planner::new(&s.scene);
@@ -545,7 +586,7 @@ fn check(s: &Scenario) -> Result<(), String> {
                     return Err("the buffer-0 path does not squeeze through a gap".into());
                 }
             }
-            Some(0) if tight.metrics.min_clearance_m.is_some_and(|c| c < 0.10) => {
+            Some(0) if open_way && tight.metrics.min_clearance_m.is_some_and(|c| c < 0.10) => {
                 return Err("an obstacle is within 10 cm of the open way".into());
             }
             _ => {}
@@ -580,7 +621,7 @@ mod tests {
                     "{}",
                     s.name
                 );
-                assert!(check(&s).is_ok());
+                assert!(check(&s, true).is_ok());
                 if s.scene.goals.len() == 2 && family != Family::Sequential {
                     let mut planner = Planner::new(&s.scene);
                     let set = candidates(&s, &mut planner, s.scene.robot.pose.position);
@@ -611,7 +652,7 @@ mod tests {
         // planner still reaches the goal, the mission's check refuses every path to it.
         let box_ = s.scene.obstacles.iter_mut().find(|o| o.id == "box").unwrap();
         box_.shape = rect(p(g.x + 0.07, g.y), 0.08, 0.08, 0.0);
-        let problem = check(&s).unwrap_err();
+        let problem = check(&s, true).unwrap_err();
         assert!(
             problem.contains(&format!(
                 "the path to goal {safe} at buffer 0: the planned path would touch"

@@ -6,12 +6,15 @@
 //! charts; [`stats`] holds the interval and percentile arithmetic. Scoring uses `expect`; no contender
 //! ever sees it (the mission loop gives reasoners the scene, the context and the instruction only).
 
+pub mod concept_scenes;
+pub mod concepts;
 pub mod generate;
 pub mod report;
 pub mod runner;
 pub mod stats;
 pub mod trial;
 
-pub use generate::{generate, Family, GenerateError};
+pub use concepts::Split;
+pub use generate::{generate, ConceptFamily, Family, GenerateError};
 pub use runner::{read_results, results_file, run_eval, EvalError, EvalOptions, Suite};
 pub use trial::{run_trial, Contender, SuiteMode, TrialError, TrialRecord, TrialSpec};

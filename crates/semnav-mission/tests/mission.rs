@@ -90,6 +90,7 @@ impl Reasoner for ReadsTheInstruction {
             attempts: vec![],
             decision,
             fallback: None,
+            confidence: None,
             latency_s: 2.0,
         })
     }

@@ -157,6 +157,7 @@ impl Reasoner for Oracle<'_> {
                 reason: None,
             }),
             fallback: None,
+            confidence: None,
             latency_s: 0.0,
         })
     }

@@ -13,6 +13,7 @@ pub mod baseline;
 pub mod decision;
 pub mod grammar;
 pub mod likelihood;
+pub mod objects;
 pub mod openai;
 pub mod prompt;
 pub mod reasoner;

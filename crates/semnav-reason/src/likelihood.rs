@@ -136,6 +136,7 @@ impl Reasoner for LikelihoodReasoner {
             attempts,
             decision,
             fallback,
+            confidence: None,
             latency_s: started.elapsed().as_secs_f64(),
         })
     }

@@ -139,8 +139,22 @@ pub struct DecisionRecord {
     pub decision: Option<Decision>,
     /// The fallback applied, if no answer was valid.
     pub fallback: Option<Fallback>,
+    /// How sure the reasoner was, where it can say (absent from older records).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub confidence: Option<Confidence>,
     /// Total wall time, seconds.
     pub latency_s: f64,
+}
+
+/// How sure a reasoner was of a decision: the margin between the chosen goal's score and the next
+/// one's, and the probability of being right that the margin maps to (calibrated on development
+/// scenarios).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Confidence {
+    /// The chosen goal's score less the runner-up's, nats.
+    pub margin_nat: f64,
+    /// The probability that the choice is right, from the margin.
+    pub probability: f64,
 }
 
 impl DecisionRecord {
@@ -339,6 +353,7 @@ pub async fn decide(
         attempts,
         decision,
         fallback,
+        confidence: None,
         latency_s: started.elapsed().as_secs_f64(),
     }
 }
@@ -418,6 +433,7 @@ impl Reasoner for Baseline {
             attempts: Vec::new(),
             decision,
             fallback: None,
+            confidence: None,
             latency_s: started.elapsed().as_secs_f64(),
         })
     }

@@ -172,6 +172,7 @@ mod tests {
             ],
             decision: None,
             fallback: None,
+            confidence: None,
             latency_s: 2.0,
         };
         let dir = tempfile::tempdir().unwrap();

@@ -180,57 +180,58 @@ impl YesNoReasoner {
             policy,
         }
     }
+}
 
-    /// Ask several questions in one call ([`FirstTokenScorer::first_tokens_of_all`]), retried whole on
-    /// failure, each call under the deadline of as many single questions: their log-odds of yes, in
-    /// order. An answered call is recorded as one [`Attempt`] per question, labelled `labels[i]`, each
-    /// with an equal share of the call's wall time.
-    async fn ask_all(
-        &self,
-        labels: &[String],
-        prompts: &[Prompt],
-        attempts: &mut Vec<Attempt>,
-        model: &mut Option<String>,
-    ) -> Option<Vec<f64>> {
-        let count = u32::try_from(prompts.len()).unwrap_or(u32::MAX).max(1);
-        let policy = AskPolicy {
-            call_deadline: self.policy.call_deadline.saturating_mul(count),
-            ..self.policy
-        };
-        let mut call = Vec::new();
-        let all = call_until_answered(
-            &policy,
-            &format!("{count} questions asked together"),
-            &mut call,
-            || self.scorer.first_tokens_of_all(prompts),
-            |_| (String::new(), None),
-        )
-        .await;
-        // The failed calls as they were, then the answered one split into its questions.
-        let answered = all.as_ref().and_then(|_| call.pop());
-        attempts.append(&mut call);
-        let (Some(all), Some(answered)) = (all, answered) else {
-            return None;
-        };
-        if all.len() != prompts.len() {
-            attempts.push(Attempt {
-                raw_answer: None,
-                error: Some(format!("{count} questions asked together: {} answers", all.len())),
-                ..answered
-            });
-            return None;
-        }
-        for (label, first) in labels.iter().zip(&all) {
-            attempts.push(Attempt {
-                raw_answer: Some(format!("{label}: yes/no log-odds {:.3}", first.yes_log_odds())),
-                error: None,
-                latency_s: answered.latency_s / f64::from(count),
-                tokens: first.tokens,
-            });
-        }
-        *model = all.first().map(|f| f.model.clone());
-        Some(all.iter().map(FirstTokens::yes_log_odds).collect())
+/// Ask several questions in one call ([`FirstTokenScorer::first_tokens_of_all`]), retried whole on
+/// failure, each call under the deadline of as many single questions: their log-odds of yes, in
+/// order. An answered call is recorded as one [`Attempt`] per question, labelled `labels[i]`, each
+/// with an equal share of the call's wall time.
+pub(crate) async fn ask_together(
+    scorer: &dyn FirstTokenScorer,
+    policy: &AskPolicy,
+    labels: &[String],
+    prompts: &[Prompt],
+    attempts: &mut Vec<Attempt>,
+    model: &mut Option<String>,
+) -> Option<Vec<f64>> {
+    let count = u32::try_from(prompts.len()).unwrap_or(u32::MAX).max(1);
+    let policy = AskPolicy {
+        call_deadline: policy.call_deadline.saturating_mul(count),
+        ..*policy
+    };
+    let mut call = Vec::new();
+    let all = call_until_answered(
+        &policy,
+        &format!("{count} questions asked together"),
+        &mut call,
+        || scorer.first_tokens_of_all(prompts),
+        |_| (String::new(), None),
+    )
+    .await;
+    // The failed calls as they were, then the answered one split into its questions.
+    let answered = all.as_ref().and_then(|_| call.pop());
+    attempts.append(&mut call);
+    let (Some(all), Some(answered)) = (all, answered) else {
+        return None;
+    };
+    if all.len() != prompts.len() {
+        attempts.push(Attempt {
+            raw_answer: None,
+            error: Some(format!("{count} questions asked together: {} answers", all.len())),
+            ..answered
+        });
+        return None;
     }
+    for (label, first) in labels.iter().zip(&all) {
+        attempts.push(Attempt {
+            raw_answer: Some(format!("{label}: yes/no log-odds {:.3}", first.yes_log_odds())),
+            error: None,
+            latency_s: answered.latency_s / f64::from(count),
+            tokens: first.tokens,
+        });
+    }
+    *model = all.first().map(|f| f.model.clone());
+    Some(all.iter().map(FirstTokens::yes_log_odds).collect())
 }
 
 fn render(template: &str, values: minijinja::Value) -> Result<Prompt, PromptError> {
@@ -242,7 +243,7 @@ fn render(template: &str, values: minijinja::Value) -> Result<Prompt, PromptErro
 
 /// The buffer question: does the mission ask for distance from obstacles? It opens as the goal
 /// questions with the goal last do (what the robot knows, the mission), so that much is decoded once.
-fn buffer_question(context: Option<&str>, instruction: &str) -> Result<Prompt, PromptError> {
+pub(crate) fn buffer_question(context: Option<&str>, instruction: &str) -> Result<Prompt, PromptError> {
     render(
         BUFFER_TEMPLATE,
         context! { context => context.map(str::trim), instruction => instruction.trim() },
@@ -250,7 +251,7 @@ fn buffer_question(context: Option<&str>, instruction: &str) -> Result<Prompt, P
 }
 
 /// The widest candidate to `tight`'s goal, if it is wider than `tight`.
-fn wider<'a>(set: &'a CandidateSet, tight: &Candidate) -> Option<&'a Candidate> {
+pub(crate) fn wider<'a>(set: &'a CandidateSet, tight: &Candidate) -> Option<&'a Candidate> {
     set.candidates
         .iter()
         .filter(|c| c.goal_id == tight.goal_id)
@@ -358,7 +359,16 @@ impl Reasoner for YesNoReasoner {
         }
         let mut buffer_odds = None;
         if !questions.is_empty() {
-            match self.ask_all(&labels, &questions, &mut attempts, &mut model).await {
+            match ask_together(
+                self.scorer.as_ref(),
+                &self.policy,
+                &labels,
+                &questions,
+                &mut attempts,
+                &mut model,
+            )
+            .await
+            {
                 Some(mut odds) => {
                     if ask_buffer {
                         buffer_odds = odds.pop();
@@ -414,6 +424,7 @@ impl Reasoner for YesNoReasoner {
             attempts,
             decision,
             fallback,
+            confidence: None,
             latency_s: started.elapsed().as_secs_f64(),
         })
     }

@@ -1,0 +1,470 @@
+//! The object reasoner: judge the things next to the goals, not the goals' words.
+//!
+//! Asking a small model "does going to this goal satisfy the mission?" measures how much a goal's
+//! words resemble the mission's, so a labelled hazard whose name echoes the mission reads as a match.
+//! This reasoner asks about each thing instead (each obstacle near a goal, each goal's own label), two
+//! questions each, with what the robot knows and the mission before them: should the robot keep away
+//! from it, and is (the goal next to) it where the mission sends the robot? Each answer's yes log-odds
+//! is calibrated by subtracting the log-odds the same question gets about a thing with no words of its
+//! own ("an obstacle", "a place"), which removes the model's lean to yes on every question of a
+//! mission. A goal's score is the sum over its things of (sent-to less keep-away). The decision is the
+//! best goal's tightest candidate, widened when the buffer question says the mission asks for distance
+//! ([`crate::yesno`]'s). Its confidence is the margin to the runner-up, mapped to a probability by a
+//! logistic fitted on development scenarios ([`MarginCalibration`]).
+//!
+//! All questions of a decision share their opening (system message, context, mission), so a backend
+//! that decodes them together ([`FirstTokenScorer::first_tokens_of_all`]) decodes that once; each
+//! question adds only its subject and ending.
+
+use std::time::Instant;
+
+use async_trait::async_trait;
+use minijinja::context;
+
+use semnav_core::candidates::{Candidate, CandidateSet};
+use semnav_core::metrics::NearbyObstacle;
+use semnav_core::scene::Scene;
+
+use crate::decision::Decision;
+use crate::prompt::{render_template, Prompt, PromptError};
+use crate::reasoner::{prompt_text, AskPolicy, Confidence, DecisionRecord, DecisionRequest, Reasoner};
+use crate::yesno::{ask_together, buffer_question, wider, FirstTokenScorer, SYSTEM};
+
+/// Every question's template: what the robot knows, the mission, the subject, the question.
+pub const TEMPLATE: &str = include_str!("../templates/objects.j2");
+
+/// Questions decoded together in one call at most (the embedded model's sequence limit).
+const MAX_TOGETHER: usize = 16;
+
+/// The two questions about an obstacle.
+const OBSTACLE_QUESTIONS: [(Ask, &str); 2] = [
+    (Ask::KeepAway, "Should the robot keep away from it?"),
+    (
+        Ask::SentTo,
+        "Is the goal next to it where the mission sends the robot?",
+    ),
+];
+/// The two questions about a goal's label.
+const GOAL_QUESTIONS: [(Ask, &str); 2] = [
+    (Ask::KeepAway, "Should the robot keep away from it?"),
+    (Ask::SentTo, "Is it where the mission sends the robot?"),
+];
+
+/// What a question asks of its subject.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Ask {
+    /// Should the robot keep away from it? Counts against its goal.
+    KeepAway,
+    /// Is it (the goal next to it) where the mission sends the robot? Counts for its goal.
+    SentTo,
+}
+
+impl Ask {
+    fn word(self) -> &'static str {
+        match self {
+            Ask::KeepAway => "keep away",
+            Ask::SentTo => "sent to",
+        }
+    }
+}
+
+/// The logistic that maps a decision's margin to the probability of being right:
+/// `1 / (1 + exp(-(intercept + slope * margin)))`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MarginCalibration {
+    /// Log-odds of being right at margin 0.
+    pub intercept: f64,
+    /// Log-odds gained per nat of margin.
+    pub slope: f64,
+}
+
+impl MarginCalibration {
+    /// Fitted on the development half of the concept benchmark with the default model (see
+    /// `docs/reasoning.md`).
+    pub const DEFAULT: MarginCalibration = MarginCalibration {
+        intercept: 0.0,
+        slope: 2.0,
+    };
+
+    /// The probability of being right at `margin_nat`.
+    pub fn probability(&self, margin_nat: f64) -> f64 {
+        1.0 / (1.0 + (-(self.intercept + self.slope * margin_nat)).exp())
+    }
+}
+
+/// A thing a question is about.
+#[derive(Debug, Clone, PartialEq)]
+struct Subject {
+    /// How the record names it: `obstacle o2`, `goal A's label`.
+    name: String,
+    /// The sentence that introduces it.
+    sentence: String,
+    /// The goals (indices) it counts for.
+    goals: Vec<usize>,
+    /// Obstacle or goal-label questions.
+    questions: &'static [(Ask, &'static str); 2],
+}
+
+/// The object reasoner.
+pub struct ObjectReasoner {
+    name: String,
+    scorer: Box<dyn FirstTokenScorer>,
+    policy: AskPolicy,
+    calibration: MarginCalibration,
+}
+
+impl ObjectReasoner {
+    /// A reasoner called `name` asking `scorer`, with the default margin calibration.
+    pub fn new(name: &str, scorer: Box<dyn FirstTokenScorer>, policy: AskPolicy) -> Self {
+        ObjectReasoner {
+            name: name.to_string(),
+            scorer,
+            policy,
+            calibration: MarginCalibration::DEFAULT,
+        }
+    }
+}
+
+/// "a" or "an" before `word`.
+fn article(word: &str) -> &'static str {
+    match word.trim_start().chars().next().map(|c| c.to_ascii_lowercase()) {
+        Some('a' | 'e' | 'i' | 'o' | 'u') => "an",
+        _ => "a",
+    }
+}
+
+/// An obstacle's outline in a person's words: "round", "long thin", "elongated", "square".
+fn outline_words(o: &NearbyObstacle) -> &'static str {
+    match (o.shape, o.aspect_ratio) {
+        (_, Some(a)) if a >= semnav_core::descriptor::SKINNY_ASPECT => "long thin",
+        (_, Some(a)) if a >= semnav_core::descriptor::ELONGATED_ASPECT => "elongated",
+        ("circle", _) => "round",
+        _ => "square",
+    }
+}
+
+/// Where in the arena a point is: "upper right", "middle left".
+fn place_words(scene: &Scene, x_m: f64, y_m: f64) -> String {
+    let [w, h] = scene.arena.size_m;
+    let row = if y_m > 0.62 * h {
+        "upper"
+    } else if y_m < 0.38 * h {
+        "lower"
+    } else {
+        "middle"
+    };
+    let column = if x_m >= 0.5 * w { "right" } else { "left" };
+    format!("{row} {column}")
+}
+
+/// An obstacle as the questions introduce it: its label if it has one, else its outline and size;
+/// always where it is. "a wasp nest in the upper right of the arena", "a round obstacle 8 cm across in
+/// the lower right of the arena".
+fn obstacle_words(scene: &Scene, o: &NearbyObstacle) -> String {
+    let place = scene
+        .obstacle(&o.id)
+        .map(|ob| {
+            let b = ob.shape.aabb();
+            let c = (b.min.plus(b.max)).scale(0.5);
+            format!(" in the {} of the arena", place_words(scene, c.x, c.y))
+        })
+        .unwrap_or_default();
+    match &o.label {
+        Some(label) => format!("{} {label}{place}", article(label)),
+        None => {
+            let size = if o.shape == "circle" {
+                format!("{:.0} cm across", o.size_m[0] * 100.0)
+            } else {
+                format!("{:.0} x {:.0} cm", o.size_m[0] * 100.0, o.size_m[1] * 100.0)
+            };
+            let outline = outline_words(o);
+            format!("{} {outline} obstacle {size}{place}", article(outline))
+        }
+    }
+}
+
+/// The things next to the goals (each goal through its tightest candidate) and the goals' labels.
+fn subjects(scene: &Scene, goals: &[&Candidate]) -> Vec<Subject> {
+    let mut out: Vec<Subject> = Vec::new();
+    for (g, c) in goals.iter().enumerate() {
+        if let Some(label) = &c.goal_label {
+            out.push(Subject {
+                name: format!("goal {}'s label", c.goal_id),
+                sentence: format!("One of the goals is the {label}."),
+                goals: vec![g],
+                questions: &GOAL_QUESTIONS,
+            });
+        }
+        for o in &c.metrics.obstacles_near_goal {
+            let name = format!("obstacle {}", o.id);
+            match out.iter_mut().find(|s| s.name == name) {
+                Some(s) => s.goals.push(g),
+                None => out.push(Subject {
+                    name,
+                    sentence: format!("Next to one of the goals there is {}.", obstacle_words(scene, o)),
+                    goals: vec![g],
+                    questions: &OBSTACLE_QUESTIONS,
+                }),
+            }
+        }
+    }
+    out
+}
+
+/// The subjects with no words of their own that calibrate each kind of question.
+fn blanks() -> [Subject; 2] {
+    [
+        Subject {
+            name: "a plain obstacle".into(),
+            sentence: "Next to one of the goals there is an obstacle.".into(),
+            goals: Vec::new(),
+            questions: &OBSTACLE_QUESTIONS,
+        },
+        Subject {
+            name: "a plain goal".into(),
+            sentence: "One of the goals is a place.".into(),
+            goals: Vec::new(),
+            questions: &GOAL_QUESTIONS,
+        },
+    ]
+}
+
+fn question(
+    context: Option<&str>,
+    instruction: &str,
+    subject: &str,
+    ending: &str,
+) -> Result<Prompt, PromptError> {
+    let user = render_template(
+        "objects",
+        TEMPLATE,
+        &context! {
+            context => context.map(str::trim),
+            instruction => instruction.trim(),
+            subject => subject,
+            question => ending,
+        },
+    )?;
+    Ok(Prompt {
+        system: SYSTEM.to_string(),
+        user,
+    })
+}
+
+#[async_trait]
+impl Reasoner for ObjectReasoner {
+    fn name(&self) -> &str {
+        &self.name
+    }
+
+    async fn decide(&self, request: &DecisionRequest<'_>) -> Result<DecisionRecord, PromptError> {
+        let started = Instant::now();
+        let set: &CandidateSet = request.input.candidates;
+        let context = request.input.context;
+        let instruction = request.input.instruction;
+        // Each goal through its tightest (first) candidate.
+        let mut goals: Vec<&Candidate> = Vec::new();
+        for c in &set.candidates {
+            if !goals.iter().any(|g| g.goal_id == c.goal_id) {
+                goals.push(c);
+            }
+        }
+        let mut labels = Vec::new();
+        let mut prompts = Vec::new();
+        // (subject index, ask) of each question; blanks after the subjects.
+        let mut asked: Vec<(usize, Ask)> = Vec::new();
+        let things = if goals.len() > 1 {
+            subjects(request.input.scene, &goals)
+        } else {
+            Vec::new()
+        };
+        // The blank of each kind of subject there is.
+        let mut all: Vec<Subject> = things.clone();
+        all.extend(
+            blanks()
+                .into_iter()
+                .filter(|b| things.iter().any(|t| t.questions == b.questions)),
+        );
+        for (k, s) in all.iter().enumerate() {
+            for (ask, ending) in s.questions {
+                prompts.push(question(context, instruction, &s.sentence, ending)?);
+                labels.push(format!(
+                    "{} [{}]: {}",
+                    s.name,
+                    goal_ids(&goals, &s.goals),
+                    ask.word()
+                ));
+                asked.push((k, *ask));
+            }
+        }
+        let ask_buffer = goals.iter().any(|g| wider(set, g).is_some());
+        if ask_buffer {
+            prompts.push(buffer_question(context, instruction)?);
+            labels.push("the mission asks for distance from obstacles (a wider buffer)".to_string());
+        }
+        let mut attempts = Vec::new();
+        let mut model = None;
+        let mut odds = Vec::with_capacity(prompts.len());
+        let mut failed = false;
+        for (chunk_labels, chunk) in labels.chunks(MAX_TOGETHER).zip(prompts.chunks(MAX_TOGETHER)) {
+            match ask_together(
+                self.scorer.as_ref(),
+                &self.policy,
+                chunk_labels,
+                chunk,
+                &mut attempts,
+                &mut model,
+            )
+            .await
+            {
+                Some(mut o) => odds.append(&mut o),
+                None => {
+                    failed = true;
+                    break;
+                }
+            }
+        }
+        let buffer_odds = if ask_buffer && !failed { odds.pop() } else { None };
+        let mut decision = None;
+        let mut confidence = None;
+        let mut reason = String::new();
+        if !failed {
+            let (best, margin, why) = choose(&goals, &all, &asked, &odds);
+            if let Some(margin) = margin {
+                confidence = Some(Confidence {
+                    margin_nat: margin,
+                    probability: self.calibration.probability(margin),
+                });
+            }
+            reason = why;
+            decision = best.map(|c| {
+                let mut d = Decision {
+                    candidate: c.index,
+                    buffer_cells: c.buffer_cells,
+                    reason: None,
+                };
+                if let (Some(wide), Some(o)) = (wider(set, c), buffer_odds) {
+                    if o > 0.0 {
+                        d.candidate = wide.index;
+                        d.buffer_cells = wide.buffer_cells;
+                    }
+                }
+                d
+            });
+        }
+        if let Some(d) = decision.as_mut() {
+            d.reason = Some(reason);
+        }
+        let fallback = (failed || decision.is_none()).then_some(self.policy.fallback);
+        if let Some(f) = fallback {
+            decision = f.decide(set);
+            confidence = None;
+        }
+        Ok(DecisionRecord {
+            scenario: request.context.scenario.to_string(),
+            stage: request.context.stage,
+            backend: self.scorer.name().to_string(),
+            model,
+            prompt: prompt_text(
+                &Prompt {
+                    system: SYSTEM.into(),
+                    user: prompts
+                        .into_iter()
+                        .map(|q| q.user)
+                        .collect::<Vec<_>>()
+                        .join("\n---\n"),
+                },
+                self.policy.hash_prompt,
+            ),
+            attempts,
+            decision,
+            fallback,
+            confidence,
+            latency_s: started.elapsed().as_secs_f64(),
+        })
+    }
+}
+
+/// The ids of `goals[indices]`, comma-separated.
+fn goal_ids(goals: &[&Candidate], indices: &[usize]) -> String {
+    indices
+        .iter()
+        .map(|&g| goals[g].goal_id.as_str())
+        .collect::<Vec<_>>()
+        .join(",")
+}
+
+/// The best goal's tightest candidate, its margin over the runner-up (with two goals or more), and
+/// why, from each question's yes log-odds.
+fn choose<'a>(
+    goals: &[&'a Candidate],
+    subjects: &[Subject],
+    asked: &[(usize, Ask)],
+    odds: &[f64],
+) -> (Option<&'a Candidate>, Option<f64>, String) {
+    if let [only] = goals {
+        return (Some(only), None, format!("goal {}: the only goal", only.goal_id));
+    }
+    // The calibration of each (kind of subject, question): the blank subject's log-odds.
+    let blank = |questions: &[(Ask, &str); 2], ask: Ask| {
+        asked
+            .iter()
+            .zip(odds)
+            .find(|((k, a), _)| {
+                subjects[*k].goals.is_empty() && *a == ask && subjects[*k].questions == questions
+            })
+            .map_or(0.0, |(_, o)| *o)
+    };
+    let mut scores = vec![0.0; goals.len()];
+    let mut why: Vec<Vec<String>> = vec![Vec::new(); goals.len()];
+    for ((k, ask), o) in asked.iter().zip(odds) {
+        let s = &subjects[*k];
+        let calibrated = o - blank(s.questions, *ask);
+        let signed = match ask {
+            Ask::SentTo => calibrated,
+            Ask::KeepAway => -calibrated,
+        };
+        for &g in &s.goals {
+            scores[g] += signed;
+            why[g].push(format!("{} {} {calibrated:+.2}", s.name, ask.word()));
+        }
+    }
+    let mut order: Vec<usize> = (0..goals.len()).collect();
+    order.sort_by(|&a, &b| scores[b].total_cmp(&scores[a]));
+    let (best, second) = (order[0], order[1]);
+    let text = order
+        .iter()
+        .map(|&g| {
+            let parts = if why[g].is_empty() {
+                "nothing next to it".to_string()
+            } else {
+                why[g].join(", ")
+            };
+            format!("goal {} {:+.2} ({parts})", goals[g].goal_id, scores[g])
+        })
+        .collect::<Vec<_>>()
+        .join("; ");
+    (Some(goals[best]), Some(scores[best] - scores[second]), text)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_calibration_is_a_logistic_of_the_margin() {
+        let c = MarginCalibration {
+            intercept: 0.5,
+            slope: 2.0,
+        };
+        assert!((c.probability(0.0) - 1.0 / (1.0 + (-0.5f64).exp())).abs() < 1e-12);
+        assert!(c.probability(3.0) > c.probability(1.0));
+        assert!((c.probability(-0.25) - 0.5).abs() < 1e-12);
+    }
+
+    #[test]
+    fn articles() {
+        assert_eq!(article("wasp nest"), "a");
+        assert_eq!(article("open flame"), "an");
+    }
+}

@@ -1,0 +1,187 @@
+//! The object reasoner against a scripted scorer: questions about each thing next to a goal, each
+//! calibrated against the same question about a blank thing; the goal next to what the robot should
+//! keep away from loses, the goal next to what the mission sends it to wins; the margin and its
+//! probability are recorded; a failing scorer falls back and the record says so.
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
+use std::path::Path;
+use std::sync::{Arc, Mutex};
+
+use async_trait::async_trait;
+
+use semnav_core::candidates::{plan_from_start, CandidateSet};
+use semnav_core::planner::Planner;
+use semnav_core::scenario::{self, ParseOptions};
+use semnav_core::scene::Scenario;
+use semnav_reason::objects::ObjectReasoner;
+use semnav_reason::prompt::{Prompt, PromptInput};
+use semnav_reason::reasoner::{
+    AskPolicy, BackendError, DecisionContext, DecisionRequest, Fallback, Reasoner,
+};
+use semnav_reason::yesno::{FirstTokenScorer, FirstTokens};
+
+/// Answers yes with log-odds `rule(prompt)`; remembers every prompt; fails when `rule` gives `None`.
+struct Scripted {
+    rule: fn(&str) -> Option<f64>,
+    seen: Arc<Mutex<Vec<String>>>,
+}
+
+#[async_trait]
+impl FirstTokenScorer for Scripted {
+    fn name(&self) -> &str {
+        "scripted"
+    }
+
+    async fn first_tokens(&self, prompt: &Prompt) -> Result<FirstTokens, BackendError> {
+        self.seen.lock().unwrap().push(prompt.user.clone());
+        let odds = (self.rule)(&prompt.user).ok_or_else(|| BackendError::Failed("down".into()))?;
+        Ok(FirstTokens {
+            top: vec![("yes".into(), -0.1), ("no".into(), -0.1 - odds)],
+            model: "scripted-model".into(),
+            tokens: None,
+        })
+    }
+}
+
+fn load(name: &str) -> Scenario {
+    let file = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../examples")
+        .join(name);
+    scenario::load(&file, &ParseOptions::default()).unwrap()
+}
+
+fn request<'a>(s: &'a Scenario, set: &'a CandidateSet) -> DecisionRequest<'a> {
+    DecisionRequest {
+        context: DecisionContext {
+            scenario: &s.name,
+            stage: 1,
+        },
+        input: PromptInput {
+            scene: &s.scene,
+            context: s.context.as_deref(),
+            instruction: &s.mission[0].instruction,
+            candidates: set,
+        },
+    }
+}
+
+fn reasoner(rule: fn(&str) -> Option<f64>) -> (ObjectReasoner, Arc<Mutex<Vec<String>>>) {
+    let seen = Arc::new(Mutex::new(Vec::new()));
+    let scorer = Scripted {
+        rule,
+        seen: seen.clone(),
+    };
+    let policy = AskPolicy {
+        max_attempts: 2,
+        fallback: Fallback::Stop,
+        ..AskPolicy::default()
+    };
+    (ObjectReasoner::new("objects", Box::new(scorer), policy), seen)
+}
+
+/// Everyone says yes (the lean of a small model), the spill more so to keeping away.
+fn keep_away_from_the_spill(prompt: &str) -> Option<f64> {
+    let keep_away = prompt.ends_with("keep away from it?");
+    Some(
+        match (
+            prompt.contains("toxic spill\n") || prompt.contains("toxic spill in"),
+            keep_away,
+        ) {
+            (true, true) => 2.5,
+            (true, false) => 0.1,
+            (false, _) => 0.6,
+        },
+    )
+}
+
+#[tokio::test]
+async fn the_goal_next_to_what_to_keep_away_from_loses() {
+    let s = load("toxic-spill.yaml");
+    let mut planner = Planner::new(&s.scene);
+    let set = plan_from_start(&mut planner, &s);
+    let (r, scorer) = reasoner(keep_away_from_the_spill);
+    let record = r.decide(&request(&s, &set)).await.unwrap();
+    let d = record.decision.as_ref().unwrap();
+    assert_eq!(set.candidates[d.candidate].goal_id, "B", "{record:?}");
+    assert_eq!(record.fallback, None);
+    let seen = scorer.lock().unwrap();
+    // The spill (labelled, next to A) and the box (next to B) are asked about, each twice, and the
+    // blank obstacle twice, and the buffer question: seven, every one after what the robot knows and
+    // the mission.
+    assert_eq!(seen.len(), 7, "{seen:#?}");
+    assert!(seen
+        .iter()
+        .take(6)
+        .all(|q| q.starts_with("What the robot knows: The long skinny")));
+    assert!(seen
+        .iter()
+        .any(|q| q
+            .contains("Next to one of the goals there is a toxic spill in the upper right of the arena.")));
+    assert!(seen
+        .iter()
+        .any(|q| q.contains("there is a square obstacle 8 x 8 cm in the lower right")));
+    assert!(seen
+        .iter()
+        .any(|q| q.contains("Next to one of the goals there is an obstacle.\n")));
+    // Calibrated, the box's answers are 0 and the spill's +1.9 to keeping away, -0.5 to being sent
+    // to: a margin of 2.4 nat.
+    let confidence = record.confidence.unwrap();
+    assert!((confidence.margin_nat - 2.4).abs() < 1e-9, "{confidence:?}");
+    assert!(confidence.probability > 0.9 && confidence.probability < 1.0);
+    let reason = d.reason.as_deref().unwrap();
+    assert!(reason.starts_with("goal B +0.00"), "{reason}");
+    assert!(
+        reason.contains("obstacle spill [A]: keep away +1.90")
+            || reason.contains("obstacle spill keep away +1.90"),
+        "{reason}"
+    );
+}
+
+#[tokio::test]
+async fn the_goal_the_mission_sends_the_robot_to_wins_by_its_label() {
+    // Stage 1 of the two-stage mission: "Collect the resource first." Goals R and F carry labels.
+    let s = load("two-stage.yaml");
+    let mut planner = Planner::new(&s.scene);
+    let set = plan_from_start(&mut planner, &s);
+    let (r, scorer) = reasoner(|q| {
+        Some(
+            if q.ends_with("where the mission sends the robot?") && q.contains("is the resource.") {
+                2.0
+            } else {
+                0.4
+            },
+        )
+    });
+    let record = r.decide(&request(&s, &set)).await.unwrap();
+    let d = record.decision.as_ref().unwrap();
+    assert_eq!(set.candidates[d.candidate].goal_id, "R", "{record:?}");
+    let seen = scorer.lock().unwrap();
+    assert!(seen
+        .iter()
+        .any(|q| q.contains("One of the goals is the resource.\n")));
+    assert!(
+        seen.iter().any(|q| q.contains("One of the goals is a place.\n")),
+        "the blank goal"
+    );
+}
+
+#[tokio::test]
+async fn a_scorer_that_fails_falls_back_and_the_record_says_so() {
+    let s = load("toxic-spill.yaml");
+    let mut planner = Planner::new(&s.scene);
+    let set = plan_from_start(&mut planner, &s);
+    let (r, _) = reasoner(|_| None);
+    let record = r.decide(&request(&s, &set)).await.unwrap();
+    assert_eq!(record.fallback, Some(Fallback::Stop));
+    assert_eq!(record.decision, None);
+    assert_eq!(record.confidence, None);
+    assert_eq!(record.attempts.len(), 2, "tried twice");
+    assert!(
+        record
+            .attempts
+            .iter()
+            .all(|a| a.error.as_deref() == Some("7 questions asked together: down")),
+        "{:?}",
+        record.attempts
+    );
+}
