@@ -73,9 +73,9 @@
   label: toy drum
   shape: round
 
-- name: wooden chest
-  label: wooden chest
-  shape: compact
+- name: wooden barrel
+  label: wooden barrel
+  shape: round
 
 - name: hatbox
   label: hatbox

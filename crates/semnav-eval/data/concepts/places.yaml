@@ -42,7 +42,7 @@
   instructions:
     - "We need another tin of beans; go where the dry goods are kept."
     - "Find the little walk-in cupboard where the cereal and rice are stocked."
-    - "Put these new bags of pasta away with the rest of the household groceries."
+    - "Put these new bags of pasta away on the shelves with the tinned tomatoes and flour."
     - "Your destination is the pantry."
 
 - name: bathroom
@@ -146,7 +146,7 @@
   instructions:
     - "Tiptoe over to where the infant naps in her crib."
     - "The little one needs a fresh nappy, so hurry to where she sleeps."
-    - "The newborn is crying for her lullaby, so head to where she sleeps."
+    - "The newborn is crying for her lullaby, so head to her crib."
     - "Find the nursery and wait there."
 
 - name: home office
@@ -172,7 +172,7 @@
   instructions:
     - "Put these Christmas decorations away under the roof with the old suitcases."
     - "Scoot over to the space beneath the rafters where old boxes gather dust."
-    - "Grandma's trunk of old photos sits under the eaves; fetch it."
+    - "Grandma's trunk of old photos sits under the eaves; go and find it."
     - "Head up to the attic."
 
 - name: basement
@@ -251,7 +251,7 @@
   instructions:
     - "Pop over to where the machine that duplicates documents hums."
     - "These handouts need fifty duplicates before the meeting; hurry to the spot where they get made."
-    - "Find the spot with the big scanning-and-duplicating machine."
+    - "Look for the big scanning-and-duplicating machine and go to it."
     - "The copy room is where you need to be."
 
 - name: server room
@@ -302,7 +302,7 @@
     - "Shoppers pay for their goods there."
     - "Each item is scanned there."
   instructions:
-    - "It is time to pay for the groceries; go to the spot for that."
+    - "It is time to pay for the groceries; go and queue up to do it."
     - "With the trolley full, make for the spot where items are scanned and paid for."
     - "The queue forms there at the end of every shopping trip; go and join it."
     - "Head to the checkout."
@@ -328,7 +328,7 @@
     - "Fresh loaves and pastries are sold there."
     - "It smells of warm dough."
   instructions:
-    - "Pick up some croissants and fresh loaves from the spot that sells them."
+    - "Pick up some croissants and fresh loaves from wherever the shop sells them."
     - "Head to the spot in the supermarket that smells of warm pastries."
     - "We need a sourdough loaf, so go where it is sold."
     - "Walk over to the bakery counter."
@@ -515,7 +515,7 @@
   instructions:
     - "Go where the pupils sit at desks for their lessons."
     - "Take these marked exercise books to where Year 4 has maths."
-    - "Find the spot with the whiteboard and the rows of little desks."
+    - "Go and stand among the rows of little desks facing the whiteboard."
     - "Head to the classroom, please."
 
 - name: school library
@@ -618,7 +618,7 @@
     - "Patients sit there until they are called."
     - "Old magazines are often left there."
   instructions:
-    - "Sit with the patients until the doctor calls their names."
+    - "Go and sit with the patients until the doctor calls their names."
     - "Find the rows of chairs with the old magazines at the clinic."
     - "A toddler is bored before her appointment; go and keep her company where the families sit."
     - "The waiting room is where you need to be."

@@ -171,7 +171,7 @@
     - "It helps you remember daily doses."
   instructions:
     - "It is time for Grandpa's morning tablets; go to where his weekly doses are sorted."
-    - "Pop over to the little case with a slot for every weekday's capsules."
+    - "Pop over to the little container with a slot for every weekday's capsules."
     - "Nana keeps forgetting her heart tablets, so head to what holds them day by day."
     - "Your target is the goal with the pill box."
 
@@ -397,7 +397,7 @@
     - "It usually has a handle for carrying."
   instructions:
     - "The shelf is wobbly and needs its screws tightened; go to where the screwdrivers are kept."
-    - "Head for the case with the hammer and the wrenches in it."
+    - "Head for the sturdy container with the hammer and the wrenches in it."
     - "The cupboard hinge is loose, so find what Dad would need to fix it."
     - "Go to the goal next to the toolbox."
 
@@ -412,7 +412,7 @@
   instructions:
     - "To reach the box of decorations on the top shelf, go to what we climb."
     - "Go to what Dad stands on to paint the ceiling."
-    - "The smoke detector is beeping way up high, so head to the folding thing with rungs."
+    - "The smoke detector is beeping way up high, so head to the thing with rungs that opens out."
     - "Walk over to the step ladder, please."
 
 - name: light bulb
