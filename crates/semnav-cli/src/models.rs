@@ -1,6 +1,7 @@
 //! The reasoner options `semnav decide` and `semnav run` share: which reasoner, the OpenAI-compatible
 //! server's settings, the replay log, and how a model is asked (tries, deadline, fallback, templates).
 
+use std::io::{BufRead, IsTerminal, Write};
 use std::path::PathBuf;
 use std::time::Duration;
 
@@ -8,6 +9,7 @@ use anyhow::Context as _;
 use clap::{Args, ValueEnum};
 use semnav_mission::raw::{ModelWaypointer, RawPolicy, Waypointer};
 use semnav_reason::baseline::Baseline;
+use semnav_reason::confirm::{ConfidenceGate, Operator, Question};
 #[cfg(feature = "local")]
 use semnav_reason::likelihood::LikelihoodReasoner;
 use semnav_reason::objects::ObjectReasoner;
@@ -94,6 +96,11 @@ pub struct ModelArgs {
     /// Record the prompt's SHA-256 instead of its text.
     #[arg(long)]
     hash_prompt: bool,
+    /// Act only on decisions at least this likely to be right (the record's calibrated confidence,
+    /// 0 to 1): below it the stage stops and asks the operator to pick the goal at an interactive
+    /// terminal, and where nobody can answer the fallback decides. Unset: every decision is acted on.
+    #[arg(long, value_name = "P")]
+    min_confidence: Option<f64>,
     /// The decision prompt of `openai`, `local-grammar` and `local-likelihood`: `descriptors` (each
     /// candidate says in plain words what lies around its goal) or `paper` (path metrics only, as the
     /// paper's prompt, for comparison). The template flags below replace either part.
@@ -209,8 +216,32 @@ impl ModelArgs {
         Ok(OpenAiBackend::new(config)?)
     }
 
-    /// The hybrid mode's reasoner called `name`.
+    /// The hybrid mode's reasoner called `name`, its unsure decisions asked of the operator (or
+    /// decided by the fallback) when `--min-confidence` is set.
     pub fn reasoner(&self, name: &str, scenario: Option<&str>) -> anyhow::Result<Box<dyn Reasoner>> {
+        let inner = self.ungated(name, scenario)?;
+        let Some(min) = self.min_confidence else {
+            return Ok(inner);
+        };
+        if !(0.0..=1.0).contains(&min) {
+            return Err(BadInput(anyhow::anyhow!(
+                "--min-confidence must be between 0 and 1, got {min}"
+            ))
+            .into());
+        }
+        let operator: Option<Box<dyn Operator>> = std::io::stdin()
+            .is_terminal()
+            .then(|| Box::new(TerminalOperator) as Box<dyn Operator>);
+        Ok(Box::new(ConfidenceGate::new(
+            inner,
+            min,
+            operator,
+            self.policy().fallback,
+        )))
+    }
+
+    /// The hybrid mode's reasoner called `name`, every decision acted on.
+    fn ungated(&self, name: &str, scenario: Option<&str>) -> anyhow::Result<Box<dyn Reasoner>> {
         match name {
             "yesno" => {
                 return Ok(Box::new(YesNoReasoner::new(
@@ -320,5 +351,47 @@ impl ModelArgs {
             },
             hash_prompt: self.hash_prompt,
         }
+    }
+}
+
+/// The operator at this terminal: the question on standard error, the goal's id read from standard
+/// input; an empty line, or one that names no goal, is no answer.
+struct TerminalOperator;
+
+impl Operator for TerminalOperator {
+    fn pick(&self, question: &Question<'_>) -> Option<String> {
+        let goals: Vec<String> = question
+            .goals
+            .iter()
+            .map(|(id, label)| match label {
+                Some(l) => format!("{id} ({l})"),
+                None => id.to_string(),
+            })
+            .collect();
+        let mut err = std::io::stderr().lock();
+        let _ = writeln!(
+            err,
+            "not sure ({:.0} % likely right) which goal this means: {}",
+            100.0 * question.probability,
+            question.instruction.trim()
+        );
+        if let Some(context) = question.context {
+            let _ = writeln!(err, "what the robot knows: {}", context.trim());
+        }
+        let _ = write!(
+            err,
+            "goals: {}; the reasoner would go to {}. Which goal? (empty: the fallback decides) ",
+            goals.join(", "),
+            question.proposed
+        );
+        let _ = err.flush();
+        let mut line = String::new();
+        std::io::stdin().lock().read_line(&mut line).ok()?;
+        let answer = line.trim();
+        question
+            .goals
+            .iter()
+            .find(|(id, _)| id.eq_ignore_ascii_case(answer))
+            .map(|(id, _)| id.to_string())
     }
 }

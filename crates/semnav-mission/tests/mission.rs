@@ -91,6 +91,7 @@ impl Reasoner for ReadsTheInstruction {
             decision,
             fallback: None,
             confidence: None,
+            asked: None,
             latency_s: 2.0,
         })
     }

@@ -158,6 +158,7 @@ impl Reasoner for Oracle<'_> {
             }),
             fallback: None,
             confidence: None,
+            asked: None,
             latency_s: 0.0,
         })
     }

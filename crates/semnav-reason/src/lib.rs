@@ -10,6 +10,7 @@
 //! themselves come with the rest of the reasoning issue.
 pub mod answer;
 pub mod baseline;
+pub mod confirm;
 pub mod decision;
 pub mod grammar;
 pub mod likelihood;

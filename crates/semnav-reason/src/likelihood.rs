@@ -137,6 +137,7 @@ impl Reasoner for LikelihoodReasoner {
             decision,
             fallback,
             confidence: None,
+            asked: None,
             latency_s: started.elapsed().as_secs_f64(),
         })
     }

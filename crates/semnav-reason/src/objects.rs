@@ -380,6 +380,7 @@ impl Reasoner for ObjectReasoner {
             decision,
             fallback,
             confidence,
+            asked: None,
             latency_s: started.elapsed().as_secs_f64(),
         })
     }

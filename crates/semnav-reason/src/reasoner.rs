@@ -142,6 +142,9 @@ pub struct DecisionRecord {
     /// How sure the reasoner was, where it can say (absent from older records).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub confidence: Option<Confidence>,
+    /// The operator was asked, the decision being too unsure ([`crate::confirm`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub asked: Option<crate::confirm::Asked>,
     /// Total wall time, seconds.
     pub latency_s: f64,
 }
@@ -354,6 +357,7 @@ pub async fn decide(
         decision,
         fallback,
         confidence: None,
+        asked: None,
         latency_s: started.elapsed().as_secs_f64(),
     }
 }
@@ -434,6 +438,7 @@ impl Reasoner for Baseline {
             decision,
             fallback: None,
             confidence: None,
+            asked: None,
             latency_s: started.elapsed().as_secs_f64(),
         })
     }

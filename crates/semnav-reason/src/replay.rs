@@ -173,6 +173,7 @@ mod tests {
             decision: None,
             fallback: None,
             confidence: None,
+            asked: None,
             latency_s: 2.0,
         };
         let dir = tempfile::tempdir().unwrap();

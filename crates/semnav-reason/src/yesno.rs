@@ -425,6 +425,7 @@ impl Reasoner for YesNoReasoner {
             decision,
             fallback,
             confidence: None,
+            asked: None,
             latency_s: started.elapsed().as_secs_f64(),
         })
     }
