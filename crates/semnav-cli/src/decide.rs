@@ -25,12 +25,12 @@ use crate::BadInput;
 pub struct DecideArgs {
     /// The scenario file.
     scenario: PathBuf,
-    /// Who decides: `local` (the embedded model, yes/no questions about each thing next to a goal,
-    /// scored by likelihood; the default where built with it, else `shortest`), `local-goals` (the
-    /// embedded model, yes/no questions about each goal, the reasoner before `local`), `local-grammar`
+    /// Who decides: `local` (the embedded model, yes/no questions about each goal scored by
+    /// likelihood; the default where built with it, else `shortest`), `local-objects` (the embedded
+    /// model, yes/no questions about each thing next to a goal, with a calibrated confidence), `local-grammar`
     /// (the embedded model writes the decision under a grammar), `local-likelihood` (it scores every
     /// admissible answer), `shortest`, `safest`, `random` (no model), `openai` (any OpenAI-compatible
-    /// server), `objects` and `yesno` (the same server, `local`'s and `local-goals`' questions) or
+    /// server), `yesno` and `objects` (the same server, `local`'s and `local-objects`' questions) or
     /// `replay` (answers from a decision log, see --replay).
     #[arg(long, default_value = DEFAULT_REASONER)]
     reasoner: String,

@@ -23,7 +23,7 @@ use crate::BadInput;
 
 /// Every reasoner name, for messages.
 pub const REASONERS: &str =
-    "shortest, safest, random, openai, yesno, objects, local, local-goals, local-grammar, local-likelihood, replay";
+    "shortest, safest, random, openai, yesno, objects, local, local-objects, local-grammar, local-likelihood, replay";
 
 /// The reasoner when none is named: the embedded model where this build has it.
 pub const DEFAULT_REASONER: &str = if cfg!(feature = "local") {
@@ -176,7 +176,7 @@ impl ModelArgs {
         }
         let backend: Box<dyn Backend> = match name {
             "openai" | "yesno" | "objects" => Box::new(self.openai()?),
-            "local" | "local-goals" | "local-grammar" | "local-likelihood" => self.local_backend()?,
+            "local" | "local-objects" | "local-grammar" | "local-likelihood" => self.local_backend()?,
             "replay" => {
                 let path = self
                     .replay
@@ -262,14 +262,14 @@ impl ModelArgs {
         #[cfg(feature = "local")]
         match name {
             "local" => {
-                return Ok(Box::new(ObjectReasoner::new(
+                return Ok(Box::new(YesNoReasoner::new(
                     name,
                     Box::new(self.local()?),
                     self.policy(),
                 )))
             }
-            "local-goals" => {
-                return Ok(Box::new(YesNoReasoner::new(
+            "local-objects" => {
+                return Ok(Box::new(ObjectReasoner::new(
                     name,
                     Box::new(self.local()?),
                     self.policy(),
