@@ -229,9 +229,11 @@ impl ModelArgs {
             ))
             .into());
         }
-        let operator: Option<Box<dyn Operator>> = std::io::stdin()
-            .is_terminal()
-            .then(|| Box::new(TerminalOperator) as Box<dyn Operator>);
+        let operator: Option<Box<dyn Operator>> = if std::io::stdin().is_terminal() {
+            Some(Box::new(TerminalOperator))
+        } else {
+            None
+        };
         Ok(Box::new(ConfidenceGate::new(
             inner,
             min,
