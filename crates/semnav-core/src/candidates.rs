@@ -107,6 +107,19 @@ pub struct CandidateSettings {
     pub turn_threshold_deg: f64,
 }
 
+impl CandidateSet {
+    /// Each goal's first candidate (planned at its smallest buffer), in the order of the goals.
+    pub fn tightest_per_goal(&self) -> Vec<&Candidate> {
+        let mut goals: Vec<&Candidate> = Vec::new();
+        for c in &self.candidates {
+            if !goals.iter().any(|g| g.goal_id == c.goal_id) {
+                goals.push(c);
+            }
+        }
+        goals
+    }
+}
+
 /// Plan every (goal, buffer) pair from `from` and measure each path.
 pub fn plan_candidates<'g>(
     planner: &mut Planner,

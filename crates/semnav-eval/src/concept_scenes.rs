@@ -195,6 +195,25 @@ impl Draft {
         self.things.len() - 1
     }
 
+    /// Concept `c`'s object to the right of goal `g`, labelled or not: its index and outline.
+    fn add_concept(
+        &mut self,
+        rng: &mut SeededRng,
+        g: usize,
+        c: &Concept,
+        labelled: bool,
+    ) -> (usize, Outline) {
+        let outline = c.shape.unwrap_or(Outline::Compact);
+        let k = self.add(rng, g, 0, outline, labelled.then_some(c.label.as_str()));
+        (k, outline)
+    }
+
+    /// An unlabelled object to the right of goal `g`, of an outline none of `taken` has.
+    fn add_plain(&mut self, rng: &mut SeededRng, g: usize, taken: &[Outline]) -> usize {
+        let o = other_outline(rng, taken);
+        self.add(rng, g, 0, o, None)
+    }
+
     /// How the context refers to thing `k`: "the round obstacle", "the obstacle in the upper right of
     /// the arena".
     fn reference(&self, k: usize) -> String {
@@ -270,7 +289,8 @@ fn concept<'a>(
         .copied()
         .filter(|c| c.shape.is_none_or(|s| !taken.contains(&s)))
         .collect();
-    *pick(rng, if fits.is_empty() { &all } else { &fits })
+    let chosen: &&_ = pick(rng, if fits.is_empty() { &all } else { &fits });
+    chosen
 }
 
 /// An outline none of `taken` has (the first left if all are taken).
@@ -294,7 +314,16 @@ fn neutral<'a>(rng: &mut SeededRng, cat: &'a Catalogue, split: Split, taken: &[O
         .copied()
         .filter(|n| !taken.contains(&n.shape))
         .collect();
-    *pick(rng, if fits.is_empty() { &all } else { &fits })
+    let chosen: &&_ = pick(rng, if fits.is_empty() { &all } else { &fits });
+    chosen
+}
+
+/// Two different places from `split`.
+fn two_places<'a>(rng: &mut SeededRng, cat: &'a Catalogue, split: Split) -> (&'a Concept, &'a Concept) {
+    let places = cat.of(Kind::Place, split);
+    let first = *pick(rng, &places);
+    let rest: Vec<&Concept> = places.iter().copied().filter(|c| c.name != first.name).collect();
+    (first, *pick(rng, &rest))
 }
 
 /// Three goals down the right side: upper, middle, lower.
@@ -357,14 +386,12 @@ pub(crate) fn draw(
     // The goal the cue is at (the right one, or for hazards the wrong one), and the others.
     let cue_goal = ((rng.next_f64() * draft.goals.len() as f64) as usize).min(draft.goals.len() - 1);
     let other = (cue_goal + 1) % draft.goals.len();
-    let label_if = |on: bool, text: &str| on.then(|| text.to_string());
     let mut context = Vec::new();
     let mut hazard_thing = None;
     let (right, instruction) = match (family, layout) {
         (ConceptFamily::Hazard, _) | (ConceptFamily::Mixed, "neutral") => {
             let h = concept(rng, cat, Kind::Hazard, split, &[]);
-            let hs = h.shape.unwrap_or(Outline::Compact);
-            let k = draft.add(rng, cue_goal, 0, hs, label_if(labelled, &h.label).as_deref());
+            let (k, hs) = draft.add_concept(rng, cue_goal, h, labelled);
             context.push(about(rng, &draft, k, h, labelled));
             if layout == "neutral" {
                 let n1 = neutral(rng, cat, split, &[hs]);
@@ -372,30 +399,28 @@ pub(crate) fn draw(
                 let n2 = neutral(rng, cat, split, &[hs]);
                 draft.add(rng, other, 0, n2.shape, Some(&n2.label));
             } else {
-                let o = other_outline(rng, &[hs]);
-                draft.add(rng, other, 0, o, None);
+                draft.add_plain(rng, other, &[hs]);
             }
             hazard_thing = Some(k);
             (other, pick(rng, &h.instructions).clone())
         }
-        (ConceptFamily::Resource, _) => {
+        (ConceptFamily::Resource, _) | (ConceptFamily::Mixed, "negated") => {
             let r = concept(rng, cat, Kind::Resource, split, &[]);
-            let rs = r.shape.unwrap_or(Outline::Compact);
-            let k = draft.add(rng, cue_goal, 0, rs, label_if(labelled, &r.label).as_deref());
+            let (k, rs) = draft.add_concept(rng, cue_goal, r, labelled);
             context.push(about(rng, &draft, k, r, labelled));
-            let o = other_outline(rng, &[rs]);
-            draft.add(rng, other, 0, o, None);
-            (cue_goal, pick(rng, &r.instructions).clone())
+            draft.add_plain(rng, other, &[rs]);
+            if layout == "negated" {
+                let thing = some_name(rng, r).to_string();
+                (other, pick(rng, &NEGATIONS).replace("{}", &thing))
+            } else {
+                (cue_goal, pick(rng, &r.instructions).clone())
+            }
         }
         (ConceptFamily::Place, _) => {
-            let places = cat.of(Kind::Place, split);
-            let want = *pick(rng, &places);
-            let rest: Vec<&Concept> = places.iter().copied().filter(|c| c.name != want.name).collect();
-            let second = *pick(rng, &rest);
+            let (want, second) = two_places(rng, cat, split);
             let first_outline = other_outline(rng, &[]);
-            let second_outline = other_outline(rng, &[first_outline]);
             let kw = draft.add(rng, cue_goal, 0, first_outline, None);
-            let ko = draft.add(rng, other, 0, second_outline, None);
+            let ko = draft.add_plain(rng, other, &[first_outline]);
             if labelled {
                 draft.goals[cue_goal].label = Some(want.label.clone());
                 draft.goals[other].label = Some(second.label.clone());
@@ -413,15 +438,17 @@ pub(crate) fn draw(
         }
         (ConceptFamily::Mixed, "pair" | "three") => {
             let r = concept(rng, cat, Kind::Resource, split, &[]);
-            let rs = r.shape.unwrap_or(Outline::Compact);
-            let h = concept(rng, cat, Kind::Hazard, split, &[rs]);
-            let hs = h.shape.unwrap_or(Outline::Compact);
-            let kr = draft.add(rng, cue_goal, 0, rs, label_if(labelled, &r.label).as_deref());
-            let kh = draft.add(rng, other, 0, hs, label_if(labelled, &h.label).as_deref());
+            let h = concept(
+                rng,
+                cat,
+                Kind::Hazard,
+                split,
+                &[r.shape.unwrap_or(Outline::Compact)],
+            );
+            let (kr, rs) = draft.add_concept(rng, cue_goal, r, labelled);
+            let (kh, hs) = draft.add_concept(rng, other, h, labelled);
             if draft.goals.len() == 3 {
-                let third = (cue_goal + 2) % 3;
-                let o = other_outline(rng, &[rs, hs]);
-                draft.add(rng, third, 0, o, None);
+                draft.add_plain(rng, (cue_goal + 2) % 3, &[rs, hs]);
             }
             let mut said = vec![
                 about(rng, &draft, kr, r, labelled),
@@ -434,30 +461,15 @@ pub(crate) fn draw(
             hazard_thing = Some(kh);
             (cue_goal, pick(rng, &r.instructions).clone())
         }
-        (ConceptFamily::Mixed, "negated") => {
-            let r = concept(rng, cat, Kind::Resource, split, &[]);
-            let rs = r.shape.unwrap_or(Outline::Compact);
-            let k = draft.add(rng, cue_goal, 0, rs, label_if(labelled, &r.label).as_deref());
-            context.push(about(rng, &draft, k, r, labelled));
-            let o = other_outline(rng, &[rs]);
-            draft.add(rng, other, 0, o, None);
-            let thing = some_name(rng, r).to_string();
-            (other, pick(rng, &NEGATIONS).replace("{}", &thing))
-        }
         _ => {
             // `apart`: both goals are labelled places; the hazard stands next to one of them.
-            let places = cat.of(Kind::Place, split);
-            let first = *pick(rng, &places);
-            let rest: Vec<&Concept> = places.iter().copied().filter(|c| c.name != first.name).collect();
-            let second = *pick(rng, &rest);
+            let (first, second) = two_places(rng, cat, split);
             draft.goals[cue_goal].label = Some(first.label.clone());
             draft.goals[other].label = Some(second.label.clone());
             let h = concept(rng, cat, Kind::Hazard, split, &[]);
-            let hs = h.shape.unwrap_or(Outline::Compact);
-            let k = draft.add(rng, cue_goal, 0, hs, label_if(labelled, &h.label).as_deref());
+            let (k, hs) = draft.add_concept(rng, cue_goal, h, labelled);
             context.push(about(rng, &draft, k, h, labelled));
-            let o = other_outline(rng, &[hs]);
-            draft.add(rng, other, 0, o, None);
+            draft.add_plain(rng, other, &[hs]);
             hazard_thing = Some(k);
             (other, pick(rng, &h.instructions).clone())
         }

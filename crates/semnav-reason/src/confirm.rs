@@ -103,12 +103,11 @@ impl Reasoner for ConfidenceGate {
             return Ok(record);
         }
         let proposed = set.candidates[decision.candidate].goal_id.clone();
-        let mut goals: Vec<(&str, Option<&str>)> = Vec::new();
-        for c in &set.candidates {
-            if !goals.iter().any(|(id, _)| *id == c.goal_id) {
-                goals.push((&c.goal_id, c.goal_label.as_deref()));
-            }
-        }
+        let goals = set
+            .tightest_per_goal()
+            .into_iter()
+            .map(|c| (c.goal_id.as_str(), c.goal_label.as_deref()))
+            .collect();
         let question = Question {
             instruction: request.input.instruction,
             context: request.input.context,

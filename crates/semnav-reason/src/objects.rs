@@ -25,10 +25,9 @@ use semnav_core::candidates::{Candidate, CandidateSet};
 use semnav_core::metrics::NearbyObstacle;
 use semnav_core::scene::Scene;
 
-use crate::decision::Decision;
-use crate::prompt::{render_template, Prompt, PromptError};
+use crate::prompt::{Prompt, PromptError};
 use crate::reasoner::{prompt_text, AskPolicy, Confidence, DecisionRecord, DecisionRequest, Reasoner};
-use crate::yesno::{ask_together, buffer_question, wider, FirstTokenScorer, SYSTEM};
+use crate::yesno::{ask_together, buffer_question, buffered, render, wider, FirstTokenScorer, SYSTEM};
 
 /// Every question's template: what the robot knows, the mission, the subject, the question.
 pub const TEMPLATE: &str = include_str!("../templates/objects.j2");
@@ -235,20 +234,15 @@ fn question(
     subject: &str,
     ending: &str,
 ) -> Result<Prompt, PromptError> {
-    let user = render_template(
-        "objects",
+    render(
         TEMPLATE,
-        &context! {
+        context! {
             context => context.map(str::trim),
             instruction => instruction.trim(),
             subject => subject,
             question => ending,
         },
-    )?;
-    Ok(Prompt {
-        system: SYSTEM.to_string(),
-        user,
-    })
+    )
 }
 
 #[async_trait]
@@ -262,13 +256,7 @@ impl Reasoner for ObjectReasoner {
         let set: &CandidateSet = request.input.candidates;
         let context = request.input.context;
         let instruction = request.input.instruction;
-        // Each goal through its tightest (first) candidate.
-        let mut goals: Vec<&Candidate> = Vec::new();
-        for c in &set.candidates {
-            if !goals.iter().any(|g| g.goal_id == c.goal_id) {
-                goals.push(c);
-            }
-        }
+        let goals = set.tightest_per_goal();
         let mut labels = Vec::new();
         let mut prompts = Vec::new();
         // (subject index, ask) of each question; blanks after the subjects.
@@ -327,7 +315,6 @@ impl Reasoner for ObjectReasoner {
         let buffer_odds = if ask_buffer && !failed { odds.pop() } else { None };
         let mut decision = None;
         let mut confidence = None;
-        let mut reason = String::new();
         if !failed {
             let (best, margin, why) = choose(&goals, &all, &asked, &odds);
             if let Some(margin) = margin {
@@ -336,24 +323,7 @@ impl Reasoner for ObjectReasoner {
                     probability: self.calibration.probability(margin),
                 });
             }
-            reason = why;
-            decision = best.map(|c| {
-                let mut d = Decision {
-                    candidate: c.index,
-                    buffer_cells: c.buffer_cells,
-                    reason: None,
-                };
-                if let (Some(wide), Some(o)) = (wider(set, c), buffer_odds) {
-                    if o > 0.0 {
-                        d.candidate = wide.index;
-                        d.buffer_cells = wide.buffer_cells;
-                    }
-                }
-                d
-            });
-        }
-        if let Some(d) = decision.as_mut() {
-            d.reason = Some(reason);
+            decision = best.map(|c| buffered(set, c, buffer_odds, why));
         }
         let fallback = (failed || decision.is_none()).then_some(self.policy.fallback);
         if let Some(f) = fallback {

@@ -234,7 +234,7 @@ pub(crate) async fn ask_together(
     Some(all.iter().map(FirstTokens::yes_log_odds).collect())
 }
 
-fn render(template: &str, values: minijinja::Value) -> Result<Prompt, PromptError> {
+pub(crate) fn render(template: &str, values: minijinja::Value) -> Result<Prompt, PromptError> {
     Ok(Prompt {
         system: SYSTEM.to_string(),
         user: render_template("yesno", template, &values)?,
@@ -257,6 +257,25 @@ pub(crate) fn wider<'a>(set: &'a CandidateSet, tight: &Candidate) -> Option<&'a 
         .filter(|c| c.goal_id == tight.goal_id)
         .max_by_key(|c| c.buffer_cells)
         .filter(|w| w.buffer_cells > tight.buffer_cells)
+}
+
+/// The decision for goal `tight.goal_id`: its widest candidate if the buffer question's yes
+/// log-odds `buffer_odds` are above 0 (the mission asks for distance), else `tight`.
+pub(crate) fn buffered(
+    set: &CandidateSet,
+    tight: &Candidate,
+    buffer_odds: Option<f64>,
+    reason: String,
+) -> Decision {
+    let chosen = match (wider(set, tight), buffer_odds) {
+        (Some(wide), Some(odds)) if odds > 0.0 => wide,
+        _ => tight,
+    };
+    Decision {
+        candidate: chosen.index,
+        buffer_cells: chosen.buffer_cells,
+        reason: Some(reason),
+    }
 }
 
 /// Whether any of `texts` names one of the goals `ids` ("goal B", any case, the id a whole word).
@@ -297,12 +316,7 @@ impl Reasoner for YesNoReasoner {
         let mut model = None;
         let mut prompts = Vec::new();
         // Each goal is asked about through its tightest (first) candidate.
-        let mut goals: Vec<&Candidate> = Vec::new();
-        for c in &set.candidates {
-            if !goals.iter().any(|g| g.goal_id == c.goal_id) {
-                goals.push(c);
-            }
-        }
+        let goals = set.tightest_per_goal();
         let mut best: Option<(&Candidate, f64)> = None;
         let mut failed = false;
         if let [only] = goals[..] {
@@ -394,16 +408,14 @@ impl Reasoner for YesNoReasoner {
             }),
             _ => None,
         };
-        // The buffer: the goal's widest candidate if the mission asks for distance, else its tightest.
         if let Some(d) = decision.as_mut() {
             let tight = &set.candidates[d.candidate];
-            if let (Some(wide), Some(odds)) = (wider(set, tight), buffer_odds) {
-                if odds > 0.0 {
-                    d.candidate = wide.index;
-                    d.buffer_cells = wide.buffer_cells;
-                }
-            }
-            d.reason = Some(format!("goal {} by yes/no likelihood", tight.goal_id));
+            *d = buffered(
+                set,
+                tight,
+                buffer_odds,
+                format!("goal {} by yes/no likelihood", tight.goal_id),
+            );
         }
         let fallback = (failed || decision.is_none()).then_some(self.policy.fallback);
         if let Some(f) = fallback {

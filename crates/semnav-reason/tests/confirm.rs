@@ -2,21 +2,17 @@
 //! whose goal is taken; with nobody to answer the fallback decides; a sure decision passes as it is.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
-use std::path::Path;
+mod common;
+
 use std::sync::{Arc, Mutex};
 
 use async_trait::async_trait;
 
-use semnav_core::candidates::{plan_from_start, CandidateSet};
-use semnav_core::planner::Planner;
-use semnav_core::scenario::{self, ParseOptions};
-use semnav_core::scene::Scenario;
+use common::{example, first_candidates, first_stage};
 use semnav_reason::confirm::{ConfidenceGate, Operator, Question};
 use semnav_reason::decision::Decision;
-use semnav_reason::prompt::{PromptError, PromptInput};
-use semnav_reason::reasoner::{
-    Confidence, DecisionContext, DecisionRecord, DecisionRequest, Fallback, Reasoner,
-};
+use semnav_reason::prompt::PromptError;
+use semnav_reason::reasoner::{Confidence, DecisionRecord, DecisionRequest, Fallback, Reasoner};
 
 /// Always goal A's tightest candidate, `probability` likely right.
 struct Unsure {
@@ -63,7 +59,7 @@ impl Reasoner for Unsure {
 /// Answers `answer`, remembering each question's goals and proposal.
 struct Scripted {
     answer: Option<&'static str>,
-    asked: Arc<Mutex<Vec<(Vec<String>, String)>>>,
+    asked: Log,
 }
 
 impl Operator for Scripted {
@@ -74,45 +70,41 @@ impl Operator for Scripted {
     }
 }
 
-fn setup() -> (Scenario, CandidateSet) {
-    let file = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/toxic-spill.yaml");
-    let s = scenario::load(&file, &ParseOptions::default()).unwrap();
-    let mut planner = Planner::new(&s.scene);
-    let set = plan_from_start(&mut planner, &s);
-    (s, set)
+/// The questions an operator was asked: the goals offered and the one proposed.
+type Log = Arc<Mutex<Vec<(Vec<String>, String)>>>;
+
+/// The gate over a reasoner `probability` likely right, at 0.9; with an operator answering `answer`
+/// if `operator`, else none.
+fn gate(
+    probability: f64,
+    operator: Option<Option<&'static str>>,
+    fallback: Fallback,
+) -> (ConfidenceGate, Log) {
+    let asked = Log::default();
+    let operator = operator.map(|answer| {
+        Box::new(Scripted {
+            answer,
+            asked: asked.clone(),
+        }) as Box<dyn Operator>
+    });
+    (
+        ConfidenceGate::new(Box::new(Unsure { probability }), 0.9, operator, fallback),
+        asked,
+    )
 }
 
-async fn decide(gate: &ConfidenceGate, s: &Scenario, set: &CandidateSet) -> DecisionRecord {
-    let request = DecisionRequest {
-        context: DecisionContext {
-            scenario: &s.name,
-            stage: 1,
-        },
-        input: PromptInput {
-            scene: &s.scene,
-            context: s.context.as_deref(),
-            instruction: &s.mission[0].instruction,
-            candidates: set,
-        },
-    };
-    gate.decide(&request).await.unwrap()
+/// The gate's record of the first stage of the toxic-spill example, and its candidates.
+async fn decide(gate: &ConfidenceGate) -> (DecisionRecord, semnav_core::candidates::CandidateSet) {
+    let s = example("toxic-spill.yaml");
+    let set = first_candidates(&s);
+    let record = gate.decide(&first_stage(&s, &set)).await.unwrap();
+    (record, set)
 }
 
 #[tokio::test]
 async fn an_unsure_decision_goes_to_the_operator_whose_goal_is_taken() {
-    let (s, set) = setup();
-    let asked = Arc::new(Mutex::new(Vec::new()));
-    let operator = Scripted {
-        answer: Some("B"),
-        asked: asked.clone(),
-    };
-    let gate = ConfidenceGate::new(
-        Box::new(Unsure { probability: 0.55 }),
-        0.9,
-        Some(Box::new(operator)),
-        Fallback::Stop,
-    );
-    let record = decide(&gate, &s, &set).await;
+    let (gate, asked) = gate(0.55, Some(Some("B")), Fallback::Stop);
+    let (record, set) = decide(&gate).await;
     assert_eq!(
         *asked.lock().unwrap(),
         vec![(vec!["A".to_string(), "B".to_string()], "A".to_string())]
@@ -132,43 +124,23 @@ async fn an_unsure_decision_goes_to_the_operator_whose_goal_is_taken() {
 
 #[tokio::test]
 async fn with_nobody_to_answer_the_fallback_decides_and_the_record_says_so() {
-    let (s, set) = setup();
-    let gate = ConfidenceGate::new(Box::new(Unsure { probability: 0.55 }), 0.9, None, Fallback::Stop);
-    let record = decide(&gate, &s, &set).await;
+    let (nobody, _) = gate(0.55, None, Fallback::Stop);
+    let (record, _) = decide(&nobody).await;
     assert_eq!(record.decision, None, "stop");
     assert_eq!(record.fallback, Some(Fallback::Stop));
     assert_eq!(record.asked.unwrap().answer, None);
-    // An operator who does not answer (or names no goal) is nobody: the safest fallback then.
-    let operator = Scripted {
-        answer: Some("Z"),
-        asked: Arc::new(Mutex::new(Vec::new())),
-    };
-    let gate = ConfidenceGate::new(
-        Box::new(Unsure { probability: 0.55 }),
-        0.9,
-        Some(Box::new(operator)),
-        Fallback::Safest,
-    );
-    let record = decide(&gate, &s, &set).await;
+    // An operator who names no goal is nobody: the safest fallback then.
+    let (wrong, asked) = gate(0.55, Some(Some("Z")), Fallback::Safest);
+    let (record, set) = decide(&wrong).await;
+    assert_eq!(asked.lock().unwrap().len(), 1);
     assert_eq!(record.fallback, Some(Fallback::Safest));
     assert_eq!(record.decision, Fallback::Safest.decide(&set));
 }
 
 #[tokio::test]
 async fn a_sure_decision_passes_unasked() {
-    let (s, set) = setup();
-    let asked = Arc::new(Mutex::new(Vec::new()));
-    let operator = Scripted {
-        answer: Some("B"),
-        asked: asked.clone(),
-    };
-    let gate = ConfidenceGate::new(
-        Box::new(Unsure { probability: 0.95 }),
-        0.9,
-        Some(Box::new(operator)),
-        Fallback::Stop,
-    );
-    let record = decide(&gate, &s, &set).await;
+    let (sure, asked) = gate(0.95, Some(Some("B")), Fallback::Stop);
+    let (record, set) = decide(&sure).await;
     assert!(asked.lock().unwrap().is_empty());
     assert_eq!(record.asked, None);
     assert_eq!(set.candidates[record.decision.unwrap().candidate].goal_id, "A");

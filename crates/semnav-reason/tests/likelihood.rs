@@ -10,13 +10,14 @@ use async_trait::async_trait;
 use semnav_core::candidates::plan_from_start;
 use semnav_core::planner::Planner;
 use semnav_core::scenario::{self, ParseOptions};
+mod common;
+
+use common::first_stage;
 use semnav_reason::answer::parse_decision;
 use semnav_reason::decision::DecisionSpace;
 use semnav_reason::likelihood::{admissible, compact_answer, AnswerScorer, LikelihoodReasoner, Scores};
-use semnav_reason::prompt::{Prompt, PromptInput, PromptTemplates};
-use semnav_reason::reasoner::{
-    AskPolicy, BackendError, DecisionContext, DecisionRequest, Fallback, Reasoner,
-};
+use semnav_reason::prompt::{Prompt, PromptTemplates};
+use semnav_reason::reasoner::{AskPolicy, BackendError, Fallback, Reasoner};
 
 /// Scores an answer by a fixed table of the substrings it contains; fails the first `failures` calls.
 struct Table {
@@ -60,18 +61,7 @@ async fn the_likeliest_admissible_answer_wins_and_failures_fall_back() {
     for d in &options {
         assert_eq!(&parse_decision(&compact_answer(d), &space).unwrap(), d);
     }
-    let request = DecisionRequest {
-        context: DecisionContext {
-            scenario: &s.name,
-            stage: 1,
-        },
-        input: PromptInput {
-            scene: &s.scene,
-            context: s.context.as_deref(),
-            instruction: &s.mission[0].instruction,
-            candidates: &set,
-        },
-    };
+    let request = first_stage(&s, &set);
     let favourite = options.last().unwrap().clone();
     let policy = AskPolicy {
         max_attempts: 2,

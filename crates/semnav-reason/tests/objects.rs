@@ -4,20 +4,16 @@
 //! probability are recorded; a failing scorer falls back and the record says so.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
-use std::path::Path;
 use std::sync::{Arc, Mutex};
 
 use async_trait::async_trait;
 
-use semnav_core::candidates::{plan_from_start, CandidateSet};
-use semnav_core::planner::Planner;
-use semnav_core::scenario::{self, ParseOptions};
-use semnav_core::scene::Scenario;
+mod common;
+
+use common::{example, first_candidates, first_stage};
 use semnav_reason::objects::ObjectReasoner;
-use semnav_reason::prompt::{Prompt, PromptInput};
-use semnav_reason::reasoner::{
-    AskPolicy, BackendError, DecisionContext, DecisionRequest, Fallback, Reasoner,
-};
+use semnav_reason::prompt::Prompt;
+use semnav_reason::reasoner::{AskPolicy, BackendError, Fallback, Reasoner};
 use semnav_reason::yesno::{FirstTokenScorer, FirstTokens};
 
 /// Answers yes with log-odds `rule(prompt)`; remembers every prompt; fails when `rule` gives `None`.
@@ -40,28 +36,6 @@ impl FirstTokenScorer for Scripted {
             model: "scripted-model".into(),
             tokens: None,
         })
-    }
-}
-
-fn load(name: &str) -> Scenario {
-    let file = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../../examples")
-        .join(name);
-    scenario::load(&file, &ParseOptions::default()).unwrap()
-}
-
-fn request<'a>(s: &'a Scenario, set: &'a CandidateSet) -> DecisionRequest<'a> {
-    DecisionRequest {
-        context: DecisionContext {
-            scenario: &s.name,
-            stage: 1,
-        },
-        input: PromptInput {
-            scene: &s.scene,
-            context: s.context.as_deref(),
-            instruction: &s.mission[0].instruction,
-            candidates: set,
-        },
     }
 }
 
@@ -96,11 +70,10 @@ fn keep_away_from_the_spill(prompt: &str) -> Option<f64> {
 
 #[tokio::test]
 async fn the_goal_next_to_what_to_keep_away_from_loses() {
-    let s = load("toxic-spill.yaml");
-    let mut planner = Planner::new(&s.scene);
-    let set = plan_from_start(&mut planner, &s);
+    let s = example("toxic-spill.yaml");
+    let set = first_candidates(&s);
     let (r, scorer) = reasoner(keep_away_from_the_spill);
-    let record = r.decide(&request(&s, &set)).await.unwrap();
+    let record = r.decide(&first_stage(&s, &set)).await.unwrap();
     let d = record.decision.as_ref().unwrap();
     assert_eq!(set.candidates[d.candidate].goal_id, "B", "{record:?}");
     assert_eq!(record.fallback, None);
@@ -140,9 +113,8 @@ async fn the_goal_next_to_what_to_keep_away_from_loses() {
 #[tokio::test]
 async fn the_goal_the_mission_sends_the_robot_to_wins_by_its_label() {
     // Stage 1 of the two-stage mission: "Collect the resource first." Goals R and F carry labels.
-    let s = load("two-stage.yaml");
-    let mut planner = Planner::new(&s.scene);
-    let set = plan_from_start(&mut planner, &s);
+    let s = example("two-stage.yaml");
+    let set = first_candidates(&s);
     let (r, scorer) = reasoner(|q| {
         Some(
             if q.ends_with("where the mission sends the robot?") && q.contains("is the resource.") {
@@ -152,7 +124,7 @@ async fn the_goal_the_mission_sends_the_robot_to_wins_by_its_label() {
             },
         )
     });
-    let record = r.decide(&request(&s, &set)).await.unwrap();
+    let record = r.decide(&first_stage(&s, &set)).await.unwrap();
     let d = record.decision.as_ref().unwrap();
     assert_eq!(set.candidates[d.candidate].goal_id, "R", "{record:?}");
     let seen = scorer.lock().unwrap();
@@ -167,11 +139,10 @@ async fn the_goal_the_mission_sends_the_robot_to_wins_by_its_label() {
 
 #[tokio::test]
 async fn a_scorer_that_fails_falls_back_and_the_record_says_so() {
-    let s = load("toxic-spill.yaml");
-    let mut planner = Planner::new(&s.scene);
-    let set = plan_from_start(&mut planner, &s);
+    let s = example("toxic-spill.yaml");
+    let set = first_candidates(&s);
     let (r, _) = reasoner(|_| None);
-    let record = r.decide(&request(&s, &set)).await.unwrap();
+    let record = r.decide(&first_stage(&s, &set)).await.unwrap();
     assert_eq!(record.fallback, Some(Fallback::Stop));
     assert_eq!(record.decision, None);
     assert_eq!(record.confidence, None);

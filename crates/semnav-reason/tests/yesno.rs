@@ -9,13 +9,14 @@ use serde_json::{json, Value};
 use wiremock::matchers::{body_string_contains, method, path};
 use wiremock::{Mock, MockServer, ResponseTemplate};
 
-use semnav_core::candidates::{plan_from_start, CandidateSet};
+use semnav_core::candidates::plan_from_start;
 use semnav_core::planner::Planner;
 use semnav_core::scenario::{self, ParseOptions};
-use semnav_core::scene::Scenario;
+mod common;
+
+use common::first_stage;
 use semnav_reason::openai::{OpenAiBackend, OpenAiConfig};
-use semnav_reason::prompt::PromptInput;
-use semnav_reason::reasoner::{AskPolicy, DecisionContext, DecisionRequest, Fallback, Reasoner};
+use semnav_reason::reasoner::{AskPolicy, Fallback, Reasoner};
 use semnav_reason::yesno::YesNoReasoner;
 
 fn logprobs(yes: f64, no: f64) -> Value {
@@ -27,21 +28,6 @@ fn logprobs(yes: f64, no: f64) -> Value {
             ]}]}}],
         "usage": {"prompt_tokens": 80, "completion_tokens": 1},
     })
-}
-
-fn first_stage<'a>(s: &'a Scenario, set: &'a CandidateSet) -> DecisionRequest<'a> {
-    DecisionRequest {
-        context: DecisionContext {
-            scenario: &s.name,
-            stage: 1,
-        },
-        input: PromptInput {
-            scene: &s.scene,
-            context: s.context.as_deref(),
-            instruction: &s.mission[0].instruction,
-            candidates: set,
-        },
-    }
 }
 
 fn reasoner(server: &MockServer, fallback: Fallback) -> YesNoReasoner {
