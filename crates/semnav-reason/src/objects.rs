@@ -35,23 +35,54 @@ pub const TEMPLATE: &str = include_str!("../templates/objects.j2");
 /// Questions decoded together in one call at most (the embedded model's sequence limit).
 const MAX_TOGETHER: usize = 16;
 
-/// The two questions about an obstacle.
-const OBSTACLE_QUESTIONS: [(Ask, &str); 2] = [
-    (Ask::KeepAway, "Should the robot keep away from it?"),
-    (
-        Ask::SentTo,
-        "Is the goal next to it where the mission sends the robot?",
-    ),
-];
-/// The two questions about a goal's label.
-const GOAL_QUESTIONS: [(Ask, &str); 2] = [
-    (Ask::KeepAway, "Should the robot keep away from it?"),
-    (Ask::SentTo, "Is it where the mission sends the robot?"),
-];
+/// How the object reasoner words its questions. `{it}` in an ending is the subject: "it", or with
+/// [`ObjectWording::name_in_question`] the subject's name ("the wasp nest", "the round obstacle").
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct ObjectWording {
+    /// Say where in the arena a labelled obstacle is (an unlabelled one is always placed: a context may
+    /// name it by where it is).
+    pub place_of_labelled: bool,
+    /// Name the subject in the question instead of "it".
+    pub name_in_question: bool,
+    /// The questions about an obstacle.
+    pub obstacle: [(Ask, &'static str); 2],
+    /// The questions about a goal's label.
+    pub goal: [(Ask, &'static str); 2],
+    /// A question about the mission alone, whose yes means it is about staying away from something:
+    /// its probability weighs the keep-away answers against the sent-to ones (without it, equally).
+    pub mission_avoids: Option<&'static str>,
+}
+
+impl ObjectWording {
+    /// The wording `local-objects` asks with.
+    pub const DEFAULT: ObjectWording = ObjectWording {
+        place_of_labelled: true,
+        name_in_question: false,
+        obstacle: [
+            (Ask::KeepAway, "Should the robot keep away from {it}?"),
+            (
+                Ask::SentTo,
+                "Is the goal next to {it} where the mission sends the robot?",
+            ),
+        ],
+        goal: [
+            (Ask::KeepAway, "Should the robot keep away from {it}?"),
+            (Ask::SentTo, "Is {it} where the mission sends the robot?"),
+        ],
+        mission_avoids: None,
+    };
+
+    fn questions(&self, kind: SubjectKind) -> &[(Ask, &'static str); 2] {
+        match kind {
+            SubjectKind::Obstacle => &self.obstacle,
+            SubjectKind::Goal => &self.goal,
+        }
+    }
+}
 
 /// What a question asks of its subject.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum Ask {
+pub enum Ask {
     /// Should the robot keep away from it? Counts against its goal.
     KeepAway,
     /// Is it (the goal next to it) where the mission sends the robot? Counts for its goal.
@@ -91,6 +122,15 @@ impl MarginCalibration {
     }
 }
 
+/// What a subject is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum SubjectKind {
+    /// An obstacle next to a goal.
+    Obstacle,
+    /// A goal's label.
+    Goal,
+}
+
 /// A thing a question is about.
 #[derive(Debug, Clone, PartialEq)]
 struct Subject {
@@ -98,10 +138,12 @@ struct Subject {
     name: String,
     /// The sentence that introduces it.
     sentence: String,
+    /// What a question naming it calls it: "the wasp nest".
+    noun: String,
     /// The goals (indices) it counts for.
     goals: Vec<usize>,
-    /// Obstacle or goal-label questions.
-    questions: &'static [(Ask, &'static str); 2],
+    /// Obstacle or goal label.
+    kind: SubjectKind,
 }
 
 /// The object reasoner.
@@ -109,18 +151,26 @@ pub struct ObjectReasoner {
     name: String,
     scorer: Box<dyn FirstTokenScorer>,
     policy: AskPolicy,
+    wording: ObjectWording,
     calibration: MarginCalibration,
 }
 
 impl ObjectReasoner {
-    /// A reasoner called `name` asking `scorer`, with the default margin calibration.
+    /// A reasoner called `name` asking `scorer`, with the default wording and margin calibration.
     pub fn new(name: &str, scorer: Box<dyn FirstTokenScorer>, policy: AskPolicy) -> Self {
         ObjectReasoner {
             name: name.to_string(),
             scorer,
             policy,
+            wording: ObjectWording::DEFAULT,
             calibration: MarginCalibration::DEFAULT,
         }
+    }
+
+    /// The same, asking in `wording` (for measuring wordings on the development split).
+    pub fn with_wording(mut self, wording: ObjectWording) -> Self {
+        self.wording = wording;
+        self
     }
 }
 
@@ -156,12 +206,14 @@ fn place_words(scene: &Scene, x_m: f64, y_m: f64) -> String {
     format!("{row} {column}")
 }
 
-/// An obstacle as the questions introduce it: its label if it has one, else its outline and size;
-/// always where it is. "a wasp nest in the upper right of the arena", "a round obstacle 8 cm across in
-/// the lower right of the arena".
-fn obstacle_words(scene: &Scene, o: &NearbyObstacle) -> String {
+/// An obstacle as the questions introduce it, and what a question naming it calls it: its label if it
+/// has one, else its outline and size, and where it is (for a labelled one only if `place_of_labelled`).
+/// ("a wasp nest in the upper right of the arena", "the wasp nest"; "a round obstacle 8 cm across in
+/// the lower right of the arena", "the round obstacle").
+fn obstacle_words(scene: &Scene, o: &NearbyObstacle, place_of_labelled: bool) -> (String, String) {
     let place = scene
         .obstacle(&o.id)
+        .filter(|_| o.label.is_none() || place_of_labelled)
         .map(|ob| {
             let b = ob.shape.aabb();
             let c = (b.min.plus(b.max)).scale(0.5);
@@ -169,7 +221,10 @@ fn obstacle_words(scene: &Scene, o: &NearbyObstacle) -> String {
         })
         .unwrap_or_default();
     match &o.label {
-        Some(label) => format!("{} {label}{place}", article(label)),
+        Some(label) => (
+            format!("{} {label}{place}", article(label)),
+            format!("the {label}"),
+        ),
         None => {
             let size = if o.shape == "circle" {
                 format!("{:.0} cm across", o.size_m[0] * 100.0)
@@ -177,33 +232,41 @@ fn obstacle_words(scene: &Scene, o: &NearbyObstacle) -> String {
                 format!("{:.0} x {:.0} cm", o.size_m[0] * 100.0, o.size_m[1] * 100.0)
             };
             let outline = outline_words(o);
-            format!("{} {outline} obstacle {size}{place}", article(outline))
+            (
+                format!("{} {outline} obstacle {size}{place}", article(outline)),
+                format!("the {outline} obstacle"),
+            )
         }
     }
 }
 
 /// The things next to the goals (each goal through its tightest candidate) and the goals' labels.
-fn subjects(scene: &Scene, goals: &[&Candidate]) -> Vec<Subject> {
+fn subjects(scene: &Scene, goals: &[&Candidate], wording: &ObjectWording) -> Vec<Subject> {
     let mut out: Vec<Subject> = Vec::new();
     for (g, c) in goals.iter().enumerate() {
         if let Some(label) = &c.goal_label {
             out.push(Subject {
                 name: format!("goal {}'s label", c.goal_id),
                 sentence: format!("One of the goals is the {label}."),
+                noun: format!("the {label}"),
                 goals: vec![g],
-                questions: &GOAL_QUESTIONS,
+                kind: SubjectKind::Goal,
             });
         }
         for o in &c.metrics.obstacles_near_goal {
             let name = format!("obstacle {}", o.id);
             match out.iter_mut().find(|s| s.name == name) {
                 Some(s) => s.goals.push(g),
-                None => out.push(Subject {
-                    name,
-                    sentence: format!("Next to one of the goals there is {}.", obstacle_words(scene, o)),
-                    goals: vec![g],
-                    questions: &OBSTACLE_QUESTIONS,
-                }),
+                None => {
+                    let (words, noun) = obstacle_words(scene, o, wording.place_of_labelled);
+                    out.push(Subject {
+                        name,
+                        sentence: format!("Next to one of the goals there is {words}."),
+                        noun,
+                        goals: vec![g],
+                        kind: SubjectKind::Obstacle,
+                    })
+                }
             }
         }
     }
@@ -216,14 +279,16 @@ fn blanks() -> [Subject; 2] {
         Subject {
             name: "a plain obstacle".into(),
             sentence: "Next to one of the goals there is an obstacle.".into(),
+            noun: "the obstacle".into(),
             goals: Vec::new(),
-            questions: &OBSTACLE_QUESTIONS,
+            kind: SubjectKind::Obstacle,
         },
         Subject {
             name: "a plain goal".into(),
             sentence: "One of the goals is a place.".into(),
+            noun: "the place".into(),
             goals: Vec::new(),
-            questions: &GOAL_QUESTIONS,
+            kind: SubjectKind::Goal,
         },
     ]
 }
@@ -262,7 +327,7 @@ impl Reasoner for ObjectReasoner {
         // (subject index, ask) of each question; blanks after the subjects.
         let mut asked: Vec<(usize, Ask)> = Vec::new();
         let things = if goals.len() > 1 {
-            subjects(request.input.scene, &goals)
+            subjects(request.input.scene, &goals, &self.wording)
         } else {
             Vec::new()
         };
@@ -271,11 +336,17 @@ impl Reasoner for ObjectReasoner {
         all.extend(
             blanks()
                 .into_iter()
-                .filter(|b| things.iter().any(|t| t.questions == b.questions)),
+                .filter(|b| things.iter().any(|t| t.kind == b.kind)),
         );
         for (k, s) in all.iter().enumerate() {
-            for (ask, ending) in s.questions {
-                prompts.push(question(context, instruction, &s.sentence, ending)?);
+            for (ask, ending) in self.wording.questions(s.kind) {
+                let it = if self.wording.name_in_question {
+                    s.noun.as_str()
+                } else {
+                    "it"
+                };
+                let ending = ending.replace("{it}", it);
+                prompts.push(question(context, instruction, &s.sentence, &ending)?);
                 labels.push(format!(
                     "{} [{}]: {}",
                     s.name,
@@ -284,6 +355,11 @@ impl Reasoner for ObjectReasoner {
                 ));
                 asked.push((k, *ask));
             }
+        }
+        let ask_mission = self.wording.mission_avoids.filter(|_| !things.is_empty());
+        if let Some(q) = ask_mission {
+            prompts.push(question(context, instruction, "", q)?);
+            labels.push("the mission []: avoids".to_string());
         }
         let ask_buffer = goals.iter().any(|g| wider(set, g).is_some());
         if ask_buffer {
@@ -313,10 +389,17 @@ impl Reasoner for ObjectReasoner {
             }
         }
         let buffer_odds = if ask_buffer && !failed { odds.pop() } else { None };
+        let avoids_odds = if ask_mission.is_some() && !failed {
+            odds.pop()
+        } else {
+            None
+        };
         let mut decision = None;
         let mut confidence = None;
         if !failed {
-            let (best, margin, why) = choose(&goals, &all, &asked, &odds);
+            // How much the mission is about staying away: the keep-away answers' weight.
+            let avoid_weight = avoids_odds.map_or(0.5, |o| 1.0 / (1.0 + (-o).exp()));
+            let (best, margin, why) = choose(&goals, &all, &asked, &odds, avoid_weight);
             if let Some(margin) = margin {
                 confidence = Some(Confidence {
                     margin_nat: margin,
@@ -366,34 +449,34 @@ fn goal_ids(goals: &[&Candidate], indices: &[usize]) -> String {
 }
 
 /// The best goal's tightest candidate, its margin over the runner-up (with two goals or more), and
-/// why, from each question's yes log-odds.
+/// why, from each question's yes log-odds, keep-away answers weighed by `2 avoid_weight` and sent-to
+/// ones by `2 (1 - avoid_weight)` (both 1 when the mission's kind is not asked).
 fn choose<'a>(
     goals: &[&'a Candidate],
     subjects: &[Subject],
     asked: &[(usize, Ask)],
     odds: &[f64],
+    avoid_weight: f64,
 ) -> (Option<&'a Candidate>, Option<f64>, String) {
     if let [only] = goals {
         return (Some(only), None, format!("goal {}: the only goal", only.goal_id));
     }
     // The calibration of each (kind of subject, question): the blank subject's log-odds.
-    let blank = |questions: &[(Ask, &str); 2], ask: Ask| {
+    let blank = |kind: SubjectKind, ask: Ask| {
         asked
             .iter()
             .zip(odds)
-            .find(|((k, a), _)| {
-                subjects[*k].goals.is_empty() && *a == ask && subjects[*k].questions == questions
-            })
+            .find(|((k, a), _)| subjects[*k].goals.is_empty() && *a == ask && subjects[*k].kind == kind)
             .map_or(0.0, |(_, o)| *o)
     };
     let mut scores = vec![0.0; goals.len()];
     let mut why: Vec<Vec<String>> = vec![Vec::new(); goals.len()];
     for ((k, ask), o) in asked.iter().zip(odds) {
         let s = &subjects[*k];
-        let calibrated = o - blank(s.questions, *ask);
+        let calibrated = o - blank(s.kind, *ask);
         let signed = match ask {
-            Ask::SentTo => calibrated,
-            Ask::KeepAway => -calibrated,
+            Ask::SentTo => 2.0 * (1.0 - avoid_weight) * calibrated,
+            Ask::KeepAway => -2.0 * avoid_weight * calibrated,
         };
         for &g in &s.goals {
             scores[g] += signed;
