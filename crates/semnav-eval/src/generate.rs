@@ -5,10 +5,9 @@
 //! 0 and 10 cells, and is checked before it is returned: it parses back through the scenario validator,
 //! every expected goal is reachable, and so is the wrong choice (so the choice is real), and no planned
 //! path is refused by the collision check the mission runs before it executes one (so a trial fails
-//! only by what was chosen; until 2026-12-17 a goal whose box stood within the footprint of it could be
-//! expected, and every path to it was refused). A layout that fails is redrawn from the same stream;
-//! the name says the family, the variant and the index (`toxic-description-0007`, `course-3-0002`),
-//! and `(family, index, seed)` always gives the same file.
+//! only by what was chosen, never because a goal's box stands within the footprint of it). A layout that
+//! fails is redrawn from the same stream; the name says the family, the variant and the index
+//! (`toxic-description-0007`, `course-3-0002`), and `(family, index, seed)` always gives the same file.
 //!
 //! - `courses`: one, two or three obstacles between start and goal (the third a winding path).
 //! - `toxic`, `battery`, `crowded`: two goals, placements varied (either may be the nearer), the cue

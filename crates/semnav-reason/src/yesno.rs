@@ -4,47 +4,23 @@
 //! (only existing candidates can come out), and questions about one goal at a time cannot favour a list
 //! position.
 //!
-//! Each goal is asked three questions. One has the goal last, next to the question: "does going to
-//! this goal satisfy the mission?"; it finds the goal by its label. The other two have what the robot
-//! knows last: "Mission: ... Next to this goal there is ... What the robot knows: ... Given what the
-//! robot knows, can the robot do what the mission asks at this goal?" and the same ending "... does
-//! going to this goal satisfy the mission?"; they find the goal a description points to ("the charging
-//! station is the goal with a round obstacle"), which the first misses. Those two differ only in their
-//! last words, so the second costs a dozen tokens more per goal when they are decoded together. A
-//! goal's score is the sum of the three yes log-odds. Measured with Qwen2.5-Coder-1.5B through
-//! llama-cpp-python on 180 generated scenarios (`scripts/yesno-lab`, seed 7; toxic, battery, crowded;
-//! 30 labelled and 30 described each), with goals named by letter: the first alone 151/180 (described
-//! toxic 19/30, described battery 13/30), the can-do question alone 163/180 (labelled toxic 21/30), the
-//! satisfy question with what the robot knows last alone 164/180 (labelled toxic 18/30); the first two
-//! summed (the reasoner until 2026-12-15) 177/180, median margin between the right goal's score and the
-//! other's 0.32 nat; all three 179/180, median margin 0.53 nat. Not kept: a negated twin of the first
-//! ("... go against the mission?", counted negatively; its answers did not tell the right goal from the
-//! wrong one, mean yes log-odds 0.562 on both); the can-do question with what the robot knows said
-//! first (146/180 with the first); the two satisfy questions without it (162/180); six orderings and
-//! eight wordings of the can-do question (132-154/180 with the first).
+//! Each goal is asked three questions; its score is the sum of their yes log-odds. One has the goal
+//! last, next to the question ("does going to this goal satisfy the mission?"): it finds a goal by its
+//! label. Two have what the robot knows last ("Given what the robot knows, can the robot do what the
+//! mission asks at this goal?" and the same ending "... does going to this goal satisfy the mission?"):
+//! they find the goal a description points to, which the first misses. Those two differ only in their
+//! last words, so the second costs a dozen tokens more per goal when they are decoded together.
 //!
 //! A goal is "this goal", not "goal B", unless a goal has a label or the mission names a goal by its
-//! id: then every goal is named by its id ("Goal B is the charging dock. Next to goal B there is ...").
-//! A letter pulls the model: on the lab's 180 scenarios, fitting the difference between the two goals'
-//! yes log-odds to which goal was right, the can-do question leaned to B by 0.06-0.12 nat in five of
-//! the six families and variants, the satisfy questions mostly to A, by up to 0.18 nat; the signal was
-//! 0.03-0.17 nat on labelled toxic and described battery, and the failures of an evaluation run (seed
-//! 4) all went the way of the lean. With "this goal" the questions about two goals differ only in what
-//! they say of each. Same lab, AVX2 machine, lettered against unnamed where no goal has a label:
-//! described battery 29/30 against 30/30 (median margin 0.31 against 0.49 nat), labelled toxic 29/30
-//! both (0.34, 0.36), described toxic 30/30 both (0.59, 0.82), crowded 60/60 both; overall 178/180
-//! against 179/180, margins under 0.3 nat 34 against 23. But "This goal is the charging station." lost
-//! all 30 labelled battery scenarios (and "It is the charging station." 29), so a label keeps its
-//! lettered sentence.
+//! id: a letter pulls a small model, and unnamed, the questions about two goals differ only in what they
+//! say of each. A label is a sentence of its own naming the goal ("Goal B is the charging dock."), and
+//! then every goal is named by its id.
 //!
-//! The buffer question asks only whether the mission asks for distance from obstacles: 21/21 on
-//! sequential second stages, where a question about the path's clearance and extra length was answered
-//! yes every time (11/21). It does not depend on the goal, so it is asked with the goal questions
-//! whenever some goal has a wider candidate than its tightest, and its answer applies to the winner's.
-//!
-//! The questions are compact: no "Answer yes or no." (the system message says it); the first and the
-//! buffer question open with what the robot knows and the mission, the other two with the mission. A goal's
-//! label is a sentence of its own ("Goal B is the charging dock.").
+//! The buffer question asks only whether the mission asks for distance from obstacles. It does not
+//! depend on the goal, so it is asked with the goal questions whenever some goal has a wider candidate
+//! than its tightest, and its answer applies to the winner's. The questions are compact: no "Answer yes
+//! or no." (the system message says it). How the questions were chosen, what they scored and what was
+//! tried and not kept: `docs/yesno-reasoner.md`.
 //!
 //! Any [`FirstTokenScorer`] can answer (the OpenAI-compatible backend with `logprobs`, the embedded model
 //! of `semnav-local`). The questions of a decision go to it in one call
