@@ -65,6 +65,47 @@ fn wordings() -> Vec<(&'static str, ObjectWording)> {
                 ..base
             },
         ),
+        (
+            "hurt",
+            ObjectWording {
+                place_of_labelled: false,
+                obstacle: [
+                    (Ask::KeepAway, "Could {it} hurt the robot, or the robot harm it?"),
+                    base.obstacle[1],
+                ],
+                ..base
+            },
+        ),
+        (
+            "avoid-named",
+            ObjectWording {
+                place_of_labelled: false,
+                name_in_question: true,
+                obstacle: [
+                    (
+                        Ask::KeepAway,
+                        "Given what the robot knows, does the mission say to avoid {it}?",
+                    ),
+                    base.obstacle[1],
+                ],
+                ..base
+            },
+        ),
+        (
+            "danger-named",
+            ObjectWording {
+                place_of_labelled: false,
+                name_in_question: true,
+                obstacle: [
+                    (
+                        Ask::KeepAway,
+                        "Is {it} dangerous for the robot, or something it must not disturb?",
+                    ),
+                    base.obstacle[1],
+                ],
+                ..base
+            },
+        ),
     ]
 }
 
@@ -79,7 +120,13 @@ async fn main() {
             "--seed" => seed = args.next().unwrap().parse().unwrap(),
             "--out" => out = args.next().unwrap(),
             "--wording" => only.push(args.next().unwrap()),
-            name => families.push(Family::from_name(name).unwrap_or_else(|| panic!("no family {name}"))),
+            name => match Family::from_name(name) {
+                Some(f) => families.push(f),
+                None => {
+                    eprintln!("no family {name}");
+                    std::process::exit(2);
+                }
+            },
         }
     }
     let file = semnav_local::catalog::resolve(None).unwrap();
