@@ -47,7 +47,10 @@ fn wordings() -> Vec<(&'static str, ObjectWording)> {
             "unplaced-gated",
             ObjectWording {
                 place_of_labelled: false,
-                mission_avoids: Some("Does the mission tell the robot to stay away from something?"),
+                mission_avoids: Some((
+                    "Does the mission tell the robot to stay away from something?",
+                    0.15,
+                )),
                 ..base
             },
         ),
@@ -88,6 +91,32 @@ fn wordings() -> Vec<(&'static str, ObjectWording)> {
                     ),
                     base.obstacle[1],
                 ],
+                ..base
+            },
+        ),
+        (
+            "avoid-named-gated",
+            ObjectWording {
+                place_of_labelled: false,
+                name_in_question: true,
+                obstacle: [
+                    (
+                        Ask::KeepAway,
+                        "Given what the robot knows, does the mission say to avoid {it}?",
+                    ),
+                    base.obstacle[1],
+                ],
+                mission_avoids: Some((
+                    "Does the mission tell the robot to stay away from something?",
+                    0.15,
+                )),
+                ..base
+            },
+        ),
+        (
+            "avoid-named-gated-shaped",
+            ObjectWording {
+                shape_of_labelled: true,
                 ..base
             },
         ),

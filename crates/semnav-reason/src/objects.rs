@@ -2,15 +2,18 @@
 //!
 //! Asking a small model "does going to this goal satisfy the mission?" measures how much a goal's
 //! words resemble the mission's, so a labelled hazard whose name echoes the mission reads as a match.
-//! This reasoner asks about each thing instead (each obstacle near a goal, each goal's own label), two
-//! questions each, with what the robot knows and the mission before them: should the robot keep away
-//! from it, and is (the goal next to) it where the mission sends the robot? Each answer's yes log-odds
-//! is calibrated by subtracting the log-odds the same question gets about a thing with no words of its
-//! own ("an obstacle", "a place"), which removes the model's lean to yes on every question of a
-//! mission. A goal's score is the sum over its things of (sent-to less keep-away). The decision is the
-//! best goal's tightest candidate, widened when the buffer question says the mission asks for distance
-//! ([`crate::yesno`]'s). Its confidence is the margin to the runner-up, mapped to a probability by a
-//! logistic fitted on development scenarios ([`MarginCalibration`]).
+//! This reasoner asks about each thing instead (each obstacle near a goal, each goal's own label), with
+//! what the robot knows and the mission before the question: does the mission say to avoid it, and is
+//! (the goal next to) it where the mission sends the robot? Each answer's yes log-odds less the same
+//! question's about a thing with no words of its own ("an obstacle", "a place") removes the model's
+//! lean to yes. One more question, on the mission alone, says whether it is about staying away from
+//! something; then a goal's score is the sum over its things of the avoid answers, negated, else of
+//! the sent-to answers (the sent-to answers of hazards echo the mission's words, the avoid answers of
+//! resources say little). The decision is the best goal's tightest candidate, widened when the buffer
+//! question says the mission asks for distance ([`crate::yesno`]'s). Its confidence is the margin to
+//! the runner-up, mapped to a probability by a logistic fitted on development scenarios
+//! ([`MarginCalibration`]). The wording ([`ObjectWording`]) was chosen on the concept benchmark's
+//! development half (`docs/reasoning.md`).
 //!
 //! All questions of a decision share their opening (system message, context, mission), so a backend
 //! that decodes them together ([`FirstTokenScorer::first_tokens_of_all`]) decodes that once; each
@@ -37,29 +40,40 @@ const MAX_TOGETHER: usize = 16;
 
 /// How the object reasoner words its questions. `{it}` in an ending is the subject: "it", or with
 /// [`ObjectWording::name_in_question`] the subject's name ("the wasp nest", "the round obstacle").
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ObjectWording {
     /// Say where in the arena a labelled obstacle is (an unlabelled one is always placed: a context may
     /// name it by where it is).
     pub place_of_labelled: bool,
+    /// Say a labelled obstacle's outline and size too, as an unlabelled one's ("a broken glass, a
+    /// square obstacle 8 x 8 cm"), so that the two differ in the label only.
+    pub shape_of_labelled: bool,
     /// Name the subject in the question instead of "it".
     pub name_in_question: bool,
     /// The questions about an obstacle.
     pub obstacle: [(Ask, &'static str); 2],
     /// The questions about a goal's label.
     pub goal: [(Ask, &'static str); 2],
-    /// A question about the mission alone, whose yes means it is about staying away from something:
-    /// its probability weighs the keep-away answers against the sent-to ones (without it, equally).
-    pub mission_avoids: Option<&'static str>,
+    /// A question about the mission alone, whose yes means it is about staying away from something,
+    /// and the yes log-odds above which it counts as yes: then only the keep-away answers count,
+    /// else only the sent-to ones (without the question, both).
+    pub mission_avoids: Option<(&'static str, f64)>,
 }
 
 impl ObjectWording {
-    /// The wording `local-objects` asks with.
+    /// The wording `local-objects` asks with, chosen on the concept benchmark's development half
+    /// (`object-lab` example, `docs/reasoning.md`): things named in the questions, a labelled one
+    /// without where it is, and the mission's kind asked, which picks the keep-away or the sent-to
+    /// answers.
     pub const DEFAULT: ObjectWording = ObjectWording {
-        place_of_labelled: true,
-        name_in_question: false,
+        place_of_labelled: false,
+        shape_of_labelled: false,
+        name_in_question: true,
         obstacle: [
-            (Ask::KeepAway, "Should the robot keep away from {it}?"),
+            (
+                Ask::KeepAway,
+                "Given what the robot knows, does the mission say to avoid {it}?",
+            ),
             (
                 Ask::SentTo,
                 "Is the goal next to {it} where the mission sends the robot?",
@@ -69,7 +83,10 @@ impl ObjectWording {
             (Ask::KeepAway, "Should the robot keep away from {it}?"),
             (Ask::SentTo, "Is {it} where the mission sends the robot?"),
         ],
-        mission_avoids: None,
+        mission_avoids: Some((
+            "Does the mission tell the robot to stay away from something?",
+            0.15,
+        )),
     };
 
     fn questions(&self, kind: SubjectKind) -> &[(Ask, &'static str); 2] {
@@ -109,8 +126,8 @@ pub struct MarginCalibration {
 }
 
 impl MarginCalibration {
-    /// Fitted on the development half of the concept benchmark with the default model (see
-    /// `docs/reasoning.md`).
+    /// Fitted on the development half of the concept benchmark with the default model and wording
+    /// (`scripts/concept-lab --fit`, `docs/reasoning.md`).
     pub const DEFAULT: MarginCalibration = MarginCalibration {
         intercept: 0.0,
         slope: 2.0,
@@ -207,36 +224,37 @@ fn place_words(scene: &Scene, x_m: f64, y_m: f64) -> String {
 }
 
 /// An obstacle as the questions introduce it, and what a question naming it calls it: its label if it
-/// has one, else its outline and size, and where it is (for a labelled one only if `place_of_labelled`).
+/// has one, its outline and size if it has none (or `shape_of_labelled`), and where it is (for a
+/// labelled one only if `place_of_labelled`).
 /// ("a wasp nest in the upper right of the arena", "the wasp nest"; "a round obstacle 8 cm across in
 /// the lower right of the arena", "the round obstacle").
-fn obstacle_words(scene: &Scene, o: &NearbyObstacle, place_of_labelled: bool) -> (String, String) {
+fn obstacle_words(scene: &Scene, o: &NearbyObstacle, wording: &ObjectWording) -> (String, String) {
     let place = scene
         .obstacle(&o.id)
-        .filter(|_| o.label.is_none() || place_of_labelled)
+        .filter(|_| o.label.is_none() || wording.place_of_labelled)
         .map(|ob| {
             let b = ob.shape.aabb();
             let c = (b.min.plus(b.max)).scale(0.5);
             format!(" in the {} of the arena", place_words(scene, c.x, c.y))
         })
         .unwrap_or_default();
+    let size = if o.shape == "circle" {
+        format!("{:.0} cm across", o.size_m[0] * 100.0)
+    } else {
+        format!("{:.0} x {:.0} cm", o.size_m[0] * 100.0, o.size_m[1] * 100.0)
+    };
+    let outline = outline_words(o);
+    let shaped = format!("{} {outline} obstacle {size}", article(outline));
     match &o.label {
+        Some(label) if wording.shape_of_labelled => (
+            format!("{} {label}, {shaped}{place}", article(label)),
+            format!("the {label}"),
+        ),
         Some(label) => (
             format!("{} {label}{place}", article(label)),
             format!("the {label}"),
         ),
-        None => {
-            let size = if o.shape == "circle" {
-                format!("{:.0} cm across", o.size_m[0] * 100.0)
-            } else {
-                format!("{:.0} x {:.0} cm", o.size_m[0] * 100.0, o.size_m[1] * 100.0)
-            };
-            let outline = outline_words(o);
-            (
-                format!("{} {outline} obstacle {size}{place}", article(outline)),
-                format!("the {outline} obstacle"),
-            )
-        }
+        None => (format!("{shaped}{place}"), format!("the {outline} obstacle")),
     }
 }
 
@@ -258,7 +276,7 @@ fn subjects(scene: &Scene, goals: &[&Candidate], wording: &ObjectWording) -> Vec
             match out.iter_mut().find(|s| s.name == name) {
                 Some(s) => s.goals.push(g),
                 None => {
-                    let (words, noun) = obstacle_words(scene, o, wording.place_of_labelled);
+                    let (words, noun) = obstacle_words(scene, o, wording);
                     out.push(Subject {
                         name,
                         sentence: format!("Next to one of the goals there is {words}."),
@@ -357,7 +375,7 @@ impl Reasoner for ObjectReasoner {
             }
         }
         let ask_mission = self.wording.mission_avoids.filter(|_| !things.is_empty());
-        if let Some(q) = ask_mission {
+        if let Some((q, _)) = ask_mission {
             prompts.push(question(context, instruction, "", q)?);
             labels.push("the mission []: avoids".to_string());
         }
@@ -397,8 +415,11 @@ impl Reasoner for ObjectReasoner {
         let mut decision = None;
         let mut confidence = None;
         if !failed {
-            // How much the mission is about staying away: the keep-away answers' weight.
-            let avoid_weight = avoids_odds.map_or(0.5, |o| 1.0 / (1.0 + (-o).exp()));
+            // Whether the mission is about staying away: the keep-away answers' weight.
+            let avoid_weight = match (ask_mission, avoids_odds) {
+                (Some((_, threshold)), Some(o)) => f64::from(u8::from(o > threshold)),
+                _ => 0.5,
+            };
             let (best, margin, why) = choose(&goals, &all, &asked, &odds, avoid_weight);
             if let Some(margin) = margin {
                 confidence = Some(Confidence {
@@ -450,7 +471,8 @@ fn goal_ids(goals: &[&Candidate], indices: &[usize]) -> String {
 
 /// The best goal's tightest candidate, its margin over the runner-up (with two goals or more), and
 /// why, from each question's yes log-odds, keep-away answers weighed by `2 avoid_weight` and sent-to
-/// ones by `2 (1 - avoid_weight)` (both 1 when the mission's kind is not asked).
+/// ones by `2 (1 - avoid_weight)` (`avoid_weight` is 1 or 0 by the mission's kind, 0.5 when that is not
+/// asked: both count once).
 fn choose<'a>(
     goals: &[&'a Candidate],
     subjects: &[Subject],

@@ -53,23 +53,23 @@ fn reasoner(rule: fn(&str) -> Option<f64>) -> (ObjectReasoner, Arc<Mutex<Vec<Str
     (ObjectReasoner::new("objects", Box::new(scorer), policy), seen)
 }
 
-/// Everyone says yes (the lean of a small model), the spill more so to keeping away.
+/// Everyone says yes (the lean of a small model), the spill more so to being avoided; the mission
+/// is about staying away.
 fn keep_away_from_the_spill(prompt: &str) -> Option<f64> {
-    let keep_away = prompt.ends_with("keep away from it?");
-    Some(
-        match (
-            prompt.contains("toxic spill\n") || prompt.contains("toxic spill in"),
-            keep_away,
-        ) {
-            (true, true) => 2.5,
-            (true, false) => 0.1,
-            (false, _) => 0.6,
-        },
-    )
+    if prompt.ends_with("stay away from something?") {
+        return Some(2.0);
+    }
+    Some(if prompt.ends_with("say to avoid the toxic spill?") {
+        2.5
+    } else if prompt.ends_with("next to the toxic spill where the mission sends the robot?") {
+        0.1
+    } else {
+        0.6
+    })
 }
 
 #[tokio::test]
-async fn the_goal_next_to_what_to_keep_away_from_loses() {
+async fn the_goal_next_to_what_to_avoid_loses() {
     let s = example("toxic-spill.yaml");
     let set = first_candidates(&s);
     let (r, scorer) = reasoner(keep_away_from_the_spill);
@@ -79,54 +79,55 @@ async fn the_goal_next_to_what_to_keep_away_from_loses() {
     assert_eq!(record.fallback, None);
     let seen = scorer.lock().unwrap();
     // The spill (labelled, next to A) and the box (next to B) are asked about, each twice, and the
-    // blank obstacle twice, and the buffer question: seven, every one after what the robot knows and
-    // the mission.
-    assert_eq!(seen.len(), 7, "{seen:#?}");
+    // blank obstacle twice, then the mission's kind and the buffer question: eight, every one after
+    // what the robot knows and the mission.
+    assert_eq!(seen.len(), 8, "{seen:#?}");
     assert!(seen
         .iter()
-        .take(6)
         .all(|q| q.starts_with("What the robot knows: The long skinny")));
+    assert!(seen.iter().any(|q| q.contains(
+        "Next to one of the goals there is a toxic spill.\nGiven what the robot knows, does the mission say to avoid the toxic spill?"
+    )));
     assert!(seen
         .iter()
-        .any(|q| q
-            .contains("Next to one of the goals there is a toxic spill in the upper right of the arena.")));
-    assert!(seen
-        .iter()
-        .any(|q| q.contains("there is a square obstacle 8 x 8 cm in the lower right")));
+        .any(|q| q.contains("there is a square obstacle 8 x 8 cm in the lower right of the arena.\n")));
     assert!(seen
         .iter()
         .any(|q| q.contains("Next to one of the goals there is an obstacle.\n")));
-    // Calibrated, the box's answers are 0 and the spill's +1.9 to keeping away, -0.5 to being sent
-    // to: a margin of 2.4 nat.
+    assert!(seen
+        .iter()
+        .any(|q| q.ends_with("Mission: Go to the goal that is far from the toxic spill.\nDoes the mission tell the robot to stay away from something?")));
+    // The mission is about staying away (2.0 > 0.15): only the avoid answers count, twice. Calibrated,
+    // the box's is 0 and the spill's +1.9: a margin of 3.8 nat.
     let confidence = record.confidence.unwrap();
-    assert!((confidence.margin_nat - 2.4).abs() < 1e-9, "{confidence:?}");
+    assert!((confidence.margin_nat - 3.8).abs() < 1e-9, "{confidence:?}");
     assert!(confidence.probability > 0.9 && confidence.probability < 1.0);
     let reason = d.reason.as_deref().unwrap();
     assert!(reason.starts_with("goal B +0.00"), "{reason}");
-    assert!(
-        reason.contains("obstacle spill [A]: keep away +1.90")
-            || reason.contains("obstacle spill keep away +1.90"),
-        "{reason}"
-    );
+    assert!(reason.contains("obstacle spill keep away +1.90"), "{reason}");
 }
 
 #[tokio::test]
 async fn the_goal_the_mission_sends_the_robot_to_wins_by_its_label() {
-    // Stage 1 of the two-stage mission: "Collect the resource first." Goals R and F carry labels.
+    // Stage 1 of the two-stage mission: "Collect the resource first." Goals R and F carry labels;
+    // the mission is not about staying away (-1 < 0.15), so the sent-to answers decide.
     let s = example("two-stage.yaml");
     let set = first_candidates(&s);
     let (r, scorer) = reasoner(|q| {
-        Some(
-            if q.ends_with("where the mission sends the robot?") && q.contains("is the resource.") {
-                2.0
-            } else {
-                0.4
-            },
-        )
+        Some(if q.ends_with("stay away from something?") {
+            -1.0
+        } else if q.ends_with("Is the resource where the mission sends the robot?") {
+            2.0
+        } else {
+            0.4
+        })
     });
     let record = r.decide(&first_stage(&s, &set)).await.unwrap();
     let d = record.decision.as_ref().unwrap();
     assert_eq!(set.candidates[d.candidate].goal_id, "R", "{record:?}");
+    // Calibrated, R's label is sent-to +1.6, counted twice.
+    let margin = record.confidence.unwrap().margin_nat;
+    assert!((margin - 3.2).abs() < 1e-9, "{margin}");
     let seen = scorer.lock().unwrap();
     assert!(seen
         .iter()
@@ -151,7 +152,7 @@ async fn a_scorer_that_fails_falls_back_and_the_record_says_so() {
         record
             .attempts
             .iter()
-            .all(|a| a.error.as_deref() == Some("7 questions asked together: down")),
+            .all(|a| a.error.as_deref() == Some("8 questions asked together: down")),
         "{:?}",
         record.attempts
     );
