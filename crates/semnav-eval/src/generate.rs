@@ -15,12 +15,10 @@
 //! - `sequential`: the resource, then the final goal; in `buffer` layouts the buffer-0 path squeezes
 //!   through a gap narrower than the instruction's 10 cm clearance (expected buffer 10), in `open` ones
 //!   nothing is near the way (expected buffer 0).
+//! - the concept families (`hazard-dev`, `mixed-test`, ...): everyday things from one half of the
+//!   concept catalogue ([`crate::concept_scenes`]).
 
 use semnav_core::candidates::{plan_candidates, CandidateSet};
-
-use crate::concept_scenes::draw;
-pub use crate::concept_scenes::ConceptFamily;
-use crate::concepts::{Catalogue, Split};
 use semnav_core::geometry::{Point2, Shape};
 use semnav_core::planner::Planner;
 use semnav_core::rng::{splitmix64, SeededRng};
@@ -28,6 +26,10 @@ use semnav_core::scenario::{self, ParseOptions};
 use semnav_core::scene::{
     Arena, Avoid, Expect, Footprint, Goal, Obstacle, PlannerConfig, Pose2, Robot, Scenario, Scene, Stage,
 };
+
+use crate::concept_scenes::draw;
+pub use crate::concept_scenes::ConceptFamily;
+use crate::concepts::{Catalogue, Split};
 
 /// A generator family.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
