@@ -14,8 +14,7 @@ use semnav_core::descriptor::format_length;
 use semnav_core::planner::Planner;
 use semnav_core::scenario::{self, ParseOptions};
 use semnav_core::scene::{Goal, Scenario};
-use semnav_reason::prompt::PromptInput;
-use semnav_reason::reasoner::{DecisionContext, DecisionRecord, DecisionRequest};
+use semnav_reason::reasoner::{DecisionRecord, DecisionRequest};
 
 use crate::models::{ModelArgs, DEFAULT_REASONER};
 use crate::BadInput;
@@ -76,18 +75,8 @@ pub fn run(args: &DecideArgs) -> anyhow::Result<ExitCode> {
             .filter(|g| !reached.contains(&g.id))
             .collect();
         let set = plan_candidates(&mut planner, &scenario.scene, &scenario.planner, from, goals);
-        let request = DecisionRequest {
-            context: DecisionContext {
-                scenario: &scenario.name,
-                stage,
-            },
-            input: PromptInput {
-                scene: &scenario.scene,
-                context: scenario.context.as_deref(),
-                instruction: &scenario.mission[stage - 1].instruction,
-                candidates: &set,
-            },
-        };
+        let request = DecisionRequest::of_stage(&scenario, stage, &set)
+            .ok_or_else(|| anyhow::anyhow!("the mission has no stage {stage}"))?;
         let record = runtime.block_on(reasoner.decide(&request))?;
         if let Some(log) = &args.log {
             append(log, &record)?;

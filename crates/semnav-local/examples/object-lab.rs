@@ -20,44 +20,51 @@ use semnav_core::candidates::plan_from_start;
 use semnav_core::planner::Planner;
 use semnav_eval::{generate, Family};
 use semnav_reason::objects::{Ask, ObjectReasoner, ObjectWording};
-use semnav_reason::prompt::PromptInput;
-use semnav_reason::reasoner::{AskPolicy, DecisionContext, DecisionRequest, Reasoner};
+use semnav_reason::reasoner::{AskPolicy, DecisionRequest, Reasoner};
 
-/// The wordings compared.
+/// The wordings compared: the first one tried, variations of it, and the chosen default.
 fn wordings() -> Vec<(&'static str, ObjectWording)> {
-    let base = ObjectWording::DEFAULT;
+    let chosen = ObjectWording::DEFAULT;
+    let first = ObjectWording {
+        place_of_labelled: true,
+        shape_of_labelled: false,
+        name_in_question: false,
+        obstacle: [
+            (Ask::KeepAway, "Should the robot keep away from {it}?"),
+            chosen.obstacle[1],
+        ],
+        goal: chosen.goal,
+        mission_avoids: None,
+    };
+    let unplaced = ObjectWording {
+        place_of_labelled: false,
+        ..first
+    };
+    let keep_away = |question: &'static str, named: bool| ObjectWording {
+        name_in_question: named,
+        obstacle: [(Ask::KeepAway, question), first.obstacle[1]],
+        ..unplaced
+    };
     vec![
-        ("default", base),
-        (
-            "unplaced",
-            ObjectWording {
-                place_of_labelled: false,
-                ..base
-            },
-        ),
+        ("first", first),
+        ("unplaced", unplaced),
         (
             "unplaced-named",
             ObjectWording {
-                place_of_labelled: false,
                 name_in_question: true,
-                ..base
+                ..unplaced
             },
         ),
         (
             "unplaced-gated",
             ObjectWording {
-                place_of_labelled: false,
-                mission_avoids: Some((
-                    "Does the mission tell the robot to stay away from something?",
-                    0.15,
-                )),
-                ..base
+                mission_avoids: chosen.mission_avoids,
+                ..unplaced
             },
         ),
         (
             "unplaced-harm",
             ObjectWording {
-                place_of_labelled: false,
                 obstacle: [
                     (
                         Ask::KeepAway,
@@ -65,74 +72,33 @@ fn wordings() -> Vec<(&'static str, ObjectWording)> {
                     ),
                     (Ask::SentTo, "Does the mission send the robot to {it}?"),
                 ],
-                ..base
+                ..unplaced
             },
         ),
         (
             "hurt",
-            ObjectWording {
-                place_of_labelled: false,
-                obstacle: [
-                    (Ask::KeepAway, "Could {it} hurt the robot, or the robot harm it?"),
-                    base.obstacle[1],
-                ],
-                ..base
-            },
+            keep_away("Could {it} hurt the robot, or the robot harm it?", false),
         ),
         (
             "avoid-named",
-            ObjectWording {
-                place_of_labelled: false,
-                name_in_question: true,
-                obstacle: [
-                    (
-                        Ask::KeepAway,
-                        "Given what the robot knows, does the mission say to avoid {it}?",
-                    ),
-                    base.obstacle[1],
-                ],
-                ..base
-            },
-        ),
-        (
-            "avoid-named-gated",
-            ObjectWording {
-                place_of_labelled: false,
-                name_in_question: true,
-                obstacle: [
-                    (
-                        Ask::KeepAway,
-                        "Given what the robot knows, does the mission say to avoid {it}?",
-                    ),
-                    base.obstacle[1],
-                ],
-                mission_avoids: Some((
-                    "Does the mission tell the robot to stay away from something?",
-                    0.15,
-                )),
-                ..base
-            },
-        ),
-        (
-            "avoid-named-gated-shaped",
-            ObjectWording {
-                shape_of_labelled: true,
-                ..base
-            },
+            keep_away(
+                "Given what the robot knows, does the mission say to avoid {it}?",
+                true,
+            ),
         ),
         (
             "danger-named",
+            keep_away(
+                "Is {it} dangerous for the robot, or something it must not disturb?",
+                true,
+            ),
+        ),
+        ("default", chosen),
+        (
+            "default-shaped",
             ObjectWording {
-                place_of_labelled: false,
-                name_in_question: true,
-                obstacle: [
-                    (
-                        Ask::KeepAway,
-                        "Is {it} dangerous for the robot, or something it must not disturb?",
-                    ),
-                    base.obstacle[1],
-                ],
-                ..base
+                shape_of_labelled: true,
+                ..chosen
             },
         ),
     ]
@@ -167,18 +133,7 @@ async fn main() {
             let s = generate(family, index, seed).unwrap();
             let mut planner = Planner::new(&s.scene);
             let set = plan_from_start(&mut planner, &s);
-            let request = DecisionRequest {
-                context: DecisionContext {
-                    scenario: &s.name,
-                    stage: 1,
-                },
-                input: PromptInput {
-                    scene: &s.scene,
-                    context: s.context.as_deref(),
-                    instruction: &s.mission[0].instruction,
-                    candidates: &set,
-                },
-            };
+            let request = DecisionRequest::of_stage(&s, 1, &set).unwrap();
             let expect = s.mission[0].expect.as_ref().unwrap().goal.clone();
             let goals: Vec<&str> = s.scene.goals.iter().map(|g| g.id.as_str()).collect();
             let chosen = wordings()

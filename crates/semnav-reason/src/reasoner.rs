@@ -16,6 +16,7 @@ use serde_json::Value;
 use sha2::{Digest, Sha256};
 
 use semnav_core::candidates::CandidateSet;
+use semnav_core::scene::Scenario;
 
 use crate::answer::parse_decision;
 use crate::baseline::{call_of, Baseline};
@@ -369,6 +370,26 @@ pub struct DecisionRequest<'a> {
     pub context: DecisionContext<'a>,
     /// The world, the instruction and the candidates.
     pub input: PromptInput<'a>,
+}
+
+impl<'a> DecisionRequest<'a> {
+    /// Stage `stage` (from 1) of `scenario`, choosing among `candidates`: its world, context and
+    /// instruction (never its `expect`); `None` if the mission has no such stage.
+    pub fn of_stage(scenario: &'a Scenario, stage: usize, candidates: &'a CandidateSet) -> Option<Self> {
+        let st = scenario.mission.get(stage.checked_sub(1)?)?;
+        Some(DecisionRequest {
+            context: DecisionContext {
+                scenario: &scenario.name,
+                stage,
+            },
+            input: PromptInput {
+                scene: &scenario.scene,
+                context: scenario.context.as_deref(),
+                instruction: &st.instruction,
+                candidates,
+            },
+        })
+    }
 }
 
 /// Anything that decides: a model behind a prompt, or a model-free baseline. Cancel a decision by

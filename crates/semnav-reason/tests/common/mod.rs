@@ -8,8 +8,7 @@ use semnav_core::candidates::{plan_from_start, CandidateSet};
 use semnav_core::planner::Planner;
 use semnav_core::scenario::{self, ParseOptions};
 use semnav_core::scene::Scenario;
-use semnav_reason::prompt::PromptInput;
-use semnav_reason::reasoner::{DecisionContext, DecisionRequest};
+use semnav_reason::reasoner::DecisionRequest;
 
 /// `examples/NAME`, parsed.
 pub fn example(name: &str) -> Scenario {
@@ -27,16 +26,5 @@ pub fn first_candidates(s: &Scenario) -> CandidateSet {
 
 /// The request of `s`'s first stage, choosing among `set`.
 pub fn first_stage<'a>(s: &'a Scenario, set: &'a CandidateSet) -> DecisionRequest<'a> {
-    DecisionRequest {
-        context: DecisionContext {
-            scenario: &s.name,
-            stage: 1,
-        },
-        input: PromptInput {
-            scene: &s.scene,
-            context: s.context.as_deref(),
-            instruction: &s.mission[0].instruction,
-            candidates: set,
-        },
-    }
+    DecisionRequest::of_stage(s, 1, set).unwrap()
 }
