@@ -129,8 +129,8 @@ impl MarginCalibration {
     /// Fitted on the development half of the concept benchmark with the default model and wording
     /// (`scripts/concept-lab --fit`, `docs/reasoning.md`).
     pub const DEFAULT: MarginCalibration = MarginCalibration {
-        intercept: 0.0,
-        slope: 2.0,
+        intercept: 0.086,
+        slope: 1.825,
     };
 
     /// The probability of being right at `margin_nat`.
