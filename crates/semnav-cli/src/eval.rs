@@ -253,7 +253,7 @@ fn contenders(args: &EvalArgs) -> anyhow::Result<Vec<Contender>> {
             .into()),
             _ => Ok(Contender::Reasoner {
                 name: name.clone(),
-                hybrid: Arc::from(args.models.reasoner(name, None)?),
+                hybrid: Arc::from(args.models.unattended_reasoner(name)?),
                 raw: Some(Arc::from(args.raw.waypointer(&args.models, name, None)?)),
             }),
         })

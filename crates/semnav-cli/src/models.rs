@@ -216,9 +216,29 @@ impl ModelArgs {
         Ok(OpenAiBackend::new(config)?)
     }
 
-    /// The hybrid mode's reasoner called `name`, its unsure decisions asked of the operator (or
-    /// decided by the fallback) when `--min-confidence` is set.
+    /// The hybrid mode's reasoner called `name`, its unsure decisions asked of the operator at this
+    /// terminal (or decided by the fallback where there is none) when `--min-confidence` is set.
     pub fn reasoner(&self, name: &str, scenario: Option<&str>) -> anyhow::Result<Box<dyn Reasoner>> {
+        let operator: Option<Box<dyn Operator>> = if std::io::stdin().is_terminal() {
+            Some(Box::new(TerminalOperator))
+        } else {
+            None
+        };
+        self.gated(name, scenario, operator)
+    }
+
+    /// The same with nobody to ask: unsure decisions go to the fallback (evaluations, whose trials run
+    /// on worker threads).
+    pub fn unattended_reasoner(&self, name: &str) -> anyhow::Result<Box<dyn Reasoner>> {
+        self.gated(name, None, None)
+    }
+
+    fn gated(
+        &self,
+        name: &str,
+        scenario: Option<&str>,
+        operator: Option<Box<dyn Operator>>,
+    ) -> anyhow::Result<Box<dyn Reasoner>> {
         let inner = self.ungated(name, scenario)?;
         let Some(min) = self.min_confidence else {
             return Ok(inner);
@@ -229,11 +249,6 @@ impl ModelArgs {
             ))
             .into());
         }
-        let operator: Option<Box<dyn Operator>> = if std::io::stdin().is_terminal() {
-            Some(Box::new(TerminalOperator))
-        } else {
-            None
-        };
         Ok(Box::new(ConfidenceGate::new(
             inner,
             min,
