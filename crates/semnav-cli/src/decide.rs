@@ -26,11 +26,13 @@ pub struct DecideArgs {
     scenario: PathBuf,
     /// Who decides: `local` (the embedded model, yes/no questions about each goal scored by
     /// likelihood; the default where built with it, else `shortest`), `local-objects` (the embedded
-    /// model, yes/no questions about each thing next to a goal, with a calibrated confidence), `local-grammar`
-    /// (the embedded model writes the decision under a grammar), `local-likelihood` (it scores every
-    /// admissible answer), `shortest`, `safest`, `random` (no model), `openai` (any OpenAI-compatible
-    /// server), `yesno` and `objects` (the same server, `local`'s and `local-objects`' questions) or
-    /// `replay` (answers from a decision log, see --replay).
+    /// model, yes/no questions about each thing next to a goal, with a calibrated confidence),
+    /// `local-relevance` (the embedded model: which thing the mission speaks of, and whether it says
+    /// to keep away), `local-grammar` (the embedded model writes the decision under a grammar),
+    /// `local-likelihood` (it scores every admissible answer), `shortest`, `safest`, `random` (no
+    /// model), `openai` (any OpenAI-compatible server), `yesno`, `objects` and `relevance` (the same
+    /// server, `local`'s, `local-objects`' and `local-relevance`'s questions) or `replay` (answers from
+    /// a decision log, see --replay).
     #[arg(long, default_value = DEFAULT_REASONER)]
     reasoner: String,
     /// The stage to decide, from 1.

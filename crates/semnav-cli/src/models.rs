@@ -16,6 +16,7 @@ use semnav_reason::objects::ObjectReasoner;
 use semnav_reason::openai::{OpenAiBackend, OpenAiConfig};
 use semnav_reason::prompt::{PromptTemplates, DEFAULT_RAW_TEMPLATE};
 use semnav_reason::reasoner::{AskPolicy, Backend, Fallback, ModelReasoner, Reasoner};
+use semnav_reason::relevance::RelevanceReasoner;
 use semnav_reason::replay::ReplayBackend;
 use semnav_reason::yesno::YesNoReasoner;
 
@@ -23,7 +24,7 @@ use crate::BadInput;
 
 /// Every reasoner name, for messages.
 pub const REASONERS: &str =
-    "shortest, safest, random, openai, yesno, objects, local, local-objects, local-grammar, local-likelihood, replay";
+    "shortest, safest, random, openai, yesno, objects, relevance, local, local-objects, local-relevance, local-grammar, local-likelihood, replay";
 
 /// The reasoner when none is named: the embedded model where this build has it.
 pub const DEFAULT_REASONER: &str = if cfg!(feature = "local") {
@@ -175,8 +176,10 @@ impl ModelArgs {
             return Ok(Named::Baseline(b));
         }
         let backend: Box<dyn Backend> = match name {
-            "openai" | "yesno" | "objects" => Box::new(self.openai()?),
-            "local" | "local-objects" | "local-grammar" | "local-likelihood" => self.local_backend()?,
+            "openai" | "yesno" | "objects" | "relevance" => Box::new(self.openai()?),
+            "local" | "local-objects" | "local-relevance" | "local-grammar" | "local-likelihood" => {
+                self.local_backend()?
+            }
             "replay" => {
                 let path = self
                     .replay
@@ -274,6 +277,13 @@ impl ModelArgs {
                     self.policy(),
                 )))
             }
+            "relevance" => {
+                return Ok(Box::new(RelevanceReasoner::new(
+                    name,
+                    Box::new(self.openai()?),
+                    self.policy(),
+                )))
+            }
             _ => {}
         }
         #[cfg(feature = "local")]
@@ -287,6 +297,13 @@ impl ModelArgs {
             }
             "local-objects" => {
                 return Ok(Box::new(ObjectReasoner::new(
+                    name,
+                    Box::new(self.local()?),
+                    self.policy(),
+                )))
+            }
+            "local-relevance" => {
+                return Ok(Box::new(RelevanceReasoner::new(
                     name,
                     Box::new(self.local()?),
                     self.policy(),

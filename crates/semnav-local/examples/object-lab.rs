@@ -21,9 +21,49 @@ use semnav_core::planner::Planner;
 use semnav_eval::{generate, Family};
 use semnav_reason::objects::{Ask, ObjectReasoner, ObjectWording};
 use semnav_reason::reasoner::{AskPolicy, DecisionRequest, Reasoner};
+use semnav_reason::relevance::{RelevanceReasoner, RelevanceWording};
 
-/// The wordings compared: the first one tried, variations of it, and the chosen default.
-fn wordings() -> Vec<(&'static str, ObjectWording)> {
+/// A reasoner's wording under test.
+enum Wording {
+    Objects(ObjectWording),
+    Relevance(RelevanceWording),
+}
+
+/// The relevance reasoner's wordings compared.
+fn relevance_wordings() -> Vec<(&'static str, RelevanceWording)> {
+    let chosen = RelevanceWording::DEFAULT;
+    let first = RelevanceWording {
+        speaks_of_obstacle: chosen.speaks_of_goal,
+        ..chosen
+    };
+    vec![
+        ("relevance", first),
+        (
+            "relevance-mentions",
+            RelevanceWording {
+                speaks_of_obstacle: "Is the mission about {it}?",
+                speaks_of_goal: "Is the mission about {it}?",
+                ..first
+            },
+        ),
+        ("relevance-goal", chosen),
+    ]
+}
+
+/// Every wording: the object reasoner's, then the relevance reasoner's.
+fn wordings() -> Vec<(&'static str, Wording)> {
+    let objects = object_wordings()
+        .into_iter()
+        .map(|(n, w)| (n, Wording::Objects(w)));
+    let relevance = relevance_wordings()
+        .into_iter()
+        .map(|(n, w)| (n, Wording::Relevance(w)));
+    objects.chain(relevance).collect()
+}
+
+/// The object reasoner's wordings compared: the first one tried, variations of it, and the chosen
+/// default.
+fn object_wordings() -> Vec<(&'static str, ObjectWording)> {
     let chosen = ObjectWording::DEFAULT;
     let first = ObjectWording {
         place_of_labelled: true,
@@ -136,16 +176,27 @@ async fn main() {
             let request = DecisionRequest::of_stage(&s, 1, &set).unwrap();
             let expect = s.mission[0].expect.as_ref().unwrap().goal.clone();
             let goals: Vec<&str> = s.scene.goals.iter().map(|g| g.id.as_str()).collect();
-            let chosen = wordings()
+            let asked = wordings()
                 .into_iter()
                 .filter(|(n, _)| only.is_empty() || only.iter().any(|o| o == n));
-            for (name, wording) in chosen {
-                let reasoner = ObjectReasoner::new(name, Box::new(model.clone()), AskPolicy::default())
-                    .with_wording(wording);
+            for (name, wording) in asked {
+                let scorer = Box::new(model.clone());
+                let reasoner: Box<dyn Reasoner> = match wording {
+                    Wording::Objects(w) => {
+                        Box::new(ObjectReasoner::new(name, scorer, AskPolicy::default()).with_wording(w))
+                    }
+                    Wording::Relevance(w) => {
+                        Box::new(RelevanceReasoner::new(name, scorer, AskPolicy::default()).with_wording(w))
+                    }
+                };
                 let record = reasoner.decide(&request).await.unwrap();
+                let chosen = record
+                    .decision
+                    .as_ref()
+                    .map(|d| set.candidates[d.candidate].goal_id.clone());
                 let line = serde_json::json!({
                     "variant": name, "family": family.name(), "scenario": s.name,
-                    "group": semnav_eval::trial::group_of(&s.name), "expect": expect, "goals": goals,
+                    "group": semnav_eval::trial::group_of(&s.name), "expect": expect, "goals": goals, "chosen": chosen,
                     "record": record,
                 });
                 writeln!(sink, "{line}").unwrap();

@@ -18,5 +18,7 @@ pub mod objects;
 pub mod openai;
 pub mod prompt;
 pub mod reasoner;
+pub mod relevance;
 pub mod replay;
+pub mod things;
 pub mod yesno;

@@ -25,11 +25,14 @@ use async_trait::async_trait;
 use minijinja::context;
 
 use semnav_core::candidates::{Candidate, CandidateSet};
-use semnav_core::metrics::NearbyObstacle;
 use semnav_core::scene::Scene;
 
+use crate::decision::Decision;
 use crate::prompt::{Prompt, PromptError};
-use crate::reasoner::{prompt_text, AskPolicy, Confidence, DecisionRecord, DecisionRequest, Reasoner};
+use crate::reasoner::{
+    prompt_text, AskPolicy, Attempt, Confidence, DecisionRecord, DecisionRequest, Reasoner,
+};
+use crate::things::{obstacle_words, LabelledWords};
 use crate::yesno::{ask_together, buffer_question, buffered, render, wider, FirstTokenScorer, SYSTEM};
 
 /// Every question's template: what the robot knows, the mission, the subject, the question.
@@ -89,6 +92,13 @@ impl ObjectWording {
         )),
     };
 
+    fn labelled(&self) -> LabelledWords {
+        LabelledWords {
+            place: self.place_of_labelled,
+            shape: self.shape_of_labelled,
+        }
+    }
+
     fn questions(&self, kind: SubjectKind) -> &[(Ask, &'static str); 2] {
         match kind {
             SubjectKind::Obstacle => &self.obstacle,
@@ -137,11 +147,19 @@ impl MarginCalibration {
     pub fn probability(&self, margin_nat: f64) -> f64 {
         1.0 / (1.0 + (-(self.intercept + self.slope * margin_nat)).exp())
     }
+
+    /// The confidence of a decision with `margin_nat`.
+    pub fn confidence(&self, margin_nat: f64) -> Confidence {
+        Confidence {
+            margin_nat,
+            probability: self.probability(margin_nat),
+        }
+    }
 }
 
 /// What a subject is.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum SubjectKind {
+pub(crate) enum SubjectKind {
     /// An obstacle next to a goal.
     Obstacle,
     /// A goal's label.
@@ -150,17 +168,17 @@ enum SubjectKind {
 
 /// A thing a question is about.
 #[derive(Debug, Clone, PartialEq)]
-struct Subject {
+pub(crate) struct Subject {
     /// How the record names it: `obstacle o2`, `goal A's label`.
-    name: String,
+    pub(crate) name: String,
     /// The sentence that introduces it.
-    sentence: String,
+    pub(crate) sentence: String,
     /// What a question naming it calls it: "the wasp nest".
-    noun: String,
+    pub(crate) noun: String,
     /// The goals (indices) it counts for.
-    goals: Vec<usize>,
+    pub(crate) goals: Vec<usize>,
     /// Obstacle or goal label.
-    kind: SubjectKind,
+    pub(crate) kind: SubjectKind,
 }
 
 /// The object reasoner.
@@ -191,75 +209,8 @@ impl ObjectReasoner {
     }
 }
 
-/// "a" or "an" before `word`.
-fn article(word: &str) -> &'static str {
-    match word.trim_start().chars().next().map(|c| c.to_ascii_lowercase()) {
-        Some('a' | 'e' | 'i' | 'o' | 'u') => "an",
-        _ => "a",
-    }
-}
-
-/// An obstacle's outline in a person's words: "round", "long thin", "elongated", "square".
-fn outline_words(o: &NearbyObstacle) -> &'static str {
-    match (o.shape, o.aspect_ratio) {
-        (_, Some(a)) if a >= semnav_core::descriptor::SKINNY_ASPECT => "long thin",
-        (_, Some(a)) if a >= semnav_core::descriptor::ELONGATED_ASPECT => "elongated",
-        ("circle", _) => "round",
-        _ => "square",
-    }
-}
-
-/// Where in the arena a point is: "upper right", "middle left".
-fn place_words(scene: &Scene, x_m: f64, y_m: f64) -> String {
-    let [w, h] = scene.arena.size_m;
-    let row = if y_m > 0.62 * h {
-        "upper"
-    } else if y_m < 0.38 * h {
-        "lower"
-    } else {
-        "middle"
-    };
-    let column = if x_m >= 0.5 * w { "right" } else { "left" };
-    format!("{row} {column}")
-}
-
-/// An obstacle as the questions introduce it, and what a question naming it calls it: its label if it
-/// has one, its outline and size if it has none (or `shape_of_labelled`), and where it is (for a
-/// labelled one only if `place_of_labelled`).
-/// ("a wasp nest in the upper right of the arena", "the wasp nest"; "a round obstacle 8 cm across in
-/// the lower right of the arena", "the round obstacle").
-fn obstacle_words(scene: &Scene, o: &NearbyObstacle, wording: &ObjectWording) -> (String, String) {
-    let place = scene
-        .obstacle(&o.id)
-        .filter(|_| o.label.is_none() || wording.place_of_labelled)
-        .map(|ob| {
-            let b = ob.shape.aabb();
-            let c = (b.min.plus(b.max)).scale(0.5);
-            format!(" in the {} of the arena", place_words(scene, c.x, c.y))
-        })
-        .unwrap_or_default();
-    let size = if o.shape == "circle" {
-        format!("{:.0} cm across", o.size_m[0] * 100.0)
-    } else {
-        format!("{:.0} x {:.0} cm", o.size_m[0] * 100.0, o.size_m[1] * 100.0)
-    };
-    let outline = outline_words(o);
-    let shaped = format!("{} {outline} obstacle {size}", article(outline));
-    match &o.label {
-        Some(label) if wording.shape_of_labelled => (
-            format!("{} {label}, {shaped}{place}", article(label)),
-            format!("the {label}"),
-        ),
-        Some(label) => (
-            format!("{} {label}{place}", article(label)),
-            format!("the {label}"),
-        ),
-        None => (format!("{shaped}{place}"), format!("the {outline} obstacle")),
-    }
-}
-
 /// The things next to the goals (each goal through its tightest candidate) and the goals' labels.
-fn subjects(scene: &Scene, goals: &[&Candidate], wording: &ObjectWording) -> Vec<Subject> {
+pub(crate) fn subjects(scene: &Scene, goals: &[&Candidate], labelled: LabelledWords) -> Vec<Subject> {
     let mut out: Vec<Subject> = Vec::new();
     for (g, c) in goals.iter().enumerate() {
         if let Some(label) = &c.goal_label {
@@ -276,7 +227,7 @@ fn subjects(scene: &Scene, goals: &[&Candidate], wording: &ObjectWording) -> Vec
             match out.iter_mut().find(|s| s.name == name) {
                 Some(s) => s.goals.push(g),
                 None => {
-                    let (words, noun) = obstacle_words(scene, o, wording);
+                    let (words, noun) = obstacle_words(scene, o, labelled);
                     out.push(Subject {
                         name,
                         sentence: format!("Next to one of the goals there is {words}."),
@@ -292,7 +243,7 @@ fn subjects(scene: &Scene, goals: &[&Candidate], wording: &ObjectWording) -> Vec
 }
 
 /// The subjects with no words of their own that calibrate each kind of question.
-fn blanks() -> [Subject; 2] {
+pub(crate) fn blanks() -> [Subject; 2] {
     [
         Subject {
             name: "a plain obstacle".into(),
@@ -311,7 +262,7 @@ fn blanks() -> [Subject; 2] {
     ]
 }
 
-fn question(
+pub(crate) fn question(
     context: Option<&str>,
     instruction: &str,
     subject: &str,
@@ -345,7 +296,7 @@ impl Reasoner for ObjectReasoner {
         // (subject index, ask) of each question; blanks after the subjects.
         let mut asked: Vec<(usize, Ask)> = Vec::new();
         let things = if goals.len() > 1 {
-            subjects(request.input.scene, &goals, &self.wording)
+            subjects(request.input.scene, &goals, self.wording.labelled())
         } else {
             Vec::new()
         };
@@ -412,8 +363,7 @@ impl Reasoner for ObjectReasoner {
         } else {
             None
         };
-        let mut decision = None;
-        let mut confidence = None;
+        let mut decided = None;
         if !failed {
             // Whether the mission is about staying away: the keep-away answers' weight.
             let avoid_weight = match (ask_mission, avoids_odds) {
@@ -421,47 +371,81 @@ impl Reasoner for ObjectReasoner {
                 _ => 0.5,
             };
             let (best, margin, why) = choose(&goals, &all, &asked, &odds, avoid_weight);
-            if let Some(margin) = margin {
-                confidence = Some(Confidence {
-                    margin_nat: margin,
-                    probability: self.calibration.probability(margin),
-                });
-            }
-            decision = best.map(|c| buffered(set, c, buffer_odds, why));
+            decided = best.map(|c| {
+                (
+                    buffered(set, c, buffer_odds, why),
+                    margin.map(|m| self.calibration.confidence(m)),
+                )
+            });
         }
-        let fallback = (failed || decision.is_none()).then_some(self.policy.fallback);
-        if let Some(f) = fallback {
-            decision = f.decide(set);
-            confidence = None;
-        }
-        Ok(DecisionRecord {
+        let asked = Questions {
+            prompts,
+            attempts,
+            model,
+        };
+        Ok(asked.record(request, self.scorer.name(), &self.policy, decided, started))
+    }
+}
+
+/// The questions of a decision asked one by one (yes/no or choices), and how they went.
+pub(crate) struct Questions {
+    /// Every question.
+    pub(crate) prompts: Vec<Prompt>,
+    /// Every call and its answer.
+    pub(crate) attempts: Vec<Attempt>,
+    /// The model that answered.
+    pub(crate) model: Option<String>,
+}
+
+impl Questions {
+    /// The record of the decision `decided` (with its confidence) made from these questions by
+    /// `backend`, the questions joined in its prompt; without a decision, the policy's fallback
+    /// decides.
+    pub(crate) fn record(
+        self,
+        request: &DecisionRequest<'_>,
+        backend: &str,
+        policy: &AskPolicy,
+        decided: Option<(Decision, Option<Confidence>)>,
+        started: Instant,
+    ) -> DecisionRecord {
+        let (decision, fallback, confidence) = match decided {
+            Some((d, confidence)) => (Some(d), None, confidence),
+            None => (
+                policy.fallback.decide(request.input.candidates),
+                Some(policy.fallback),
+                None,
+            ),
+        };
+        DecisionRecord {
             scenario: request.context.scenario.to_string(),
             stage: request.context.stage,
-            backend: self.scorer.name().to_string(),
-            model,
+            backend: backend.to_string(),
+            model: self.model,
             prompt: prompt_text(
                 &Prompt {
                     system: SYSTEM.into(),
-                    user: prompts
+                    user: self
+                        .prompts
                         .into_iter()
                         .map(|q| q.user)
                         .collect::<Vec<_>>()
                         .join("\n---\n"),
                 },
-                self.policy.hash_prompt,
+                policy.hash_prompt,
             ),
-            attempts,
+            attempts: self.attempts,
             decision,
             fallback,
             confidence,
             asked: None,
             latency_s: started.elapsed().as_secs_f64(),
-        })
+        }
     }
 }
 
 /// The ids of `goals[indices]`, comma-separated.
-fn goal_ids(goals: &[&Candidate], indices: &[usize]) -> String {
+pub(crate) fn goal_ids(goals: &[&Candidate], indices: &[usize]) -> String {
     indices
         .iter()
         .map(|&g| goals[g].goal_id.as_str())
@@ -536,11 +520,5 @@ mod tests {
         assert!((c.probability(0.0) - 1.0 / (1.0 + (-0.5f64).exp())).abs() < 1e-12);
         assert!(c.probability(3.0) > c.probability(1.0));
         assert!((c.probability(-0.25) - 0.5).abs() < 1e-12);
-    }
-
-    #[test]
-    fn articles() {
-        assert_eq!(article("wasp nest"), "a");
-        assert_eq!(article("open flame"), "an");
     }
 }

@@ -6,51 +6,18 @@
 
 use std::sync::{Arc, Mutex};
 
-use async_trait::async_trait;
-
 mod common;
 
-use common::{example, first_candidates, first_stage};
+use common::{example, first_candidates, first_stage, stop_after_two, Scripted};
 use semnav_reason::objects::ObjectReasoner;
-use semnav_reason::prompt::Prompt;
-use semnav_reason::reasoner::{AskPolicy, BackendError, Fallback, Reasoner};
-use semnav_reason::yesno::{FirstTokenScorer, FirstTokens};
-
-/// Answers yes with log-odds `rule(prompt)`; remembers every prompt; fails when `rule` gives `None`.
-struct Scripted {
-    rule: fn(&str) -> Option<f64>,
-    seen: Arc<Mutex<Vec<String>>>,
-}
-
-#[async_trait]
-impl FirstTokenScorer for Scripted {
-    fn name(&self) -> &str {
-        "scripted"
-    }
-
-    async fn first_tokens(&self, prompt: &Prompt) -> Result<FirstTokens, BackendError> {
-        self.seen.lock().unwrap().push(prompt.user.clone());
-        let odds = (self.rule)(&prompt.user).ok_or_else(|| BackendError::Failed("down".into()))?;
-        Ok(FirstTokens {
-            top: vec![("yes".into(), -0.1), ("no".into(), -0.1 - odds)],
-            model: "scripted-model".into(),
-            tokens: None,
-        })
-    }
-}
+use semnav_reason::reasoner::{Fallback, Reasoner};
 
 fn reasoner(rule: fn(&str) -> Option<f64>) -> (ObjectReasoner, Arc<Mutex<Vec<String>>>) {
-    let seen = Arc::new(Mutex::new(Vec::new()));
-    let scorer = Scripted {
-        rule,
-        seen: seen.clone(),
-    };
-    let policy = AskPolicy {
-        max_attempts: 2,
-        fallback: Fallback::Stop,
-        ..AskPolicy::default()
-    };
-    (ObjectReasoner::new("objects", Box::new(scorer), policy), seen)
+    let (scorer, seen) = Scripted::new(rule);
+    (
+        ObjectReasoner::new("objects", Box::new(scorer), stop_after_two()),
+        seen,
+    )
 }
 
 /// Everyone says yes (the lean of a small model), the spill more so to being avoided; the mission

@@ -1,14 +1,19 @@
-//! What the reasoner tests share: an example scenario, its first stage's candidates and the request
-//! a reasoner gets for that stage.
+//! What the reasoner tests share: an example scenario, its first stage's candidates, the request
+//! a reasoner gets for that stage, and a scripted yes/no scorer.
 #![allow(clippy::unwrap_used, dead_code)]
 
 use std::path::Path;
+use std::sync::{Arc, Mutex};
+
+use async_trait::async_trait;
 
 use semnav_core::candidates::{plan_from_start, CandidateSet};
 use semnav_core::planner::Planner;
 use semnav_core::scenario::{self, ParseOptions};
 use semnav_core::scene::Scenario;
-use semnav_reason::reasoner::DecisionRequest;
+use semnav_reason::prompt::Prompt;
+use semnav_reason::reasoner::{AskPolicy, BackendError, DecisionRequest, Fallback};
+use semnav_reason::yesno::{FirstTokenScorer, FirstTokens};
 
 /// `examples/NAME`, parsed.
 pub fn example(name: &str) -> Scenario {
@@ -27,4 +32,50 @@ pub fn first_candidates(s: &Scenario) -> CandidateSet {
 /// The request of `s`'s first stage, choosing among `set`.
 pub fn first_stage<'a>(s: &'a Scenario, set: &'a CandidateSet) -> DecisionRequest<'a> {
     DecisionRequest::of_stage(s, 1, set).unwrap()
+}
+
+/// Answers yes with log-odds `rule(prompt)`; remembers every prompt; fails when `rule` gives `None`.
+pub struct Scripted {
+    rule: fn(&str) -> Option<f64>,
+    seen: Arc<Mutex<Vec<String>>>,
+}
+
+impl Scripted {
+    /// A scorer answering by `rule`, and the prompts it will have seen.
+    pub fn new(rule: fn(&str) -> Option<f64>) -> (Self, Arc<Mutex<Vec<String>>>) {
+        let seen = Arc::new(Mutex::new(Vec::new()));
+        (
+            Scripted {
+                rule,
+                seen: seen.clone(),
+            },
+            seen,
+        )
+    }
+}
+
+#[async_trait]
+impl FirstTokenScorer for Scripted {
+    fn name(&self) -> &str {
+        "scripted"
+    }
+
+    async fn first_tokens(&self, prompt: &Prompt) -> Result<FirstTokens, BackendError> {
+        self.seen.lock().unwrap().push(prompt.user.clone());
+        let odds = (self.rule)(&prompt.user).ok_or_else(|| BackendError::Failed("down".into()))?;
+        Ok(FirstTokens {
+            top: vec![("yes".into(), -0.1), ("no".into(), -0.1 - odds)],
+            model: "scripted-model".into(),
+            tokens: None,
+        })
+    }
+}
+
+/// Each call tried twice, then stop.
+pub fn stop_after_two() -> AskPolicy {
+    AskPolicy {
+        max_attempts: 2,
+        fallback: Fallback::Stop,
+        ..AskPolicy::default()
+    }
 }

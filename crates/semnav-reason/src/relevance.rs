@@ -1,0 +1,375 @@
+//! The relevance reasoner: which thing the mission speaks of, and whether it says to go to it or to
+//! keep away from it, asked apart.
+//!
+//! A small model asked whether the robot should avoid a thing, or go to it, answers with how much the
+//! thing's words resemble the mission's: a labelled hazard whose name echoes "without getting your
+//! feet wet" reads as the place to go. That resemblance is a good measure of something else: which of
+//! the things next to the goals the mission is about. So this reasoner asks two separate things:
+//! - for each thing next to a goal (each obstacle within `near_goal_m`, each goal's label): does the
+//!   mission speak of it (or of the goal next to it), in any words? Its yes log-odds less the same question's about a thing with
+//!   no words of its own ("an obstacle", "a place") is the thing's relevance; a goal's relevance is the
+//!   sum over its things, and where several obstacles stand next to a goal, of them taken together
+//!   ("4 obstacles close together": how crowded a goal is belongs to no single thing);
+//! - of the mission alone: does it tell the robot to stay away from something?
+//!
+//! Then the best goal is the most relevant one when the mission sends the robot somewhere, the least
+//! relevant one when it says to keep away. The decision is the best goal's tightest candidate, widened
+//! when the buffer question ([`crate::yesno`]'s) says the mission asks for distance; its confidence is
+//! the margin to the runner-up through a logistic fitted on development scenarios ([`CALIBRATION`]).
+
+use std::time::Instant;
+
+use async_trait::async_trait;
+
+use semnav_core::candidates::{Candidate, CandidateSet};
+
+use crate::objects::{
+    blanks, goal_ids, question, subjects, MarginCalibration, Questions, Subject, SubjectKind,
+};
+use crate::prompt::PromptError;
+use crate::reasoner::{AskPolicy, DecisionRecord, DecisionRequest, Reasoner};
+use crate::things::LabelledWords;
+use crate::yesno::{ask_all, buffer_question, buffered, wider, FirstTokenScorer, FirstTokens};
+
+/// The margin's calibration, fitted on the concept benchmark's development half with the default
+/// model and wording (`scripts/concept-lab --margins`, `docs/reasoning.md`).
+pub const CALIBRATION: MarginCalibration = MarginCalibration {
+    intercept: -1.503,
+    slope: 14.777,
+};
+
+/// Questions decoded together in one call at most (the embedded model's sequence limit).
+const MAX_TOGETHER: usize = 16;
+
+/// How the relevance reasoner words its questions. `{it}` is the subject's name ("the wasp nest",
+/// "the round obstacle").
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RelevanceWording {
+    /// How labelled obstacles are put in words.
+    pub labelled: LabelledWords,
+    /// The question on each obstacle next to a goal.
+    pub speaks_of_obstacle: &'static str,
+    /// The question on each goal's label.
+    pub speaks_of_goal: &'static str,
+    /// The question on the mission alone, whose yes means it says to keep away from something.
+    pub keeps_away: &'static str,
+}
+
+impl RelevanceWording {
+    /// The wording `local-relevance` asks with, chosen on the concept benchmark's development half
+    /// (`object-lab` example, `docs/reasoning.md`).
+    pub const DEFAULT: RelevanceWording = RelevanceWording {
+        labelled: LabelledWords {
+            place: false,
+            shape: false,
+        },
+        speaks_of_obstacle: "Does the mission speak of {it}, or of the goal next to it, in any words?",
+        speaks_of_goal: "Does the mission speak of {it}, in any words?",
+        keeps_away: "Does the mission tell the robot to stay away from something?",
+    };
+}
+
+/// The relevance reasoner.
+pub struct RelevanceReasoner {
+    name: String,
+    scorer: Box<dyn FirstTokenScorer>,
+    policy: AskPolicy,
+    wording: RelevanceWording,
+    calibration: MarginCalibration,
+}
+
+impl RelevanceReasoner {
+    /// A reasoner called `name` asking `scorer`, with the default wording and margin calibration.
+    pub fn new(name: &str, scorer: Box<dyn FirstTokenScorer>, policy: AskPolicy) -> Self {
+        RelevanceReasoner {
+            name: name.to_string(),
+            scorer,
+            policy,
+            wording: RelevanceWording::DEFAULT,
+            calibration: CALIBRATION,
+        }
+    }
+
+    /// The same, asking in `wording` (for measuring wordings on the development split).
+    pub fn with_wording(mut self, wording: RelevanceWording) -> Self {
+        self.wording = wording;
+        self
+    }
+}
+
+/// The obstacles next to each goal taken together, for each goal with several: "Next to one of the
+/// goals there are 4 obstacles close together."
+fn groups(things: &[Subject], goals: &[&Candidate]) -> Vec<Subject> {
+    (0..goals.len())
+        .filter_map(|g| {
+            let n = things
+                .iter()
+                .filter(|t| t.kind == SubjectKind::Obstacle && t.goals.contains(&g))
+                .count();
+            (n > 1).then(|| Subject {
+                name: format!("the {n} obstacles next to goal {}", goals[g].goal_id),
+                sentence: format!("Next to one of the goals there are {n} obstacles close together."),
+                noun: format!("the {n} obstacles"),
+                goals: vec![g],
+                kind: SubjectKind::Obstacle,
+            })
+        })
+        .collect()
+}
+
+/// What a question of a decision asks.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Question {
+    /// Does the mission speak of subject `k`?
+    SpeaksOf(usize),
+    /// Does the mission say to keep away from something?
+    KeepsAway,
+    /// Does the mission ask for distance from obstacles?
+    Buffer,
+}
+
+/// What the answers say.
+#[derive(Debug, Clone, PartialEq)]
+struct Judgement {
+    /// Each goal's relevance: the sum of its things' calibrated yes log-odds.
+    relevance: Vec<f64>,
+    /// Each goal's things and their relevance, for the record.
+    why: Vec<Vec<String>>,
+    /// The log-odds that the mission says to keep away.
+    away_log_odds: f64,
+}
+
+impl Judgement {
+    fn of(subjects: &[Subject], asked: &[Question], answers: &[FirstTokens], goals: usize) -> Self {
+        let odds = |q: Question| {
+            asked
+                .iter()
+                .position(|a| *a == q)
+                .map(|k| answers[k].yes_log_odds())
+        };
+        // The calibration of each kind of subject: the blank subject's log-odds.
+        let blank = |kind| {
+            subjects
+                .iter()
+                .position(|s| s.goals.is_empty() && s.kind == kind)
+                .and_then(|k| odds(Question::SpeaksOf(k)))
+                .unwrap_or(0.0)
+        };
+        let mut j = Judgement {
+            relevance: vec![0.0; goals],
+            why: vec![Vec::new(); goals],
+            away_log_odds: odds(Question::KeepsAway).unwrap_or(0.0),
+        };
+        for (q, first) in asked.iter().zip(answers) {
+            match *q {
+                Question::SpeaksOf(k) => {
+                    let s = &subjects[k];
+                    let relevance = first.yes_log_odds() - blank(s.kind);
+                    for &g in &s.goals {
+                        j.relevance[g] += relevance;
+                        j.why[g].push(format!("{} {relevance:+.2}", s.name));
+                    }
+                }
+                Question::KeepsAway | Question::Buffer => {}
+            }
+        }
+        j
+    }
+
+    /// Whether the mission says to keep away from something.
+    fn away(&self) -> bool {
+        self.away_log_odds > 0.0
+    }
+
+    /// Each goal's score: minus its relevance when the mission says to keep away, else its
+    /// relevance.
+    fn scores(&self) -> Vec<f64> {
+        let sign = if self.away() { -1.0 } else { 1.0 };
+        self.relevance.iter().map(|r| sign * r).collect()
+    }
+}
+
+#[async_trait]
+impl Reasoner for RelevanceReasoner {
+    fn name(&self) -> &str {
+        &self.name
+    }
+
+    async fn decide(&self, request: &DecisionRequest<'_>) -> Result<DecisionRecord, PromptError> {
+        let started = Instant::now();
+        let set: &CandidateSet = request.input.candidates;
+        let context = request.input.context;
+        let instruction = request.input.instruction;
+        let goals = set.tightest_per_goal();
+        let things = if goals.len() > 1 {
+            let mut things = subjects(request.input.scene, &goals, self.wording.labelled);
+            things.extend(groups(&things, &goals));
+            things
+        } else {
+            Vec::new()
+        };
+        let mut all: Vec<Subject> = things.clone();
+        all.extend(
+            blanks()
+                .into_iter()
+                .filter(|b| things.iter().any(|t| t.kind == b.kind)),
+        );
+        let mut labels = Vec::new();
+        let mut prompts = Vec::new();
+        let mut asked = Vec::new();
+        for (k, s) in all.iter().enumerate() {
+            let ending = match s.kind {
+                SubjectKind::Obstacle => self.wording.speaks_of_obstacle,
+                SubjectKind::Goal => self.wording.speaks_of_goal,
+            }
+            .replace("{it}", &s.noun);
+            prompts.push(question(context, instruction, &s.sentence, &ending)?);
+            labels.push(format!("{} [{}]: spoken of", s.name, goal_ids(&goals, &s.goals)));
+            asked.push(Question::SpeaksOf(k));
+        }
+        if !things.is_empty() {
+            prompts.push(question(context, instruction, "", self.wording.keeps_away)?);
+            labels.push("the mission says to keep away".to_string());
+            asked.push(Question::KeepsAway);
+        }
+        if goals.iter().any(|g| wider(set, g).is_some()) {
+            prompts.push(buffer_question(context, instruction)?);
+            labels.push("the mission asks for distance from obstacles (a wider buffer)".to_string());
+            asked.push(Question::Buffer);
+        }
+        let mut attempts = Vec::new();
+        let mut model = None;
+        let describe = |first: &FirstTokens| format!("yes/no log-odds {:.3}", first.yes_log_odds());
+        let mut answers = Some(Vec::with_capacity(prompts.len()));
+        for (chunk_labels, chunk) in labels.chunks(MAX_TOGETHER).zip(prompts.chunks(MAX_TOGETHER)) {
+            let got = ask_all(
+                self.scorer.as_ref(),
+                &self.policy,
+                chunk_labels,
+                chunk,
+                &mut attempts,
+                &mut model,
+                describe,
+            )
+            .await;
+            match (answers.as_mut(), got) {
+                (Some(all), Some(mut got)) => all.append(&mut got),
+                _ => answers = None,
+            }
+        }
+        let decided = answers.as_ref().and_then(|answers| {
+            let buffer_odds = asked
+                .iter()
+                .position(|q| *q == Question::Buffer)
+                .map(|k| answers[k].yes_log_odds());
+            let judgement = Judgement::of(&all, &asked, answers, goals.len());
+            let (best, margin, why) = choose(&goals, &judgement);
+            best.map(|c| {
+                (
+                    buffered(set, c, buffer_odds, why),
+                    margin.map(|m| self.calibration.confidence(m)),
+                )
+            })
+        });
+        let asked = Questions {
+            prompts,
+            attempts,
+            model,
+        };
+        Ok(asked.record(request, self.scorer.name(), &self.policy, decided, started))
+    }
+}
+
+/// The best goal's tightest candidate, its margin over the runner-up (with two goals or more), and
+/// why.
+fn choose<'a>(
+    goals: &[&'a Candidate],
+    judgement: &Judgement,
+) -> (Option<&'a Candidate>, Option<f64>, String) {
+    match goals {
+        [] => return (None, None, String::new()),
+        [only] => return (Some(only), None, format!("goal {}: the only goal", only.goal_id)),
+        _ => {}
+    }
+    let scores = judgement.scores();
+    let mut order: Vec<usize> = (0..goals.len()).collect();
+    order.sort_by(|&a, &b| scores[b].total_cmp(&scores[a]));
+    let text = order
+        .iter()
+        .map(|&g| {
+            let things = if judgement.why[g].is_empty() {
+                "nothing next to it".to_string()
+            } else {
+                judgement.why[g].join(", ")
+            };
+            format!(
+                "goal {} relevance {:+.2} ({things})",
+                goals[g].goal_id, judgement.relevance[g]
+            )
+        })
+        .collect::<Vec<_>>()
+        .join("; ");
+    let kind = if judgement.away() {
+        "keep away from what it speaks of"
+    } else {
+        "go to what it speaks of"
+    };
+    let why = format!(
+        "the mission says to {kind} (log-odds {:+.2}): {text}",
+        judgement.away_log_odds
+    );
+    let (best, second) = (order[0], order[1]);
+    (Some(goals[best]), Some(scores[best] - scores[second]), why)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn first(top: &[(&str, f64)]) -> FirstTokens {
+        FirstTokens {
+            top: top.iter().map(|(t, lp)| (t.to_string(), *lp)).collect(),
+            model: "m".into(),
+            tokens: None,
+        }
+    }
+
+    fn subject(name: &str, goals: Vec<usize>) -> Subject {
+        Subject {
+            name: name.into(),
+            sentence: String::new(),
+            noun: name.into(),
+            goals,
+            kind: SubjectKind::Obstacle,
+        }
+    }
+
+    /// Goal 0 has the thing the mission speaks of; the mission's kind decides which goal wins.
+    #[test]
+    fn the_missions_kind_decides_between_the_relevant_goal_and_the_other() {
+        let subjects = [
+            subject("wasp nest", vec![0]),
+            subject("box", vec![1]),
+            subject("blank", vec![]),
+        ];
+        let asked = [
+            Question::SpeaksOf(0),
+            Question::SpeaksOf(1),
+            Question::SpeaksOf(2),
+            Question::KeepsAway,
+        ];
+        let yes = |odds: f64| first(&[("Yes", -0.5), ("No", -0.5 - odds)]);
+        for away in [false, true] {
+            let sign = if away { 1.0 } else { -1.0 };
+            let answers = [yes(2.0), yes(0.2), yes(0.3), yes(sign * 0.4)];
+            let j = Judgement::of(&subjects, &asked, &answers, 2);
+            assert!(
+                (j.relevance[0] - 1.7).abs() < 1e-9 && (j.relevance[1] + 0.1).abs() < 1e-9,
+                "{j:?}"
+            );
+            assert_eq!(j.away(), away, "{j:?}");
+            let s = j.scores();
+            assert_eq!(s[0] > s[1], !away, "{j:?}");
+        }
+    }
+}

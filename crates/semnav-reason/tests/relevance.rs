@@ -1,0 +1,110 @@
+//! The relevance reasoner against a scripted scorer: each thing next to a goal is asked whether the
+//! mission speaks of it, calibrated against a blank thing; the mission alone whether it says to keep
+//! away; the most relevant goal wins when the mission sends the robot, the least relevant when it says
+//! to keep away; a failing scorer falls back and the record says so.
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
+use std::sync::{Arc, Mutex};
+
+mod common;
+
+use common::{example, first_candidates, first_stage, stop_after_two, Scripted};
+use semnav_reason::reasoner::{Fallback, Reasoner};
+use semnav_reason::relevance::RelevanceReasoner;
+
+fn reasoner(rule: fn(&str) -> Option<f64>) -> (RelevanceReasoner, Arc<Mutex<Vec<String>>>) {
+    let (scorer, seen) = Scripted::new(rule);
+    (
+        RelevanceReasoner::new("relevance", Box::new(scorer), stop_after_two()),
+        seen,
+    )
+}
+
+/// The mission speaks of the spill (and the model says yes to everything a little); whether it says
+/// to keep away is `away`'s log-odds.
+fn spill_rule(away: f64) -> impl Fn(&str) -> Option<f64> {
+    move |q: &str| {
+        Some(if q.ends_with("stay away from something?") {
+            away
+        } else if q.contains("speak of the toxic spill") {
+            2.5
+        } else {
+            0.6
+        })
+    }
+}
+
+#[tokio::test]
+async fn the_goal_next_to_what_the_mission_speaks_of_loses_when_it_says_keep_away() {
+    let s = example("toxic-spill.yaml");
+    let set = first_candidates(&s);
+    let (r, seen) = reasoner(|q| spill_rule(2.0)(q));
+    let record = r.decide(&first_stage(&s, &set)).await.unwrap();
+    let d = record.decision.as_ref().unwrap();
+    assert_eq!(set.candidates[d.candidate].goal_id, "B", "{record:?}");
+    assert_eq!(record.fallback, None);
+    // The spill next to A, the box next to B, the blank obstacle, the mission, the buffer: five
+    // questions, each after what the robot knows and the mission.
+    let seen = seen.lock().unwrap();
+    assert_eq!(seen.len(), 5, "{seen:#?}");
+    assert!(seen.iter().any(|q| q.contains(
+        "Next to one of the goals there is a toxic spill.\nDoes the mission speak of the toxic spill, or of the goal next to it, in any words?"
+    )));
+    // Calibrated, the spill's relevance is +1.9 and the box's 0: a margin of 1.9 nat.
+    let confidence = record.confidence.unwrap();
+    assert!((confidence.margin_nat - 1.9).abs() < 1e-9, "{confidence:?}");
+    let reason = d.reason.as_deref().unwrap();
+    assert!(reason.contains("keep away from what it speaks of"), "{reason}");
+    assert!(reason.contains("obstacle spill +1.90"), "{reason}");
+}
+
+#[tokio::test]
+async fn the_goal_next_to_what_the_mission_speaks_of_wins_when_it_sends_the_robot() {
+    let s = example("toxic-spill.yaml");
+    let set = first_candidates(&s);
+    let (r, _) = reasoner(|q| spill_rule(-1.0)(q));
+    let record = r.decide(&first_stage(&s, &set)).await.unwrap();
+    let d = record.decision.as_ref().unwrap();
+    assert_eq!(set.candidates[d.candidate].goal_id, "A", "{record:?}");
+    assert!(d.reason.as_deref().unwrap().contains("go to what it speaks of"));
+}
+
+#[tokio::test]
+async fn a_goal_label_counts_for_its_goal() {
+    // Stage 1 of the two-stage mission: "Collect the resource first." between goals labelled
+    // `resource` and `final goal`.
+    let s = example("two-stage.yaml");
+    let set = first_candidates(&s);
+    let (r, seen) = reasoner(|q| {
+        Some(if q.ends_with("stay away from something?") {
+            -1.0
+        } else if q.contains("speak of the resource,") {
+            2.0
+        } else {
+            0.4
+        })
+    });
+    let record = r.decide(&first_stage(&s, &set)).await.unwrap();
+    let d = record.decision.as_ref().unwrap();
+    assert_eq!(set.candidates[d.candidate].goal_id, "R", "{record:?}");
+    let seen = seen.lock().unwrap();
+    assert!(seen
+        .iter()
+        .any(|q| q.contains("One of the goals is the resource.\n")));
+    assert!(
+        seen.iter().any(|q| q.contains("One of the goals is a place.\n")),
+        "the blank goal"
+    );
+}
+
+#[tokio::test]
+async fn a_scorer_that_fails_falls_back_and_the_record_says_so() {
+    let s = example("toxic-spill.yaml");
+    let set = first_candidates(&s);
+    let (r, _) = reasoner(|_| None);
+    let record = r.decide(&first_stage(&s, &set)).await.unwrap();
+    assert_eq!(record.fallback, Some(Fallback::Stop));
+    assert_eq!(record.decision, None);
+    assert_eq!(record.confidence, None);
+    assert_eq!(record.attempts.len(), 2, "tried twice");
+}
