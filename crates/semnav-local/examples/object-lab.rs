@@ -34,6 +34,7 @@ fn relevance_wordings() -> Vec<(&'static str, RelevanceWording)> {
     let chosen = RelevanceWording::DEFAULT;
     let first = RelevanceWording {
         speaks_of_obstacle: chosen.speaks_of_goal,
+        speaks_of_labelled: chosen.speaks_of_goal,
         ..chosen
     };
     vec![
@@ -42,11 +43,19 @@ fn relevance_wordings() -> Vec<(&'static str, RelevanceWording)> {
             "relevance-mentions",
             RelevanceWording {
                 speaks_of_obstacle: "Is the mission about {it}?",
+                speaks_of_labelled: "Is the mission about {it}?",
                 speaks_of_goal: "Is the mission about {it}?",
                 ..first
             },
         ),
         ("relevance-goal", chosen),
+        (
+            "relevance-split",
+            RelevanceWording {
+                speaks_of_labelled: chosen.speaks_of_goal,
+                ..chosen
+            },
+        ),
     ]
 }
 

@@ -179,6 +179,8 @@ pub(crate) struct Subject {
     pub(crate) goals: Vec<usize>,
     /// Obstacle or goal label.
     pub(crate) kind: SubjectKind,
+    /// Whether it is named by a label (an obstacle's or a goal's), not only described.
+    pub(crate) labelled: bool,
 }
 
 /// The object reasoner.
@@ -220,6 +222,7 @@ pub(crate) fn subjects(scene: &Scene, goals: &[&Candidate], labelled: LabelledWo
                 noun: format!("the {label}"),
                 goals: vec![g],
                 kind: SubjectKind::Goal,
+                labelled: true,
             });
         }
         for o in &c.metrics.obstacles_near_goal {
@@ -234,6 +237,7 @@ pub(crate) fn subjects(scene: &Scene, goals: &[&Candidate], labelled: LabelledWo
                         noun,
                         goals: vec![g],
                         kind: SubjectKind::Obstacle,
+                        labelled: o.label.is_some(),
                     })
                 }
             }
@@ -251,6 +255,7 @@ pub(crate) fn blanks() -> [Subject; 2] {
             noun: "the obstacle".into(),
             goals: Vec::new(),
             kind: SubjectKind::Obstacle,
+            labelled: false,
         },
         Subject {
             name: "a plain goal".into(),
@@ -258,6 +263,7 @@ pub(crate) fn blanks() -> [Subject; 2] {
             noun: "the place".into(),
             goals: Vec::new(),
             kind: SubjectKind::Goal,
+            labelled: false,
         },
     ]
 }

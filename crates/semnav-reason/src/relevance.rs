@@ -47,8 +47,11 @@ const MAX_TOGETHER: usize = 16;
 pub struct RelevanceWording {
     /// How labelled obstacles are put in words.
     pub labelled: LabelledWords,
-    /// The question on each obstacle next to a goal.
+    /// The question on each obstacle next to a goal that has no label (the context may name it by
+    /// the goal it stands next to).
     pub speaks_of_obstacle: &'static str,
+    /// The question on each labelled obstacle next to a goal.
+    pub speaks_of_labelled: &'static str,
     /// The question on each goal's label.
     pub speaks_of_goal: &'static str,
     /// The question on the mission alone, whose yes means it says to keep away from something.
@@ -64,6 +67,7 @@ impl RelevanceWording {
             shape: false,
         },
         speaks_of_obstacle: "Does the mission speak of {it}, or of the goal next to it, in any words?",
+        speaks_of_labelled: "Does the mission speak of {it}, or of the goal next to it, in any words?",
         speaks_of_goal: "Does the mission speak of {it}, in any words?",
         keeps_away: "Does the mission tell the robot to stay away from something?",
     };
@@ -112,6 +116,7 @@ fn groups(things: &[Subject], goals: &[&Candidate]) -> Vec<Subject> {
                 noun: format!("the {n} obstacles"),
                 goals: vec![g],
                 kind: SubjectKind::Obstacle,
+                labelled: false,
             })
         })
         .collect()
@@ -218,9 +223,10 @@ impl Reasoner for RelevanceReasoner {
         let mut prompts = Vec::new();
         let mut asked = Vec::new();
         for (k, s) in all.iter().enumerate() {
-            let ending = match s.kind {
-                SubjectKind::Obstacle => self.wording.speaks_of_obstacle,
-                SubjectKind::Goal => self.wording.speaks_of_goal,
+            let ending = match (s.kind, s.labelled) {
+                (SubjectKind::Obstacle, false) => self.wording.speaks_of_obstacle,
+                (SubjectKind::Obstacle, true) => self.wording.speaks_of_labelled,
+                (SubjectKind::Goal, _) => self.wording.speaks_of_goal,
             }
             .replace("{it}", &s.noun);
             prompts.push(question(context, instruction, &s.sentence, &ending)?);
@@ -341,6 +347,7 @@ mod tests {
             noun: name.into(),
             goals,
             kind: SubjectKind::Obstacle,
+            labelled: false,
         }
     }
 
