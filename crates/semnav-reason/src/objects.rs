@@ -33,13 +33,10 @@ use crate::reasoner::{
     prompt_text, AskPolicy, Attempt, Confidence, DecisionRecord, DecisionRequest, Reasoner,
 };
 use crate::things::{obstacle_words, LabelledWords};
-use crate::yesno::{ask_together, buffer_question, buffered, render, wider, FirstTokenScorer, SYSTEM};
+use crate::yesno::{ask_in_batches, buffer_question, buffered, render, wider, FirstTokenScorer, SYSTEM};
 
 /// Every question's template: what the robot knows, the mission, the subject, the question.
 pub const TEMPLATE: &str = include_str!("../templates/objects.j2");
-
-/// Questions decoded together in one call at most (the embedded model's sequence limit).
-const MAX_TOGETHER: usize = 16;
 
 /// How the object reasoner words its questions. `{it}` in an ending is the subject: "it", or with
 /// [`ObjectWording::name_in_question`] the subject's name ("the wasp nest", "the round obstacle").
@@ -343,26 +340,17 @@ impl Reasoner for ObjectReasoner {
         }
         let mut attempts = Vec::new();
         let mut model = None;
-        let mut odds = Vec::with_capacity(prompts.len());
-        let mut failed = false;
-        for (chunk_labels, chunk) in labels.chunks(MAX_TOGETHER).zip(prompts.chunks(MAX_TOGETHER)) {
-            match ask_together(
-                self.scorer.as_ref(),
-                &self.policy,
-                chunk_labels,
-                chunk,
-                &mut attempts,
-                &mut model,
-            )
-            .await
-            {
-                Some(mut o) => odds.append(&mut o),
-                None => {
-                    failed = true;
-                    break;
-                }
-            }
-        }
+        let answered = ask_in_batches(
+            self.scorer.as_ref(),
+            &self.policy,
+            &labels,
+            &prompts,
+            &mut attempts,
+            &mut model,
+        )
+        .await;
+        let failed = answered.is_none();
+        let mut odds = answered.unwrap_or_default();
         let buffer_odds = if ask_buffer && !failed { odds.pop() } else { None };
         let avoids_odds = if ask_mission.is_some() && !failed {
             odds.pop()

@@ -29,7 +29,7 @@ use crate::objects::{
 use crate::prompt::PromptError;
 use crate::reasoner::{AskPolicy, DecisionRecord, DecisionRequest, Reasoner};
 use crate::things::LabelledWords;
-use crate::yesno::{ask_all, buffer_question, buffered, wider, FirstTokenScorer, FirstTokens};
+use crate::yesno::{ask_in_batches, buffer_question, buffered, wider, FirstTokenScorer};
 
 /// The margin's calibration, fitted on the concept benchmark's development half with the default
 /// model and wording (`scripts/concept-lab --margins`, `docs/reasoning.md`).
@@ -37,9 +37,6 @@ pub const CALIBRATION: MarginCalibration = MarginCalibration {
     intercept: -1.503,
     slope: 14.777,
 };
-
-/// Questions decoded together in one call at most (the embedded model's sequence limit).
-const MAX_TOGETHER: usize = 16;
 
 /// How the relevance reasoner words its questions. `{it}` is the subject's name ("the wasp nest",
 /// "the round obstacle").
@@ -145,31 +142,27 @@ struct Judgement {
 }
 
 impl Judgement {
-    fn of(subjects: &[Subject], asked: &[Question], answers: &[FirstTokens], goals: usize) -> Self {
-        let odds = |q: Question| {
-            asked
-                .iter()
-                .position(|a| *a == q)
-                .map(|k| answers[k].yes_log_odds())
-        };
+    /// From each question's yes log-odds (`odds[k]` for `asked[k]`).
+    fn of(subjects: &[Subject], asked: &[Question], odds: &[f64], goals: usize) -> Self {
+        let answer = |q: Question| asked.iter().position(|a| *a == q).map(|k| odds[k]);
         // The calibration of each kind of subject: the blank subject's log-odds.
         let blank = |kind| {
             subjects
                 .iter()
                 .position(|s| s.goals.is_empty() && s.kind == kind)
-                .and_then(|k| odds(Question::SpeaksOf(k)))
+                .and_then(|k| answer(Question::SpeaksOf(k)))
                 .unwrap_or(0.0)
         };
         let mut j = Judgement {
             relevance: vec![0.0; goals],
             why: vec![Vec::new(); goals],
-            away_log_odds: odds(Question::KeepsAway).unwrap_or(0.0),
+            away_log_odds: answer(Question::KeepsAway).unwrap_or(0.0),
         };
-        for (q, first) in asked.iter().zip(answers) {
+        for (q, o) in asked.iter().zip(odds) {
             match *q {
                 Question::SpeaksOf(k) => {
                     let s = &subjects[k];
-                    let relevance = first.yes_log_odds() - blank(s.kind);
+                    let relevance = o - blank(s.kind);
                     for &g in &s.goals {
                         j.relevance[g] += relevance;
                         j.why[g].push(format!("{} {relevance:+.2}", s.name));
@@ -245,29 +238,20 @@ impl Reasoner for RelevanceReasoner {
         }
         let mut attempts = Vec::new();
         let mut model = None;
-        let describe = |first: &FirstTokens| format!("yes/no log-odds {:.3}", first.yes_log_odds());
-        let mut answers = Some(Vec::with_capacity(prompts.len()));
-        for (chunk_labels, chunk) in labels.chunks(MAX_TOGETHER).zip(prompts.chunks(MAX_TOGETHER)) {
-            let got = ask_all(
-                self.scorer.as_ref(),
-                &self.policy,
-                chunk_labels,
-                chunk,
-                &mut attempts,
-                &mut model,
-                describe,
-            )
-            .await;
-            match (answers.as_mut(), got) {
-                (Some(all), Some(mut got)) => all.append(&mut got),
-                _ => answers = None,
-            }
-        }
+        let answers = ask_in_batches(
+            self.scorer.as_ref(),
+            &self.policy,
+            &labels,
+            &prompts,
+            &mut attempts,
+            &mut model,
+        )
+        .await;
         let decided = answers.as_ref().and_then(|answers| {
             let buffer_odds = asked
                 .iter()
                 .position(|q| *q == Question::Buffer)
-                .map(|k| answers[k].yes_log_odds());
+                .map(|k| answers[k]);
             let judgement = Judgement::of(&all, &asked, answers, goals.len());
             let (best, margin, why) = choose(&goals, &judgement);
             best.map(|c| {
@@ -332,14 +316,6 @@ fn choose<'a>(
 mod tests {
     use super::*;
 
-    fn first(top: &[(&str, f64)]) -> FirstTokens {
-        FirstTokens {
-            top: top.iter().map(|(t, lp)| (t.to_string(), *lp)).collect(),
-            model: "m".into(),
-            tokens: None,
-        }
-    }
-
     fn subject(name: &str, goals: Vec<usize>) -> Subject {
         Subject {
             name: name.into(),
@@ -365,10 +341,9 @@ mod tests {
             Question::SpeaksOf(2),
             Question::KeepsAway,
         ];
-        let yes = |odds: f64| first(&[("Yes", -0.5), ("No", -0.5 - odds)]);
         for away in [false, true] {
             let sign = if away { 1.0 } else { -1.0 };
-            let answers = [yes(2.0), yes(0.2), yes(0.3), yes(sign * 0.4)];
+            let answers = [2.0, 0.2, 0.3, sign * 0.4];
             let j = Judgement::of(&subjects, &asked, &answers, 2);
             assert!(
                 (j.relevance[0] - 1.7).abs() < 1e-9 && (j.relevance[1] + 0.1).abs() < 1e-9,

@@ -158,7 +158,30 @@ impl YesNoReasoner {
     }
 }
 
-/// Ask several yes/no questions in one call ([`ask_all`]): their log-odds of yes, in order.
+/// Questions decoded together in one call at most (the embedded model's sequence limit).
+const MAX_TOGETHER: usize = 16;
+
+/// Ask yes/no questions [`MAX_TOGETHER`] at a time ([`ask_together`]): their log-odds of yes, in
+/// order, or `None` as soon as a call fails.
+pub(crate) async fn ask_in_batches(
+    scorer: &dyn FirstTokenScorer,
+    policy: &AskPolicy,
+    labels: &[String],
+    prompts: &[Prompt],
+    attempts: &mut Vec<Attempt>,
+    model: &mut Option<String>,
+) -> Option<Vec<f64>> {
+    let mut odds = Vec::with_capacity(prompts.len());
+    for (labels, prompts) in labels.chunks(MAX_TOGETHER).zip(prompts.chunks(MAX_TOGETHER)) {
+        odds.append(&mut ask_together(scorer, policy, labels, prompts, attempts, model).await?);
+    }
+    Some(odds)
+}
+
+/// Ask several questions in one call ([`FirstTokenScorer::first_tokens_of_all`]), retried whole on
+/// failure, each call under the deadline of as many single questions: their log-odds of yes, in
+/// order. An answered call is recorded as one [`Attempt`] per question, labelled `labels[i]`, each
+/// with an equal share of the call's wall time.
 pub(crate) async fn ask_together(
     scorer: &dyn FirstTokenScorer,
     policy: &AskPolicy,
@@ -167,24 +190,6 @@ pub(crate) async fn ask_together(
     attempts: &mut Vec<Attempt>,
     model: &mut Option<String>,
 ) -> Option<Vec<f64>> {
-    let describe = |first: &FirstTokens| format!("yes/no log-odds {:.3}", first.yes_log_odds());
-    let all = ask_all(scorer, policy, labels, prompts, attempts, model, describe).await?;
-    Some(all.iter().map(FirstTokens::yes_log_odds).collect())
-}
-
-/// Ask several questions in one call ([`FirstTokenScorer::first_tokens_of_all`]), retried whole on
-/// failure, each call under the deadline of as many single questions: their first tokens, in order.
-/// An answered call is recorded as one [`Attempt`] per question, `"{labels[i]}: "` and what `describe`
-/// says of its answer, each with an equal share of the call's wall time.
-pub(crate) async fn ask_all(
-    scorer: &dyn FirstTokenScorer,
-    policy: &AskPolicy,
-    labels: &[String],
-    prompts: &[Prompt],
-    attempts: &mut Vec<Attempt>,
-    model: &mut Option<String>,
-    describe: impl Fn(&FirstTokens) -> String,
-) -> Option<Vec<FirstTokens>> {
     let count = u32::try_from(prompts.len()).unwrap_or(u32::MAX).max(1);
     let policy = AskPolicy {
         call_deadline: policy.call_deadline.saturating_mul(count),
@@ -215,14 +220,14 @@ pub(crate) async fn ask_all(
     }
     for (label, first) in labels.iter().zip(&all) {
         attempts.push(Attempt {
-            raw_answer: Some(format!("{label}: {}", describe(first))),
+            raw_answer: Some(format!("{label}: yes/no log-odds {:.3}", first.yes_log_odds())),
             error: None,
             latency_s: answered.latency_s / f64::from(count),
             tokens: first.tokens,
         });
     }
     *model = all.first().map(|f| f.model.clone());
-    Some(all)
+    Some(all.iter().map(FirstTokens::yes_log_odds).collect())
 }
 
 pub(crate) fn render(template: &str, values: minijinja::Value) -> Result<Prompt, PromptError> {
