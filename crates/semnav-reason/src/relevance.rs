@@ -6,10 +6,11 @@
 //! feet wet" reads as the place to go. That resemblance is a good measure of something else: which of
 //! the things next to the goals the mission is about. So this reasoner asks two separate things:
 //! - for each thing next to a goal (each obstacle within `near_goal_m`, each goal's label): does the
-//!   mission speak of it (or of the goal next to it), in any words? Its yes log-odds less the same question's about a thing with
-//!   no words of its own ("an obstacle", "a place") is the thing's relevance; a goal's relevance is the
-//!   sum over its things, and where several obstacles stand next to a goal, of them taken together
-//!   ("4 obstacles close together": how crowded a goal is belongs to no single thing);
+//!   mission speak of it (or of the goal next to it), in any words? Its yes log-odds less the same
+//!   question's about a thing with no words of its own ("an obstacle", "a place") is the thing's
+//!   relevance; a goal's relevance is the sum over its things, and where several obstacles stand next
+//!   to a goal, of them taken together ("4 obstacles close together": how crowded a goal is belongs
+//!   to no single thing);
 //! - of the mission alone: does it tell the robot to stay away from something?
 //!
 //! Then the best goal is the most relevant one when the mission sends the robot somewhere, the least
