@@ -243,8 +243,20 @@ pub(crate) fn subjects(scene: &Scene, goals: &[&Candidate], labelled: LabelledWo
     out
 }
 
+/// `things`, then the blank subject of each kind among them (a blank calibrates its kind's
+/// questions).
+pub(crate) fn with_blanks(things: &[Subject]) -> Vec<Subject> {
+    let mut all = things.to_vec();
+    all.extend(
+        blanks()
+            .into_iter()
+            .filter(|b| things.iter().any(|t| t.kind == b.kind)),
+    );
+    all
+}
+
 /// The subjects with no words of their own that calibrate each kind of question.
-pub(crate) fn blanks() -> [Subject; 2] {
+fn blanks() -> [Subject; 2] {
     [
         Subject {
             name: "a plain obstacle".into(),
@@ -304,12 +316,7 @@ impl Reasoner for ObjectReasoner {
             Vec::new()
         };
         // The blank of each kind of subject there is.
-        let mut all: Vec<Subject> = things.clone();
-        all.extend(
-            blanks()
-                .into_iter()
-                .filter(|b| things.iter().any(|t| t.kind == b.kind)),
-        );
+        let all = with_blanks(&things);
         for (k, s) in all.iter().enumerate() {
             for (ask, ending) in self.wording.questions(s.kind) {
                 let it = if self.wording.name_in_question {

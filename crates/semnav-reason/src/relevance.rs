@@ -25,7 +25,7 @@ use async_trait::async_trait;
 use semnav_core::candidates::{Candidate, CandidateSet};
 
 use crate::objects::{
-    blanks, goal_ids, question, subjects, MarginCalibration, Questions, Subject, SubjectKind,
+    goal_ids, question, subjects, with_blanks, MarginCalibration, Questions, Subject, SubjectKind,
 };
 use crate::prompt::PromptError;
 use crate::reasoner::{AskPolicy, DecisionRecord, DecisionRequest, Reasoner};
@@ -207,12 +207,7 @@ impl Reasoner for RelevanceReasoner {
         } else {
             Vec::new()
         };
-        let mut all: Vec<Subject> = things.clone();
-        all.extend(
-            blanks()
-                .into_iter()
-                .filter(|b| things.iter().any(|t| t.kind == b.kind)),
-        );
+        let all = with_blanks(&things);
         let mut labels = Vec::new();
         let mut prompts = Vec::new();
         let mut asked = Vec::new();
