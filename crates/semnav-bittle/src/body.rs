@@ -24,8 +24,8 @@ use semnav_core::collision::{footprint_hit, Hit};
 use semnav_core::geometry::Point2;
 use semnav_core::metrics::length_m;
 use semnav_core::scene::{Pose2, Scene};
+use semnav_mission::motion::{track_point, Command, GaitModel, SteerParams};
 use semnav_mission::{Body, Control, Execution, TrackPoint};
-use semnav_sim::{track_point, Command, FollowParams, GaitModel, SteerParams};
 
 use crate::driver::{DriveStep, PathDriver};
 use crate::error::BittleError;
@@ -56,7 +56,7 @@ pub struct BittleConfig {
 impl Default for BittleConfig {
     fn default() -> Self {
         BittleConfig {
-            steer: FollowParams::default().steering(),
+            steer: SteerParams::default(),
             gait: GaitModel::default(),
             control_period_s: 0.02,
             pose_stale_after_s: 0.5,

@@ -6,7 +6,7 @@
 use std::time::Instant;
 
 use semnav_core::geometry::Point2;
-use semnav_sim::{Command, PathController, Steer, SteerParams};
+use semnav_mission::motion::{Command, PathController, Steer, SteerParams};
 
 use crate::pose::StampedPose;
 use crate::watchdog::{Freshness, Watchdog};

@@ -12,8 +12,9 @@
 //!   crate's tests get it with `semnav-bittle = { workspace = true, features = ["sim-device"] }` among
 //!   their dev-dependencies.
 //!
-//! The commands, their tokens and the path controller are the simulator's ([`semnav_sim::Command`],
-//! [`semnav_sim::PathController`]), so the simulated and the real robot steer alike.
+//! The commands, their tokens and the path controller are the shared motion vocabulary
+//! ([`semnav_mission::motion::Command`], [`semnav_mission::motion::PathController`]), so the simulated
+//! and the real robot steer alike.
 
 pub mod body;
 pub mod driver;

@@ -9,7 +9,7 @@ use std::time::{Duration, Instant};
 use serialport::{ClearBuffer, DataBits, FlowControl, Parity, SerialPort, StopBits};
 use tracing::{debug, warn};
 
-use semnav_sim::Command;
+use semnav_mission::motion::Command;
 
 use crate::error::BittleError;
 use crate::protocol::{ack_byte, command_of, frame, BAUD_RATE};

@@ -2,7 +2,7 @@
 //! commands' tokens are [`Command::token`]), and the acknowledgement, the token's first letter, that
 //! the firmware sends back when a command completes.
 
-use semnav_sim::Command;
+use semnav_mission::motion::Command;
 
 /// The NyBoard's baud rate (8 data bits, no parity, one stop bit).
 pub const BAUD_RATE: u32 = 115_200;

@@ -2,7 +2,7 @@
 //! node's): behind the `sim-device` feature. It reads `\n`-ended tokens, records them with the time
 //! they arrived, acknowledges each with its first letter after a configurable delay, can go silent or
 //! vanish (close its end, as an unplugged adapter does) and be linked again, and integrates the
-//! commanded gait with the simulator's kinematics ([`SimBittle`], no noise) so that [`DevicePoses`]
+//! commanded gait with the shared gait model's exact kinematics ([`GaitModel::moved`]) so that [`DevicePoses`]
 //! feeds its poses back for closed-loop tests.
 
 use std::collections::VecDeque;
@@ -15,7 +15,7 @@ use std::time::{Duration, Instant};
 use serialport::{SerialPort, TTYPort};
 
 use semnav_core::scene::Pose2;
-use semnav_sim::{Command, GaitModel, MotionNoise, SimBittle};
+use semnav_mission::motion::{Command, GaitModel};
 
 use crate::error::BittleError;
 use crate::link::duration;
@@ -85,7 +85,8 @@ pub struct ReceivedToken {
 
 /// The device's state, shared between its thread, its handle and its pose source.
 struct State {
-    robot: SimBittle,
+    pose: Pose2,
+    gait: GaitModel,
     command: Command,
     integrated_at: Instant,
     clock: DeviceClock,
@@ -100,9 +101,14 @@ impl State {
     fn integrate(&mut self, now: Instant) {
         if self.clock == DeviceClock::RealTime {
             let dt_s = now.saturating_duration_since(self.integrated_at).as_secs_f64();
-            self.robot.step(self.command, dt_s);
+            self.advance(self.command, dt_s);
         }
         self.integrated_at = now;
+    }
+
+    /// Carry out `command` for `dt_s` seconds, exactly (no noise).
+    fn advance(&mut self, command: Command, dt_s: f64) {
+        self.pose = self.gait.moved(self.pose, command, dt_s, 1.0, 0.0);
     }
 }
 
@@ -138,7 +144,8 @@ impl SimDevice {
     pub fn start(config: SimDeviceConfig) -> Result<(SimDevice, TTYPort), BittleError> {
         let (device_end, host_end) = pty_pair()?;
         let shared = Arc::new(Mutex::new(State {
-            robot: SimBittle::new(config.start, config.gait, MotionNoise::default(), 0),
+            pose: config.start,
+            gait: config.gait,
             command: Command::Stop,
             integrated_at: Instant::now(),
             clock: config.clock,
@@ -182,7 +189,7 @@ impl SimDevice {
     pub fn pose(&self) -> Pose2 {
         let mut state = lock(&self.shared);
         state.integrate(Instant::now());
-        state.robot.pose()
+        state.pose
     }
 
     /// The gait it is running.
@@ -277,10 +284,10 @@ impl PoseSource for DevicePoses {
         state.integrate(now);
         if let DeviceClock::PerPose { dt_s } = state.clock {
             let command = state.command;
-            state.robot.step(command, dt_s);
+            state.advance(command, dt_s);
         }
         let delivered = StampedPose {
-            pose: state.robot.pose(),
+            pose: state.pose,
             measured_at: now,
         };
         state.last_delivered = Some(delivered);

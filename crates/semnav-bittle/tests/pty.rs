@@ -11,8 +11,8 @@ use semnav_bittle::{BittleBody, BittleConfig, BittleError, OpenCatLink, StopReas
 use semnav_core::collision::Hit;
 use semnav_core::geometry::{Point2, Shape};
 use semnav_core::scene::{Arena, Footprint, Obstacle, Pose2, Robot, Scene};
+use semnav_mission::motion::{Command, GaitModel, SteerParams};
 use semnav_mission::{Body, Control};
-use semnav_sim::{Command, GaitModel, SteerParams};
 
 type TestResult = Result<(), Box<dyn std::error::Error>>;
 

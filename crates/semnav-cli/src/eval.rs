@@ -21,7 +21,7 @@ use semnav_eval::{
 use semnav_sim::MotionNoise;
 use semnav_viz::{histogram_chart, interval_chart, save_png, RateBar};
 
-use crate::models::{ModelArgs, RawArgs, DEFAULT_REASONER, REASONERS};
+use crate::models::{ModelArgs, RawArgs, DEFAULT_REASONER};
 use crate::BadInput;
 
 /// How reasoners run a directory suite.
@@ -248,7 +248,8 @@ fn contenders(args: &EvalArgs) -> anyhow::Result<Vec<Contender>> {
         .map(|name| match name.as_str() {
             "astar" => Ok(Contender::Astar),
             "replay" => Err(BadInput(anyhow::anyhow!(
-                "replay answers one recorded run in order; it is not an eval reasoner (available: astar, {REASONERS} but replay)"
+                "replay answers one recorded run in order; it is not an eval reasoner (available: astar, {} but replay)",
+                semnav_reason::registry::names().join(", ")
             ))
             .into()),
             _ => Ok(Contender::Reasoner {

@@ -8,23 +8,16 @@ use std::time::Duration;
 use anyhow::Context as _;
 use clap::{Args, ValueEnum};
 use semnav_mission::raw::{ModelWaypointer, RawPolicy, Waypointer};
-use semnav_reason::baseline::Baseline;
 use semnav_reason::confirm::{ConfidenceGate, Operator, Question};
-#[cfg(feature = "local")]
-use semnav_reason::likelihood::LikelihoodReasoner;
-use semnav_reason::objects::ObjectReasoner;
+use semnav_reason::likelihood::AnswerScorer;
 use semnav_reason::openai::{OpenAiBackend, OpenAiConfig};
 use semnav_reason::prompt::{PromptTemplates, DEFAULT_RAW_TEMPLATE};
-use semnav_reason::reasoner::{AskPolicy, Backend, Fallback, ModelReasoner, Reasoner};
-use semnav_reason::relevance::RelevanceReasoner;
+use semnav_reason::reasoner::{AskPolicy, Backend, Fallback, Reasoner};
+use semnav_reason::registry::{self, Models, Named, Source};
 use semnav_reason::replay::ReplayBackend;
-use semnav_reason::yesno::YesNoReasoner;
+use semnav_reason::yesno::FirstTokenScorer;
 
 use crate::BadInput;
-
-/// Every reasoner name, for messages.
-pub const REASONERS: &str =
-    "shortest, safest, random, openai, yesno, objects, relevance, local, local-objects, local-relevance, local-grammar, local-likelihood, replay";
 
 /// The reasoner when none is named: the embedded model where this build has it.
 pub const DEFAULT_REASONER: &str = if cfg!(feature = "local") {
@@ -138,9 +131,13 @@ impl RawArgs {
         name: &str,
         scenario: Option<&str>,
     ) -> anyhow::Result<Box<dyn Waypointer>> {
-        Ok(match models.named(name, scenario)? {
+        let provider = Provider {
+            args: models,
+            scenario,
+        };
+        Ok(match models.lookup(name)? {
             Named::Baseline(b) => Box::new(b),
-            Named::Model(backend) => {
+            Named::Model(entry) => {
                 let template = match &self.raw_template {
                     Some(path) => std::fs::read_to_string(path)
                         .with_context(|| format!("reading {}", path.display()))
@@ -148,7 +145,7 @@ impl RawArgs {
                     None => DEFAULT_RAW_TEMPLATE.to_string(),
                 };
                 Box::new(ModelWaypointer {
-                    backend,
+                    backend: provider.backend(entry.source)?,
                     template,
                     policy: RawPolicy {
                         max_waypoints: self.max_waypoints,
@@ -161,41 +158,10 @@ impl RawArgs {
     }
 }
 
-/// A named reasoner: a model-free baseline, or a model backend.
-pub enum Named {
-    /// No model.
-    Baseline(Baseline),
-    /// A model.
-    Model(Box<dyn Backend>),
-}
-
 impl ModelArgs {
-    /// The reasoner called `name`; a replay log is read for `scenario` only when given.
-    pub fn named(&self, name: &str, scenario: Option<&str>) -> anyhow::Result<Named> {
-        if let Some(b) = Baseline::from_name(name, self.seed) {
-            return Ok(Named::Baseline(b));
-        }
-        let backend: Box<dyn Backend> = match name {
-            "openai" | "yesno" | "objects" | "relevance" => Box::new(self.openai()?),
-            "local" | "local-objects" | "local-relevance" | "local-grammar" | "local-likelihood" => {
-                self.local_backend()?
-            }
-            "replay" => {
-                let path = self
-                    .replay
-                    .as_ref()
-                    .ok_or_else(|| BadInput(anyhow::anyhow!("--reasoner replay needs --replay FILE")))?;
-                let records = ReplayBackend::read_log(path).map_err(|e| BadInput(e.into()))?;
-                Box::new(ReplayBackend::new(&records, scenario))
-            }
-            other => {
-                return Err(BadInput(anyhow::anyhow!(
-                    "unknown reasoner `{other}`; available: {REASONERS}"
-                ))
-                .into())
-            }
-        };
-        Ok(Named::Model(backend))
+    /// What the reasoner called `name` is; an unknown name is bad input.
+    fn lookup(&self, name: &str) -> anyhow::Result<Named> {
+        Ok(registry::lookup(name, self.seed).map_err(|e| BadInput(e.into()))?)
     }
 
     /// The OpenAI-compatible backend these settings describe.
@@ -262,74 +228,15 @@ impl ModelArgs {
 
     /// The hybrid mode's reasoner called `name`, every decision acted on.
     fn ungated(&self, name: &str, scenario: Option<&str>) -> anyhow::Result<Box<dyn Reasoner>> {
-        match name {
-            "yesno" => {
-                return Ok(Box::new(YesNoReasoner::new(
-                    name,
-                    Box::new(self.openai()?),
-                    self.policy(),
-                )))
-            }
-            "objects" => {
-                return Ok(Box::new(ObjectReasoner::new(
-                    name,
-                    Box::new(self.openai()?),
-                    self.policy(),
-                )))
-            }
-            "relevance" => {
-                return Ok(Box::new(RelevanceReasoner::new(
-                    name,
-                    Box::new(self.openai()?),
-                    self.policy(),
-                )))
-            }
-            _ => {}
-        }
-        #[cfg(feature = "local")]
-        match name {
-            "local" => {
-                return Ok(Box::new(YesNoReasoner::new(
-                    name,
-                    Box::new(self.local()?),
-                    self.policy(),
-                )))
-            }
-            "local-objects" => {
-                return Ok(Box::new(ObjectReasoner::new(
-                    name,
-                    Box::new(self.local()?),
-                    self.policy(),
-                )))
-            }
-            "local-relevance" => {
-                return Ok(Box::new(RelevanceReasoner::new(
-                    name,
-                    Box::new(self.local()?),
-                    self.policy(),
-                )))
-            }
-            "local-likelihood" => {
-                return Ok(Box::new(LikelihoodReasoner::new(
-                    name,
-                    Box::new(self.local()?),
-                    self.templates()?,
-                    self.policy(),
-                )))
-            }
-            _ => {}
-        }
-        Ok(match self.named(name, scenario)? {
-            Named::Baseline(b) => Box::new(b),
-            Named::Model(backend) => Box::new(ModelReasoner::new(backend, self.templates()?, self.policy())),
-        })
+        let provider = Provider { args: self, scenario };
+        registry::build(self.lookup(name)?, &provider, self.policy())
     }
 
     /// The embedded model `--model` names, loaded once.
     #[cfg(feature = "local")]
-    fn local(&self) -> anyhow::Result<semnav_local::LocalModel> {
+    fn local(&self) -> anyhow::Result<Box<dyn Embedded>> {
         if let Some(model) = self.loaded.get() {
-            return Ok(model.clone());
+            return Ok(Box::new(model.clone()));
         }
         let file = self.local_file()?;
         if !file.path.exists() {
@@ -344,16 +251,11 @@ impl ModelArgs {
             .threads
             .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, usize::from));
         let model = semnav_local::LocalModel::load(&file.path, threads)?;
-        Ok(self.loaded.get_or_init(|| model).clone())
-    }
-
-    #[cfg(feature = "local")]
-    fn local_backend(&self) -> anyhow::Result<Box<dyn Backend>> {
-        Ok(Box::new(self.local()?))
+        Ok(Box::new(self.loaded.get_or_init(|| model).clone()))
     }
 
     #[cfg(not(feature = "local"))]
-    fn local_backend(&self) -> anyhow::Result<Box<dyn Backend>> {
+    fn local(&self) -> anyhow::Result<Box<dyn Embedded>> {
         let _ = (self.local_file()?, self.threads);
         Err(BadInput(anyhow::anyhow!(
             "this semnav was built without the embedded model: build it with the feature `local` (needs cmake and libclang)"
@@ -385,6 +287,59 @@ impl ModelArgs {
             },
             hash_prompt: self.hash_prompt,
         }
+    }
+}
+
+/// What the embedded model serves: whole answers, yes/no scores and the likelihood of answers.
+trait Embedded: Backend + FirstTokenScorer + AnswerScorer {}
+
+impl<T: Backend + FirstTokenScorer + AnswerScorer> Embedded for T {}
+
+/// The models of these settings, for the reasoner registry: the server they configure, the embedded
+/// model (loaded once), the replay log's answers for `scenario`.
+struct Provider<'a> {
+    args: &'a ModelArgs,
+    scenario: Option<&'a str>,
+}
+
+impl Models for Provider<'_> {
+    type Error = anyhow::Error;
+
+    fn backend(&self, source: Source) -> anyhow::Result<Box<dyn Backend>> {
+        Ok(match source {
+            Source::Server => Box::new(self.args.openai()?),
+            Source::Embedded => self.args.local()?,
+            Source::Replay => {
+                let path = self
+                    .args
+                    .replay
+                    .as_ref()
+                    .ok_or_else(|| BadInput(anyhow::anyhow!("--reasoner replay needs --replay FILE")))?;
+                let records = ReplayBackend::read_log(path).map_err(|e| BadInput(e.into()))?;
+                Box::new(ReplayBackend::new(&records, self.scenario))
+            }
+        })
+    }
+
+    fn scorer(&self, source: Source) -> anyhow::Result<Box<dyn FirstTokenScorer>> {
+        Ok(match source {
+            Source::Server => Box::new(self.args.openai()?),
+            Source::Embedded => self.args.local()?,
+            Source::Replay => anyhow::bail!("a replay log has answers, not yes/no scores"),
+        })
+    }
+
+    fn answer_scorer(&self, source: Source) -> anyhow::Result<Box<dyn AnswerScorer>> {
+        Ok(match source {
+            Source::Embedded => self.args.local()?,
+            Source::Server | Source::Replay => {
+                anyhow::bail!("only the embedded model scores whole answers")
+            }
+        })
+    }
+
+    fn templates(&self) -> anyhow::Result<PromptTemplates> {
+        self.args.templates()
     }
 }
 

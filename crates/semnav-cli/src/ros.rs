@@ -7,17 +7,19 @@
 
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
-use std::time::{Duration, Instant};
+use std::time::Duration;
 
 use clap::{Args, Subcommand};
 use semnav_bittle::OpenCatLink;
 use semnav_core::raster::rasterize;
 use semnav_core::scenario::{self, ParseOptions};
+use semnav_mission::motion::GaitModel;
 use semnav_mission::NoLog;
 use semnav_ros::bittle_driver::{run_bittle_driver, DriverEvent, DriverParams};
+use semnav_ros::camera::{run_camera_node, CameraEvent};
 use semnav_ros::sim_robot::{run_sim_robot, SimRobotParams};
 use semnav_ros::{PosePublisher, RobotLink, RosBody, RosConfig, RosNode, RosSink};
-use semnav_sim::{FollowParams, GaitModel, MotionNoise, SimBittle};
+use semnav_sim::{FollowParams, MotionNoise, SimBittle};
 use semnav_vision::frames::{FileFrames, FrameSource, Prepended};
 use semnav_vision::track::PoseStream;
 
@@ -295,7 +297,7 @@ fn run_camera(args: &CameraArgs) -> anyhow::Result<ExitCode> {
         return Err(BadInput(anyhow::anyhow!("{source} gave no frame")).into());
     };
     let perceiver = args.setup.perceiver(arena_m, first.image.dimensions())?;
-    let mut stream = PoseStream::new(Prepended::new(first, frames), perceiver);
+    let stream = PoseStream::new(Prepended::new(first, frames), perceiver);
     let publisher = PosePublisher::new(config.clone(), "overhead_camera")?;
     eprintln!(
         "overhead camera: frames from {source}{}, the robot's pose on {}",
@@ -303,36 +305,17 @@ fn run_camera(args: &CameraArgs) -> anyhow::Result<ExitCode> {
         config.topics.pose
     );
     let period = fps.map(|f| Duration::from_secs_f64(1.0 / f));
-    let mut tick = Instant::now();
-    let (mut frames_read, mut published) = (0_u64, 0_u64);
-    let mut lost = false;
-    while let Some(frame) = stream.next_pose()? {
-        frames_read += 1;
-        match frame.pose {
-            Ok(seen) => {
-                publisher.publish(seen.pose)?;
-                published += 1;
-                if std::mem::take(&mut lost) {
-                    eprintln!("{}: the robot is seen again", frame.source);
-                }
-            }
-            Err(e) if !lost => {
-                eprintln!(
-                    "{}: no pose ({e}); nothing is published until the robot is seen again",
-                    frame.source
-                );
-                lost = true;
-            }
-            Err(_) => {}
+    let counts = run_camera_node(stream, &publisher, period, &mut |event| match event {
+        CameraEvent::Lost { source, error } => {
+            eprintln!("{source}: no pose ({error}); nothing is published until the robot is seen again")
         }
-        if let Some(period) = period {
-            tick += period;
-            std::thread::sleep(tick.saturating_duration_since(Instant::now()));
-        }
-    }
+        CameraEvent::SeenAgain { source } => eprintln!("{source}: the robot is seen again"),
+    })?;
     println!(
-        "published {published} pose(s) from {frames_read} frame(s); {} without the robot",
-        frames_read - published
+        "published {} pose(s) from {} frame(s); {} without the robot",
+        counts.published,
+        counts.frames,
+        counts.frames - counts.published
     );
     Ok(ExitCode::SUCCESS)
 }

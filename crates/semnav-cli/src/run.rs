@@ -13,10 +13,11 @@ use semnav_core::planner::Planner;
 use semnav_core::scenario::{self, ParseOptions};
 use semnav_core::scene::Scenario;
 use semnav_mission::log::{Event, EventSink};
+use semnav_mission::motion::GaitModel;
 use semnav_mission::raw::Waypointer;
 use semnav_mission::{run_mission, score, Body, JsonLines, MissionRun, Mode, RunSummary, StageEnd};
 use semnav_reason::reasoner::Reasoner;
-use semnav_sim::{FollowParams, GaitModel, MotionNoise, SimBittle, SimBody};
+use semnav_sim::{FollowParams, MotionNoise, SimBittle, SimBody};
 use semnav_viz::{render_run, save_png, RenderOptions, StageTrace};
 
 use crate::models::{ModelArgs, RawArgs, DEFAULT_REASONER};

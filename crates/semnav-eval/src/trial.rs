@@ -6,10 +6,11 @@ use std::sync::Arc;
 use serde::{Deserialize, Serialize};
 
 use semnav_core::scene::Scenario;
+use semnav_mission::motion::GaitModel;
 use semnav_mission::raw::Waypointer;
 use semnav_mission::{run_mission, score, MissionError, Mode, NoLog, StageEnd};
 use semnav_reason::reasoner::{DecisionRecord, Reasoner};
-use semnav_sim::{FollowParams, GaitModel, MotionNoise, SimBittle, SimBody};
+use semnav_sim::{FollowParams, MotionNoise, SimBittle, SimBody};
 
 /// Who is evaluated.
 #[derive(Clone)]

@@ -48,14 +48,14 @@ fn relevance_wordings() -> Vec<(&'static str, RelevanceWording)> {
                 ..first
             },
         ),
-        ("relevance-goal", chosen),
         (
-            "relevance-split",
+            "relevance-goal",
             RelevanceWording {
-                speaks_of_labelled: chosen.speaks_of_goal,
+                speaks_of_labelled: chosen.speaks_of_obstacle,
                 ..chosen
             },
         ),
+        ("relevance-split", chosen),
     ]
 }
 

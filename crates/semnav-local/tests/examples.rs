@@ -49,7 +49,7 @@ fn policy() -> AskPolicy {
     }
 }
 
-/// Every stage of every example, with the default model. The margins are thin (on 2026-12-15, with three
+/// Every stage of every example, with the default model. The margins are thin (measured with three
 /// questions per goal and the buffer question decoded together: between the goals' scores 0.58 nat at
 /// the closest, low-battery; the buffer question's yes log-odds only 0.022 from 0 on warehouse, 0.038 on
 /// course-1, 0.047 on course-2 and 0.073 on two-stage's first stage), so each stage's answers are

@@ -1,6 +1,6 @@
 //! The `Body` trait: what the mission loop drives. It executes a path, reports each pose sample as it
-//! goes to a watcher, and stops when the watcher asks. The simulator is the first body; the real Bittle
-//! and ROS2 come in their own issues and fit the same trait.
+//! goes to a watcher, and stops when the watcher asks. The simulator (`semnav-sim`), the real Bittle
+//! (`semnav-bittle`) and a ROS2 graph (`semnav-ros`) are bodies.
 
 use serde::{Deserialize, Serialize};
 

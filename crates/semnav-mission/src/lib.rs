@@ -9,6 +9,7 @@
 
 pub mod body;
 pub mod log;
+pub mod motion;
 pub mod raw;
 pub mod score;
 pub mod summary;

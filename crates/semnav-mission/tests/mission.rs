@@ -10,6 +10,7 @@ use semnav_core::collision::Hit;
 use semnav_core::geometry::Point2;
 use semnav_core::scenario::{self, ParseOptions};
 use semnav_core::scene::{Pose2, Scenario, Scene};
+use semnav_mission::motion::GaitModel;
 use semnav_mission::{
     run_mission, score, Body, Control, Event, EventSink, Execution, MissionRun, Mode, NoLog, Recorded,
     StageEnd, TrackPoint,
@@ -18,7 +19,7 @@ use semnav_reason::baseline::Baseline;
 use semnav_reason::decision::Decision;
 use semnav_reason::prompt::PromptError;
 use semnav_reason::reasoner::{DecisionRecord, DecisionRequest, Reasoner};
-use semnav_sim::{FollowParams, GaitModel, MotionNoise, SimBittle, SimBody};
+use semnav_sim::{FollowParams, MotionNoise, SimBittle, SimBody};
 
 fn example(name: &str) -> Scenario {
     let path = Path::new(env!("CARGO_MANIFEST_DIR"))

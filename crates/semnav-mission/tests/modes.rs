@@ -8,6 +8,7 @@ use std::path::Path;
 use async_trait::async_trait;
 use semnav_core::scenario::{self, ParseOptions};
 use semnav_core::scene::Scenario;
+use semnav_mission::motion::GaitModel;
 use semnav_mission::raw::{check_plan, ModelWaypointer, RawPolicy};
 use semnav_mission::{
     run_mission, score, JsonLines, MissionRun, Mode, NoLog, RawPlan, RawRequest, StageEnd, Waypointer,
@@ -19,7 +20,7 @@ use semnav_reason::reasoner::{
     AskPolicy, Attempt, DecisionRecord, DecisionRequest, Fallback, ModelReasoner, Reasoner,
 };
 use semnav_reason::replay::ReplayBackend;
-use semnav_sim::{FollowParams, GaitModel, MotionNoise, SimBittle, SimBody};
+use semnav_sim::{FollowParams, MotionNoise, SimBittle, SimBody};
 
 const EXAMPLES: [&str; 8] = [
     "course-1",

@@ -6,8 +6,11 @@
 //! `{"mode":"waypoint_plan","waypoints":[[x,y],...]}`), its JSON schema, the parser that accepts what real
 //! models emit and rejects what is wrong with a typed error, and the baselines that need no model.
 //! Prompts are built from user-overridable templates ([`prompt`]); [`reasoner::decide`] asks a
-//! [`reasoner::Backend`], validates, re-asks with the error, falls back and records. The model backends
-//! themselves come with the rest of the reasoning issue.
+//! [`reasoner::Backend`], validates, re-asks with the error, falls back and records. The reasoners that
+//! ask a model a question per goal or per thing ([`yesno`], [`objects`], [`relevance`]) and the one that
+//! weighs whole answers ([`likelihood`]) are here too, with the [`registry`] of reasoners by name. The
+//! OpenAI-compatible server backend ([`openai`]) is behind the default feature `openai`, so crates that
+//! only need the traits compile no HTTP client; the embedded model is `semnav-local`'s.
 pub mod answer;
 pub mod baseline;
 pub mod confirm;
@@ -15,9 +18,11 @@ pub mod decision;
 pub mod grammar;
 pub mod likelihood;
 pub mod objects;
+#[cfg(feature = "openai")]
 pub mod openai;
 pub mod prompt;
 pub mod reasoner;
+pub mod registry;
 pub mod relevance;
 pub mod replay;
 pub mod things;

@@ -15,8 +15,8 @@ use semnav_core::candidates::CandidateSet;
 use crate::decision::{Decision, DecisionSpace, MODE_CANDIDATE};
 use crate::prompt::{render, Prompt, PromptError, PromptTemplates};
 use crate::reasoner::{
-    call_until_answered, prompt_text, AskPolicy, BackendError, DecisionRecord, DecisionRequest, Reasoner,
-    TokenUsage,
+    call_until_answered, AskPolicy, BackendError, DecisionRecord, DecisionRequest, Reasoner, TokenUsage,
+    Transcript,
 };
 
 /// The log-likelihoods of some answers.
@@ -117,29 +117,20 @@ impl Reasoner for LikelihoodReasoner {
                 .max_by(|a, b| a.1.total_cmp(b.1))
                 .map(|(k, _)| k)
         });
-        let (decision, fallback) = match best {
-            Some(k) => (
-                Some(Decision {
-                    reason: Some("the likeliest admissible answer".into()),
-                    ..options[k].clone()
-                }),
-                None,
-            ),
-            None => (self.policy.fallback.decide(set), Some(self.policy.fallback)),
-        };
-        Ok(DecisionRecord {
-            scenario: request.context.scenario.to_string(),
-            stage: request.context.stage,
-            backend: self.scorer.name().to_string(),
-            model: scores.map(|s| s.model),
-            prompt: prompt_text(&prompt, self.policy.hash_prompt),
+        let decided = best.map(|k| {
+            let decision = Decision {
+                reason: Some("the likeliest admissible answer".into()),
+                ..options[k].clone()
+            };
+            (decision, None)
+        });
+        let transcript = Transcript {
+            prompt,
             attempts,
-            decision,
-            fallback,
-            confidence: None,
-            asked: None,
-            latency_s: started.elapsed().as_secs_f64(),
-        })
+            model: scores.map(|s| s.model),
+        };
+        let backend = self.scorer.name();
+        Ok(transcript.record(&request.context, set, backend, &self.policy, decided, started))
     }
 }
 

@@ -30,7 +30,7 @@ use semnav_core::scene::Scene;
 use crate::decision::Decision;
 use crate::prompt::{Prompt, PromptError};
 use crate::reasoner::{
-    prompt_text, AskPolicy, Attempt, Confidence, DecisionRecord, DecisionRequest, Reasoner,
+    AskPolicy, Attempt, Confidence, DecisionRecord, DecisionRequest, Reasoner, Transcript,
 };
 use crate::things::{obstacle_words, LabelledWords};
 use crate::yesno::{ask_in_batches, buffer_question, buffered, render, wider, FirstTokenScorer, SYSTEM};
@@ -410,38 +410,22 @@ impl Questions {
         decided: Option<(Decision, Option<Confidence>)>,
         started: Instant,
     ) -> DecisionRecord {
-        let (decision, fallback, confidence) = match decided {
-            Some((d, confidence)) => (Some(d), None, confidence),
-            None => (
-                policy.fallback.decide(request.input.candidates),
-                Some(policy.fallback),
-                None,
-            ),
-        };
-        DecisionRecord {
-            scenario: request.context.scenario.to_string(),
-            stage: request.context.stage,
-            backend: backend.to_string(),
-            model: self.model,
-            prompt: prompt_text(
-                &Prompt {
-                    system: SYSTEM.into(),
-                    user: self
-                        .prompts
-                        .into_iter()
-                        .map(|q| q.user)
-                        .collect::<Vec<_>>()
-                        .join("\n---\n"),
-                },
-                policy.hash_prompt,
-            ),
+        let user = self
+            .prompts
+            .into_iter()
+            .map(|q| q.user)
+            .collect::<Vec<_>>()
+            .join("\n---\n");
+        let transcript = Transcript {
+            prompt: Prompt {
+                system: SYSTEM.into(),
+                user,
+            },
             attempts: self.attempts,
-            decision,
-            fallback,
-            confidence,
-            asked: None,
-            latency_s: started.elapsed().as_secs_f64(),
-        }
+            model: self.model,
+        };
+        let set = request.input.candidates;
+        transcript.record(&request.context, set, backend, policy, decided, started)
     }
 }
 

@@ -332,7 +332,7 @@ pub async fn decide(
     let space = DecisionSpace::of(set);
     let schema = decision_schema(&space);
     let Asked {
-        value: mut decision,
+        value: decision,
         attempts,
         model,
     } = ask_until_valid(
@@ -344,22 +344,55 @@ pub async fn decide(
         |text| parse_decision(text, &space).map_err(|e| e.to_string()),
     )
     .await;
-    let fallback = decision.is_none().then_some(policy.fallback);
-    if let Some(f) = fallback {
-        decision = f.decide(set);
-    }
-    DecisionRecord {
-        scenario: context.scenario.to_string(),
-        stage: context.stage,
-        backend: backend.name().to_string(),
-        model,
-        prompt: prompt_text(prompt, policy.hash_prompt),
+    let transcript = Transcript {
+        prompt: prompt.clone(),
         attempts,
-        decision,
-        fallback,
-        confidence: None,
-        asked: None,
-        latency_s: started.elapsed().as_secs_f64(),
+        model,
+    };
+    let decided = decision.map(|d| (d, None));
+    transcript.record(&context, set, backend.name(), policy, decided, started)
+}
+
+/// What a reasoner asked and how it went: the parts of a decision's record besides the decision.
+pub(crate) struct Transcript {
+    /// What was asked (the questions of a reasoner that asks several, joined).
+    pub(crate) prompt: Prompt,
+    /// Every call and its answer.
+    pub(crate) attempts: Vec<Attempt>,
+    /// The model that answered.
+    pub(crate) model: Option<String>,
+}
+
+impl Transcript {
+    /// The record for `context` of `decided` (the decision with its confidence, if the reasoner has
+    /// one) by `backend`; without a decision, the policy's fallback decides among `set`, and the
+    /// record says so.
+    pub(crate) fn record(
+        self,
+        context: &DecisionContext<'_>,
+        set: &CandidateSet,
+        backend: &str,
+        policy: &AskPolicy,
+        decided: Option<(Decision, Option<Confidence>)>,
+        started: Instant,
+    ) -> DecisionRecord {
+        let (decision, fallback, confidence) = match decided {
+            Some((d, confidence)) => (Some(d), None, confidence),
+            None => (policy.fallback.decide(set), Some(policy.fallback), None),
+        };
+        DecisionRecord {
+            scenario: context.scenario.to_string(),
+            stage: context.stage,
+            backend: backend.to_string(),
+            model: self.model,
+            prompt: prompt_text(&self.prompt, policy.hash_prompt),
+            attempts: self.attempts,
+            decision,
+            fallback,
+            confidence,
+            asked: None,
+            latency_s: started.elapsed().as_secs_f64(),
+        }
     }
 }
 

@@ -6,7 +6,8 @@
 //! feet wet" reads as the place to go. That resemblance is a good measure of something else: which of
 //! the things next to the goals the mission is about. So this reasoner asks two separate things:
 //! - for each thing next to a goal (each obstacle within `near_goal_m`, each goal's label): does the
-//!   mission speak of it (or of the goal next to it), in any words? Its yes log-odds less the same
+//!   mission speak of it (an obstacle without a label: or of the goal next to it, since the context
+//!   may name it by that goal), in any words? Its yes log-odds less the same
 //!   question's about a thing with no words of its own ("an obstacle", "a place") is the thing's
 //!   relevance; a goal's relevance is the sum over its things, and where several obstacles stand next
 //!   to a goal, of them taken together ("4 obstacles close together": how crowded a goal is belongs
@@ -65,7 +66,7 @@ impl RelevanceWording {
             shape: false,
         },
         speaks_of_obstacle: "Does the mission speak of {it}, or of the goal next to it, in any words?",
-        speaks_of_labelled: "Does the mission speak of {it}, or of the goal next to it, in any words?",
+        speaks_of_labelled: "Does the mission speak of {it}, in any words?",
         speaks_of_goal: "Does the mission speak of {it}, in any words?",
         keeps_away: "Does the mission tell the robot to stay away from something?",
     };

@@ -39,8 +39,8 @@ use semnav_core::candidates::{Candidate, CandidateSet};
 use crate::decision::Decision;
 use crate::prompt::{render_template, Prompt, PromptError};
 use crate::reasoner::{
-    call_until_answered, prompt_text, AskPolicy, Attempt, BackendError, DecisionRecord, DecisionRequest,
-    Reasoner, TokenUsage,
+    call_until_answered, AskPolicy, Attempt, BackendError, DecisionRecord, DecisionRequest, Reasoner,
+    TokenUsage, Transcript,
 };
 
 /// The goal question's template.
@@ -173,23 +173,34 @@ pub(crate) async fn ask_in_batches(
 ) -> Option<Vec<f64>> {
     let mut odds = Vec::with_capacity(prompts.len());
     for (labels, prompts) in labels.chunks(MAX_TOGETHER).zip(prompts.chunks(MAX_TOGETHER)) {
-        odds.append(&mut ask_together(scorer, policy, labels, prompts, attempts, model).await?);
+        let mut batch = ask_together(scorer, policy, labels, prompts).await;
+        attempts.append(&mut batch.attempts);
+        let (mut answers, answered_by) = batch.answered?;
+        odds.append(&mut answers);
+        *model = Some(answered_by);
     }
     Some(odds)
+}
+
+/// What one call of several questions got.
+struct Batch {
+    /// Its calls: the failed ones as they were, the answered one split into its questions.
+    attempts: Vec<Attempt>,
+    /// The questions' log-odds of yes, in order, and the model that answered; `None` if no call
+    /// was answered in full.
+    answered: Option<(Vec<f64>, String)>,
 }
 
 /// Ask several questions in one call ([`FirstTokenScorer::first_tokens_of_all`]), retried whole on
 /// failure, each call under the deadline of as many single questions: their log-odds of yes, in
 /// order. An answered call is recorded as one [`Attempt`] per question, labelled `labels[i]`, each
 /// with an equal share of the call's wall time.
-pub(crate) async fn ask_together(
+async fn ask_together(
     scorer: &dyn FirstTokenScorer,
     policy: &AskPolicy,
     labels: &[String],
     prompts: &[Prompt],
-    attempts: &mut Vec<Attempt>,
-    model: &mut Option<String>,
-) -> Option<Vec<f64>> {
+) -> Batch {
     let count = u32::try_from(prompts.len()).unwrap_or(u32::MAX).max(1);
     let policy = AskPolicy {
         call_deadline: policy.call_deadline.saturating_mul(count),
@@ -206,28 +217,32 @@ pub(crate) async fn ask_together(
     .await;
     // The failed calls as they were, then the answered one split into its questions.
     let answered = all.as_ref().and_then(|_| call.pop());
-    attempts.append(&mut call);
+    let mut batch = Batch {
+        attempts: call,
+        answered: None,
+    };
     let (Some(all), Some(answered)) = (all, answered) else {
-        return None;
+        return batch;
     };
     if all.len() != prompts.len() {
-        attempts.push(Attempt {
+        batch.attempts.push(Attempt {
             raw_answer: None,
             error: Some(format!("{count} questions asked together: {} answers", all.len())),
             ..answered
         });
-        return None;
+        return batch;
     }
     for (label, first) in labels.iter().zip(&all) {
-        attempts.push(Attempt {
+        batch.attempts.push(Attempt {
             raw_answer: Some(format!("{label}: yes/no log-odds {:.3}", first.yes_log_odds())),
             error: None,
             latency_s: answered.latency_s / f64::from(count),
             tokens: first.tokens,
         });
     }
-    *model = all.first().map(|f| f.model.clone());
-    Some(all.iter().map(FirstTokens::yes_log_odds).collect())
+    let model = all.first().map(|f| f.model.clone()).unwrap_or_default();
+    batch.answered = Some((all.iter().map(FirstTokens::yes_log_odds).collect(), model));
+    batch
 }
 
 pub(crate) fn render(template: &str, values: minijinja::Value) -> Result<Prompt, PromptError> {
@@ -369,7 +384,7 @@ impl Reasoner for YesNoReasoner {
         }
         let mut buffer_odds = None;
         if !questions.is_empty() {
-            match ask_together(
+            match ask_in_batches(
                 self.scorer.as_ref(),
                 &self.policy,
                 &labels,
@@ -413,29 +428,17 @@ impl Reasoner for YesNoReasoner {
                 format!("goal {} by yes/no likelihood", tight.goal_id),
             );
         }
-        let fallback = (failed || decision.is_none()).then_some(self.policy.fallback);
-        if let Some(f) = fallback {
-            decision = f.decide(set);
-        }
-        Ok(DecisionRecord {
-            scenario: request.context.scenario.to_string(),
-            stage: request.context.stage,
-            backend: self.scorer.name().to_string(),
-            model,
-            prompt: prompt_text(
-                &Prompt {
-                    system: SYSTEM.into(),
-                    user: prompts.join("\n---\n"),
-                },
-                self.policy.hash_prompt,
-            ),
+        let transcript = Transcript {
+            prompt: Prompt {
+                system: SYSTEM.into(),
+                user: prompts.join("\n---\n"),
+            },
             attempts,
-            decision,
-            fallback,
-            confidence: None,
-            asked: None,
-            latency_s: started.elapsed().as_secs_f64(),
-        })
+            model,
+        };
+        let decided = decision.map(|d| (d, None));
+        let backend = self.scorer.name();
+        Ok(transcript.record(&request.context, set, backend, &self.policy, decided, started))
     }
 }
 

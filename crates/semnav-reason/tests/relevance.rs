@@ -48,7 +48,7 @@ async fn the_goal_next_to_what_the_mission_speaks_of_loses_when_it_says_keep_awa
     let seen = seen.lock().unwrap();
     assert_eq!(seen.len(), 5, "{seen:#?}");
     assert!(seen.iter().any(|q| q.contains(
-        "Next to one of the goals there is a toxic spill.\nDoes the mission speak of the toxic spill, or of the goal next to it, in any words?"
+        "Next to one of the goals there is a toxic spill.\nDoes the mission speak of the toxic spill, in any words?"
     )));
     // Calibrated, the spill's relevance is +1.9 and the box's 0: a margin of 1.9 nat.
     let confidence = record.confidence.unwrap();

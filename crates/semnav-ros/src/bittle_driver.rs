@@ -7,7 +7,7 @@
 use std::time::{Duration, Instant};
 
 use semnav_bittle::{BittleError, DriveStep, OpenCatLink, PathDriver, StampedPose};
-use semnav_sim::{Command, SteerParams};
+use semnav_mission::motion::{Command, SteerParams};
 
 use crate::node::RosError;
 use crate::robot::RobotLink;

@@ -5,10 +5,14 @@
 //! and to goals, so an external perception or localisation stack can replace ours. [`RosBody`] makes the
 //! graph a body of the mission loop: executing a path publishes it and follows the robot through the pose
 //! topic until it arrives. Message types are declared by hand in [`msg`]; parameters come from the
-//! project's config file ([`RosConfig`]).
+//! project's config file ([`RosConfig`]). The other nodes of the paper's graph are here too: a simulated
+//! Bittle ([`sim_robot`]), the real Bittle's driver ([`bittle_driver`]) and, with the feature `camera`,
+//! the overhead camera ([`camera`]).
 
 pub mod bittle_driver;
 pub mod body;
+#[cfg(feature = "camera")]
+pub mod camera;
 pub mod config;
 pub mod convert;
 pub mod goals;

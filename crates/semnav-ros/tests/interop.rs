@@ -25,11 +25,12 @@ use semnav_core::grid::{CellState, OccupancyGrid};
 use semnav_core::raster::rasterize;
 use semnav_core::scenario::{self, ParseOptions};
 use semnav_core::scene::{Goal, Scenario};
+use semnav_mission::motion::GaitModel;
 use semnav_mission::{run_mission, Body, Control, MissionRun, Mode, NoLog, StageEnd};
 use semnav_ros::bittle_driver::{run_bittle_driver, DriverParams};
 use semnav_ros::sim_robot::{run_sim_robot, SimRobotParams};
 use semnav_ros::{convert, BodyError, PosePublisher, RobotLink, RosBody, RosConfig, RosNode, RosSink};
-use semnav_sim::{FollowParams, GaitModel, MotionNoise, SimBittle};
+use semnav_sim::{FollowParams, MotionNoise, SimBittle};
 
 fn peers_python() -> Option<PathBuf> {
     match std::env::var_os("SEMNAV_ROS_PEERS_PYTHON") {

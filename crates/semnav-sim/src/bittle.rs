@@ -1,59 +1,11 @@
-//! The simulated Bittle: discrete gait commands, a gait model, seeded motion noise, unicycle kinematics.
-//!
-//! Default speeds are calibrated to the paper, not measured on a robot here: its A* runs took 16-18 s on
-//! a ~1 m course with two or three turns, which a 0.07 m/s walk and a 45 deg/s step-turn reproduce
-//! (about 14 s walking plus 2-4 s turning). OpenCat's tokens for the commands: `kwkF`, `kvtL`, `kvtR`,
-//! `kbalance`.
+//! The simulated Bittle: the shared gait model's kinematics ([`semnav_mission::motion`]) with seeded
+//! motion noise on speed and heading, and a clock.
 
 use serde::{Deserialize, Serialize};
 
-use semnav_core::geometry::Point2;
 use semnav_core::rng::SeededRng;
 use semnav_core::scene::Pose2;
-
-/// What a Bittle can be told to do.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Command {
-    /// Walk forward (`kwkF`).
-    WalkForward,
-    /// Step-turn in place to the left, counter-clockwise (`kvtL`).
-    TurnLeft,
-    /// Step-turn in place to the right, clockwise (`kvtR`).
-    TurnRight,
-    /// Stand still (`kbalance`).
-    Stop,
-}
-
-impl Command {
-    /// The OpenCat serial token.
-    pub fn token(&self) -> &'static str {
-        match self {
-            Command::WalkForward => "kwkF",
-            Command::TurnLeft => "kvtL",
-            Command::TurnRight => "kvtR",
-            Command::Stop => "kbalance",
-        }
-    }
-}
-
-/// How fast the gaits move the robot.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct GaitModel {
-    /// Forward speed of the walk, m/s.
-    pub walk_speed_mps: f64,
-    /// Turn rate of the step-turn, rad/s.
-    pub turn_rate_radps: f64,
-}
-
-impl Default for GaitModel {
-    fn default() -> Self {
-        GaitModel {
-            walk_speed_mps: 0.07,
-            turn_rate_radps: 45f64.to_radians(),
-        }
-    }
-}
+use semnav_mission::motion::{Command, GaitModel};
 
 /// Motion noise, as standard deviations; all zero means exactly deterministic motion.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
@@ -119,30 +71,13 @@ impl SimBittle {
     /// Carry out `command` for `dt_s` seconds and return the new pose.
     pub fn step(&mut self, command: Command, dt_s: f64) -> Pose2 {
         let speed_error = 1.0 + self.noise.speed_frac * dt_s.sqrt() * self.gaussian_if(self.noise.speed_frac);
-        let speed_error = speed_error.max(0.0);
-        match command {
-            Command::WalkForward => {
-                let drift = self.noise.heading_drift_radps
-                    * dt_s.sqrt()
-                    * self.gaussian_if(self.noise.heading_drift_radps);
-                let heading = self.pose.heading_rad + drift;
-                let distance = self.gait.walk_speed_mps * speed_error * dt_s;
-                let position = self
-                    .pose
-                    .position
-                    .plus(Point2::new(heading.cos(), heading.sin()).scale(distance));
-                self.pose = Pose2 {
-                    position,
-                    heading_rad: wrap(heading),
-                };
-            }
-            Command::TurnLeft | Command::TurnRight => {
-                let sign = if command == Command::TurnLeft { 1.0 } else { -1.0 };
-                let turn = sign * self.gait.turn_rate_radps * speed_error * dt_s;
-                self.pose.heading_rad = wrap(self.pose.heading_rad + turn);
-            }
-            Command::Stop => {}
-        }
+        let speed_factor = speed_error.max(0.0);
+        let drift_rad = if command == Command::WalkForward {
+            self.noise.heading_drift_radps * dt_s.sqrt() * self.gaussian_if(self.noise.heading_drift_radps)
+        } else {
+            0.0
+        };
+        self.pose = self.gait.moved(self.pose, command, dt_s, speed_factor, drift_rad);
         self.time_s += dt_s;
         self.pose
     }
@@ -158,19 +93,10 @@ impl SimBittle {
     }
 }
 
-/// An angle in `(-pi, pi]`.
-pub fn wrap(angle_rad: f64) -> f64 {
-    let a = angle_rad.rem_euclid(std::f64::consts::TAU);
-    if a > std::f64::consts::PI {
-        a - std::f64::consts::TAU
-    } else {
-        a
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
+    use semnav_core::geometry::Point2;
 
     fn start() -> Pose2 {
         Pose2 {
@@ -191,7 +117,6 @@ mod tests {
         }
         assert!((b.pose().heading_rad - std::f64::consts::FRAC_PI_2).abs() < 1e-12);
         assert!((b.time_s() - 12.0).abs() < 1e-9);
-        assert_eq!(Command::TurnRight.token(), "kvtR");
     }
 
     #[test]

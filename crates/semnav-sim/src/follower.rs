@@ -9,10 +9,10 @@ use semnav_core::collision::{footprint_hit, Hit};
 use semnav_core::geometry::Point2;
 use semnav_core::scene::Scene;
 
+use semnav_mission::motion::{track_point, Command, PathController, Steer, SteerParams};
 use semnav_mission::{Control, TrackPoint};
 
-use crate::bittle::{Command, SimBittle};
-use crate::controller::{track_point, PathController, Steer, SteerParams};
+use crate::bittle::SimBittle;
 
 /// How the follower drives.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -34,16 +34,16 @@ pub struct FollowParams {
 }
 
 impl Default for FollowParams {
+    /// The controller's default steering, a 20 ms step, 2 minutes, a track point every 0.2 s.
     fn default() -> Self {
+        let steer = SteerParams::default();
         FollowParams {
-            reached_m: 0.02,
-            // A 20 cm leg walked 2 degrees off its bearing ends 7 mm off the line; planned paths keep
-            // about 1 cm beyond the footprint at buffer 0, so the follower must aim that well.
-            heading_tolerance_rad: 2f64.to_radians(),
+            reached_m: steer.reached_m,
+            heading_tolerance_rad: steer.heading_tolerance_rad,
             dt_s: 0.02,
             timeout_s: 120.0,
             sample_every_s: 0.2,
-            lookahead_m: 0.05,
+            lookahead_m: steer.lookahead_m,
         }
     }
 }
@@ -163,10 +163,11 @@ pub fn follow(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::bittle::{GaitModel, MotionNoise};
+    use crate::bittle::MotionNoise;
     use semnav_core::candidates::plan_from_start;
     use semnav_core::planner::Planner;
     use semnav_core::scenario::{self, ParseOptions};
+    use semnav_mission::motion::GaitModel;
 
     fn example(name: &str) -> semnav_core::scene::Scenario {
         let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))

@@ -3,17 +3,16 @@
 //! The robot only has the discrete commands a Bittle has (walk forward, step-turn left or right, stop);
 //! speeds come from a gait model, seeded noise perturbs speed and heading, and every step checks the
 //! footprint against the scene's real obstacle shapes and the arena walls. A waypoint follower turns the
-//! robot toward the next waypoint and walks, within reached and heading tolerances; its decision step,
-//! the [`PathController`], is shared with the real Bittle's body.
+//! robot toward the next waypoint and walks, within reached and heading tolerances. The commands, the
+//! gait model and the follower's decision step, the path controller, are the motion vocabulary of
+//! [`semnav_mission::motion`], shared with the real Bittle's body.
 //!
 //! [`SimBody`] is the mission loop's [`semnav_mission::Body`] on top of [`follow`].
 
 pub mod bittle;
-pub mod controller;
 pub mod follower;
 
-pub use bittle::{Command, GaitModel, MotionNoise, SimBittle};
-pub use controller::{track_point, PathController, Steer, SteerParams};
+pub use bittle::{MotionNoise, SimBittle};
 pub use follower::{follow, FollowOutcome, FollowParams, FollowResult};
 
 use semnav_core::geometry::Point2;

@@ -6,8 +6,8 @@ use semnav_local::catalog;
 use tokio::sync::{Mutex, MutexGuard};
 
 /// Held by each test that runs the model. The tests of one binary run in parallel, and two models
-/// decoding on two threads each over two cores run several times slower than one after the other: in CI
-/// (2026-12-15) the grammar test's 580-token prompts took 34-60 s each beside the yes/no test, and its
+/// decoding on two threads each over two cores run several times slower than one after the other: in a
+/// CI run the grammar test's 580-token prompts took 34-60 s each beside the yes/no test, and its
 /// first two attempts hit the 60 s answer timeout.
 static MODEL_CORES: Mutex<()> = Mutex::const_new(());
 

@@ -1,6 +1,6 @@
 //! The path controller: given the latest pose, which Bittle command now. It is the decision step of the
-//! waypoint follower, kept apart from any clock, robot or link so that the simulator's [`crate::follow`],
-//! the real Bittle's body and a driver fed poses from elsewhere all steer the same way.
+//! waypoint follower, kept apart from any clock, robot or link so that the simulator's follower, the
+//! real Bittle's body and a driver fed poses from elsewhere all steer the same way.
 //!
 //! Turn in place toward the next waypoint until the heading error is within tolerance, walk, re-aim
 //! while walking if the error grows past twice the tolerance, and take the next waypoint once within the
@@ -9,11 +9,10 @@
 
 use serde::{Deserialize, Serialize};
 
+use super::{wrap, Command};
+use crate::TrackPoint;
 use semnav_core::geometry::Point2;
 use semnav_core::scene::Pose2;
-use semnav_mission::TrackPoint;
-
-use crate::bittle::{wrap, Command};
 
 /// How the controller steers.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -24,6 +23,19 @@ pub struct SteerParams {
     pub heading_tolerance_rad: f64,
     /// The robot aims at the point this far ahead of its projection on the current leg, metres.
     pub lookahead_m: f64,
+}
+
+impl Default for SteerParams {
+    /// The simulator's follower's defaults: 2 cm reached, 2 degrees of heading, 5 cm look-ahead.
+    fn default() -> Self {
+        SteerParams {
+            reached_m: 0.02,
+            // A 20 cm leg walked 2 degrees off its bearing ends 7 mm off the line; planned paths keep
+            // about 1 cm beyond the footprint at buffer 0, so the follower must aim that well.
+            heading_tolerance_rad: 2f64.to_radians(),
+            lookahead_m: 0.05,
+        }
+    }
 }
 
 /// What the controller says for a pose.
@@ -127,14 +139,6 @@ pub fn track_point(t_s: f64, pose: Pose2) -> TrackPoint {
 mod tests {
     use super::*;
 
-    fn params() -> SteerParams {
-        SteerParams {
-            reached_m: 0.02,
-            heading_tolerance_rad: 2f64.to_radians(),
-            lookahead_m: 0.05,
-        }
-    }
-
     fn pose(x: f64, y: f64, heading_deg: f64) -> Pose2 {
         Pose2 {
             position: Point2::new(x, y),
@@ -144,7 +148,11 @@ mod tests {
 
     #[test]
     fn turns_toward_the_waypoint_then_walks_then_reaches() {
-        let mut c = PathController::new(Point2::new(0.0, 0.0), vec![Point2::new(0.0, 1.0)], params());
+        let mut c = PathController::new(
+            Point2::new(0.0, 0.0),
+            vec![Point2::new(0.0, 1.0)],
+            SteerParams::default(),
+        );
         assert_eq!(c.steer(pose(0.0, 0.0, 0.0)), Steer::Drive(Command::TurnLeft));
         assert_eq!(c.steer(pose(0.0, 0.0, 180.0)), Steer::Drive(Command::TurnRight));
         assert_eq!(c.steer(pose(0.0, 0.0, 89.0)), Steer::Drive(Command::WalkForward));
