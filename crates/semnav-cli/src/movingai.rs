@@ -18,11 +18,14 @@ pub struct MovingAiArgs {
     /// Print per-query lengths, expansions and times as JSON.
     #[arg(long)]
     json: bool,
+    /// Largest map, in cells (width x height), that may be loaded.
+    #[arg(long, default_value_t = semnav_core::limits::MAX_GRID_CELLS)]
+    max_cells: usize,
 }
 
 /// Run `semnav movingai`; exit status 1 if any query's length is off the optimal one.
 pub fn run(args: &MovingAiArgs) -> anyhow::Result<ExitCode> {
-    let grid = load_map(&args.map).map_err(|e| BadInput(e.into()))?;
+    let grid = load_map(&args.map, args.max_cells).map_err(|e| BadInput(e.into()))?;
     let queries = load_scen(&args.scen, &grid).map_err(|e| BadInput(e.into()))?;
     let results = run_queries(&grid, &queries);
     let mismatches: Vec<_> = results.iter().filter(|r| !r.matches).collect();

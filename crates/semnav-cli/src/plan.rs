@@ -33,6 +33,7 @@ pub struct PlanArgs {
 pub fn run(args: &PlanArgs) -> anyhow::Result<ExitCode> {
     let options = ParseOptions {
         max_grid_cells: args.max_cells,
+        ..ParseOptions::default()
     };
     let scenario = scenario::load(&args.scenario, &options).map_err(|e| BadInput(e.into()))?;
     let mut planner = Planner::new(&scenario.scene);

@@ -33,7 +33,11 @@ fn data_dir() -> PathBuf {
 
 fn load(name: &str) -> (OccupancyGrid, Vec<Query>) {
     let dir = data_dir();
-    let grid = movingai::load_map(&dir.join(format!("{name}.map"))).unwrap();
+    let grid = movingai::load_map(
+        &dir.join(format!("{name}.map")),
+        semnav_core::limits::MAX_GRID_CELLS,
+    )
+    .unwrap();
     let queries = movingai::load_scen(&dir.join(format!("{name}.map.scen")), &grid).unwrap();
     (grid, queries)
 }

@@ -8,9 +8,15 @@
 //! and any point of an obstacle is within half a cell diagonal of a blocked cell's centre (rasterization
 //! marks every partly covered cell).
 //!
-//! An endpoint (start or goal) may lie inside the inflated zone: near it (within the inflation radius plus
-//! two cells) a cell is also passable if it is at least as far from obstacles as the endpoint itself, so a
-//! path can leave or enter the zone without ever getting closer to an obstacle than the endpoint is.
+//! An endpoint (start or goal) may lie inside the inflated zone (a dock next to a wall). Near it a cell is
+//! also passable if its clearance is at least the endpoint's own and grows with the distance from the
+//! endpoint: a cell `r` cells away needs `own + (r - 2) / sqrt 2` cells, capped at the threshold. So a
+//! path climbs out of the zone at least as steeply as out of a right-angled corner, never gets closer to
+//! an obstacle than the endpoint is, and keeps the full threshold once it is `2 + sqrt 2 x (threshold -
+//! own)` cells away. The relaxation only ever asks less where the endpoint forces it: a larger buffer
+//! never makes a cell passable that a smaller one refuses, so a buffer is kept or its path is
+//! unreachable. (A zone of fixed shape around the endpoint, as before issue 20, grew with the buffer
+//! until it covered the arena, and a large buffer then planned with less clearance than a small one.)
 
 use crate::astar::Traversable;
 use crate::distance::DistanceField;
@@ -25,29 +31,54 @@ pub fn threshold_cells(footprint_radius_m: f64, buffer_cells: u32, resolution_m:
     footprint_radius_m / resolution_m + buffer_cells as f64 + DISCRETISATION_MARGIN_CELLS
 }
 
+/// Cells of distance from an endpoint within which its own clearance suffices.
+const ESCAPE_SLACK_CELLS: f64 = 2.0;
+
+/// Clearance, in cells, an escaping path must gain per cell of distance from its endpoint: what the
+/// diagonal out of a right-angled corner gains.
+const ESCAPE_CLIMB_PER_CELL: f64 = std::f64::consts::FRAC_1_SQRT_2;
+
+/// The relaxed rule around one endpoint (see the module documentation).
 #[derive(Debug, Clone, Copy)]
 struct Escape {
     x: i64,
     y: i64,
-    radius_sq: i64,
-    min_dist_sq: u32,
+    /// The endpoint's squared clearance, cells squared (at most the threshold's): the exact floor.
+    own_sq: u32,
+    /// Its square root, cells.
+    own_cells: f64,
+    threshold_cells: f64,
+    /// Beyond this squared distance from the endpoint the full threshold applies.
+    reach_sq: f64,
 }
 
 impl Escape {
     fn new(cell: Cell, field: &DistanceField, threshold_cells: f64, threshold_sq: u32) -> Self {
-        let own = field.dist_sq_cells(cell.y * field.width() + cell.x);
-        let radius = threshold_cells.ceil() as i64 + 2;
+        let own_sq = field
+            .dist_sq_cells(cell.y * field.width() + cell.x)
+            .min(threshold_sq);
+        let own_cells = f64::from(own_sq).sqrt().min(threshold_cells);
+        let reach = ESCAPE_SLACK_CELLS + (threshold_cells - own_cells) / ESCAPE_CLIMB_PER_CELL;
         Escape {
             x: cell.x as i64,
             y: cell.y as i64,
-            radius_sq: radius * radius,
-            min_dist_sq: own.min(threshold_sq),
+            own_sq,
+            own_cells,
+            threshold_cells,
+            reach_sq: reach * reach,
         }
     }
 
     fn allows(&self, x: i64, y: i64, dist_sq: u32) -> bool {
-        let (dx, dy) = (x - self.x, y - self.y);
-        dist_sq >= self.min_dist_sq && dx * dx + dy * dy <= self.radius_sq
+        let (dx, dy) = ((x - self.x) as f64, (y - self.y) as f64);
+        let r_sq = dx * dx + dy * dy;
+        if dist_sq < self.own_sq || r_sq > self.reach_sq {
+            return false;
+        }
+        let climb = (r_sq.sqrt() - ESCAPE_SLACK_CELLS).max(0.0) * ESCAPE_CLIMB_PER_CELL;
+        let needed = (self.own_cells + climb).min(self.threshold_cells);
+        // The tolerance keeps a cell as clear as the endpoint passable despite the rounding of squares.
+        f64::from(dist_sq) + 1e-9 >= needed * needed
     }
 }
 
@@ -122,14 +153,15 @@ mod tests {
         let mut path = Vec::new();
         arena.search(&map, start, goal, &mut path).unwrap();
         let t = threshold_cells(0.05, 0, 0.01);
-        let radius = t.ceil() + 2.0;
         for &i in &path {
             let (x, y) = ((i % w) as f64, (i / w) as f64);
-            let near = (x - 2.0).hypot(y - 2.0) <= radius || (x - 37.0).hypot(y - 2.0) <= radius;
-            let clear = (field.dist_sq_cells(i) as f64).sqrt() >= t;
+            let r = (x - 2.0).hypot(y - 2.0).min((x - 37.0).hypot(y - 2.0));
+            let clearance = (field.dist_sq_cells(i) as f64).sqrt();
+            // Both endpoints are 2 cells from the wall; the clearance must grow as the path leaves them.
+            let needed = (2.0 + (r - 2.0).max(0.0) / std::f64::consts::SQRT_2).min(t);
             assert!(
-                near || clear,
-                "cell ({x}, {y}) is inflated and far from both endpoints"
+                clearance >= needed,
+                "cell ({x}, {y}) is {r} cells from an endpoint with clearance {clearance} < {needed}"
             );
             assert!(
                 field.dist_sq_cells(i) >= 4,
@@ -139,5 +171,58 @@ mod tests {
         // The plain inflated grid (no relaxation) cannot even start.
         let strict = |i: usize| (field.dist_sq_cells(i) as f64).sqrt() >= t;
         assert!(!strict(2 * w + 2));
+    }
+
+    #[test]
+    fn a_goal_in_a_right_angled_corner_is_reachable() {
+        // Walls along the bottom and the left; the goal 2 cells from both, the start in the open.
+        let (w, h) = (40, 40);
+        let field = DistanceField::from_blocked(w, h, 0.01, Border::Open, |i| i / w == 0 || i % w == 0);
+        let (start, goal) = (Cell { x: 30, y: 30 }, Cell { x: 2, y: 2 });
+        let map = InflatedMap::new(&field, 0.05, 0, start, goal);
+        let mut path = Vec::new();
+        SearchArena::new().search(&map, start, goal, &mut path).unwrap();
+    }
+
+    #[test]
+    fn a_large_buffer_relaxes_no_more_than_a_small_one() {
+        // Issue 20: the zone around the endpoints grew with the buffer until it covered the arena, so
+        // buffers of 30 and 40 cells planned paths that buffer 20 could not, with less clearance.
+        let (w, h) = (100, 100);
+        let field = DistanceField::from_blocked(w, h, 0.01, Border::Blocked, |i| {
+            let (x, y) = (i % w, i / w);
+            (40..50).contains(&x) && (45..55).contains(&y)
+        });
+        let start = Cell { x: 10, y: 50 };
+        let goal = Cell { x: 75, y: 72 };
+        let mut arena = SearchArena::new();
+        let mut path = Vec::new();
+        let mut reachable = Vec::new();
+        for b in [0, 10, 20, 30, 40] {
+            let map = InflatedMap::new(&field, 0.06, b, start, goal);
+            reachable.push(arena.search(&map, start, goal, &mut path).is_ok());
+        }
+        assert_eq!(reachable, [true, true, false, false, false]);
+    }
+
+    proptest::proptest! {
+        /// Every cell a buffer refuses, every larger buffer refuses too.
+        #[test]
+        fn passable_cells_shrink_as_the_buffer_grows(
+            blocked in proptest::collection::vec(0usize..400, 1..30),
+            ends in proptest::array::uniform4(0usize..20),
+            b in 0u32..12,
+            extra in 1u32..12,
+        ) {
+            let (w, h) = (20, 20);
+            let field = DistanceField::from_blocked(w, h, 0.01, Border::Blocked, |i| blocked.contains(&i));
+            let start = Cell { x: ends[0], y: ends[1] };
+            let goal = Cell { x: ends[2], y: ends[3] };
+            let small = InflatedMap::new(&field, 0.03, b, start, goal);
+            let large = InflatedMap::new(&field, 0.03, b + extra, start, goal);
+            for i in 0..w * h {
+                proptest::prop_assert!(!large.passable(i) || small.passable(i), "cell {}", i);
+            }
+        }
     }
 }

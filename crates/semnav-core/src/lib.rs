@@ -11,6 +11,8 @@ pub mod distance;
 pub mod geometry;
 pub mod grid;
 pub mod inflation;
+pub mod input;
+pub mod limits;
 pub mod map_server;
 pub mod metrics;
 pub mod movingai;

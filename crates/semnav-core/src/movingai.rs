@@ -7,14 +7,21 @@
 //! is the top-left cell and x is the column; the grid has (0, 0) at the lower left, so file row `r` becomes
 //! grid row `H - 1 - r`. The grid has a resolution of 1 m and its origin at (0, 0).
 //!
-//! A `.scen` file starts with `version 1` (or `version 1.0`), then one tab-separated row per query:
+//! A `.scen` file starts with `version 1` (or `version 1.0`), then one row per query:
 //! `bucket map map_width map_height start_x start_y goal_x goal_y optimal_length`, coordinates in the
-//! file's frame. [`Query`] holds them converted to grid cells.
+//! file's frame. The fields are tab-separated (the current layout, where a map name may hold spaces) or,
+//! in a row without a tab, separated by spaces (the older layout of many published `version 1.0`
+//! files). [`Query`] holds them converted to grid cells.
+//!
+//! Both files are read only if regular and at most [`crate::limits::MAX_MOVINGAI_BYTES`] long, and a map
+//! is built only if its header's width x height is within the grid limit.
 
 use std::path::Path;
 
 use crate::geometry::Point2;
 use crate::grid::{Cell, CellState, OccupancyGrid};
+use crate::input::{read_text, ReadError};
+use crate::limits::{self, GridTooLarge};
 
 /// One start/goal pair of a `.scen` file.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -44,6 +51,9 @@ pub enum MovingAiProblem {
     /// A map `type` other than `octile`.
     #[error("map type `{0}` is not supported; only `octile` is")]
     UnsupportedType(String),
+    /// A map larger than the grid limit.
+    #[error(transparent)]
+    GridTooLarge(#[from] GridTooLarge),
     /// A height or width that is not a positive whole number.
     #[error("{key} must be a positive whole number, got `{text}`")]
     BadDimension {
@@ -87,8 +97,8 @@ pub enum MovingAiProblem {
     /// A `.scen` file whose first line is not `version 1`.
     #[error("expected `version 1`, found `{0}`")]
     BadVersion(String),
-    /// A query row without exactly nine tab-separated fields.
-    #[error("expected 9 tab-separated fields (bucket map map_width map_height start_x start_y goal_x goal_y optimal_length), found {0}")]
+    /// A query row without exactly nine fields.
+    #[error("expected 9 fields separated by tabs, or by spaces in a row without a tab (bucket map map_width map_height start_x start_y goal_x goal_y optimal_length), found {0}")]
     FieldCount(usize),
     /// A field that is not a number of the right kind.
     #[error("field `{field}` must be {kind}, got `{text}`")]
@@ -133,13 +143,13 @@ pub enum MovingAiProblem {
 /// Why a Moving AI file could not be read.
 #[derive(Debug, thiserror::Error)]
 pub enum MovingAiError {
-    /// The file could not be read.
+    /// The file could not be read: missing, not a regular file, too large, not UTF-8.
     #[error("{file}: {source}")]
     Io {
         /// The file.
         file: String,
         /// The cause.
-        source: std::io::Error,
+        source: ReadError,
     },
     /// The file is malformed.
     #[error("{file}:{line}: {problem}")]
@@ -163,20 +173,21 @@ fn numbered_lines(text: &str) -> impl Iterator<Item = (usize, &str)> {
 
 fn read(path: &Path) -> Result<(String, String), MovingAiError> {
     let file = path.display().to_string();
-    match std::fs::read_to_string(path) {
+    match read_text(path, limits::MAX_MOVINGAI_BYTES, "max_movingai_bytes") {
         Ok(text) => Ok((text, file)),
         Err(source) => Err(MovingAiError::Io { file, source }),
     }
 }
 
-/// Load the `.map` file at `path` as an occupancy grid.
-pub fn load_map(path: &Path) -> Result<OccupancyGrid, MovingAiError> {
+/// Load the `.map` file at `path` as an occupancy grid of at most `max_cells` cells.
+pub fn load_map(path: &Path, max_cells: usize) -> Result<OccupancyGrid, MovingAiError> {
     let (text, file) = read(path)?;
-    parse_map(&text, &file)
+    parse_map(&text, &file, max_cells)
 }
 
-/// Parse the text of a `.map` file; `file_name` names it in errors.
-pub fn parse_map(text: &str, file_name: &str) -> Result<OccupancyGrid, MovingAiError> {
+/// Parse the text of a `.map` file, a grid of at most `max_cells` cells; `file_name` names it in
+/// errors.
+pub fn parse_map(text: &str, file_name: &str, max_cells: usize) -> Result<OccupancyGrid, MovingAiError> {
     let fail = |line, problem| MovingAiError::Invalid {
         file: file_name.to_string(),
         line,
@@ -211,7 +222,7 @@ pub fn parse_map(text: &str, file_name: &str) -> Result<OccupancyGrid, MovingAiE
     let mut dimension = |key: &'static str, expected| {
         let (line, value) = header(expected, 1)?;
         match value.parse::<usize>() {
-            Ok(n) if n > 0 => Ok(n),
+            Ok(n) if n > 0 => Ok((line, n)),
             _ => Err(fail(
                 line,
                 MovingAiProblem::BadDimension {
@@ -221,8 +232,9 @@ pub fn parse_map(text: &str, file_name: &str) -> Result<OccupancyGrid, MovingAiE
             )),
         }
     };
-    let height = dimension("height", "height H")?;
-    let width = dimension("width", "width W")?;
+    let (_, height) = dimension("height", "height H")?;
+    let (width_line, width) = dimension("width", "width W")?;
+    limits::grid_cells(width, height, max_cells).map_err(|e| fail(width_line, e.into()))?;
     let (header_end, _) = header("map", 0)?;
 
     // Cells in file order (top row first), grown row by row so a bogus header cannot allocate much.
@@ -303,7 +315,11 @@ pub fn parse_scen(text: &str, file_name: &str, grid: &OccupancyGrid) -> Result<V
         if row.trim().is_empty() {
             continue;
         }
-        let fields: Vec<&str> = row.split('\t').map(str::trim).collect();
+        let fields: Vec<&str> = if row.contains('\t') {
+            row.split('\t').map(str::trim).collect()
+        } else {
+            row.split_whitespace().collect()
+        };
         let [bucket, _map, scen_width, scen_height, sx, sy, gx, gy, optimal] = fields.as_slice() else {
             return Err(fail(line, MovingAiProblem::FieldCount(fields.len())));
         };
@@ -371,6 +387,7 @@ pub fn parse_scen(text: &str, file_name: &str, grid: &OccupancyGrid) -> Result<V
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::limits::MAX_GRID_CELLS;
 
     const MAP: &str = "type octile\nheight 3\nwidth 4\nmap\n.@..\nGSTW\n..O.\n";
 
@@ -383,7 +400,7 @@ mod tests {
 
     #[test]
     fn small_map_flipped() {
-        let grid = parse_map(MAP, "t.map").unwrap();
+        let grid = parse_map(MAP, "t.map", MAX_GRID_CELLS).unwrap();
         assert_eq!((grid.width(), grid.height()), (4, 3));
         assert_eq!(
             (grid.resolution_m(), grid.origin_m()),
@@ -408,13 +425,13 @@ mod tests {
 
     #[test]
     fn crlf_and_no_trailing_newline() {
-        let lf = parse_map(MAP, "t.map").unwrap();
+        let lf = parse_map(MAP, "t.map", MAX_GRID_CELLS).unwrap();
         let crlf = MAP.replace('\n', "\r\n");
-        assert_eq!(parse_map(&crlf, "t.map").unwrap(), lf);
-        assert_eq!(parse_map(crlf.trim_end(), "t.map").unwrap(), lf);
-        assert_eq!(parse_map(MAP.trim_end(), "t.map").unwrap(), lf);
+        assert_eq!(parse_map(&crlf, "t.map", MAX_GRID_CELLS).unwrap(), lf);
+        assert_eq!(parse_map(crlf.trim_end(), "t.map", MAX_GRID_CELLS).unwrap(), lf);
+        assert_eq!(parse_map(MAP.trim_end(), "t.map", MAX_GRID_CELLS).unwrap(), lf);
         assert_eq!(
-            parse_map(&format!("{MAP}\n\n"), "t.map").unwrap(),
+            parse_map(&format!("{MAP}\n\n"), "t.map", MAX_GRID_CELLS).unwrap(),
             lf,
             "blank lines at the end"
         );
@@ -422,13 +439,13 @@ mod tests {
 
     #[test]
     fn map_errors() {
-        let e = parse_map(&MAP.replace("GSTW", "GS?W"), "t.map").unwrap_err();
+        let e = parse_map(&MAP.replace("GSTW", "GS?W"), "t.map", MAX_GRID_CELLS).unwrap_err();
         assert_eq!(
             e.to_string(),
             "t.map:6: column 3: unknown terrain '?'; passable are `.` `G` `S`, blocked are `@` `O` `T` `W`"
         );
         assert_eq!(
-            problem(parse_map(&MAP.replace("GSTW", "GST"), "t.map")),
+            problem(parse_map(&MAP.replace("GSTW", "GST"), "t.map", MAX_GRID_CELLS)),
             (
                 6,
                 MovingAiProblem::RowLength {
@@ -438,7 +455,7 @@ mod tests {
             )
         );
         assert_eq!(
-            problem(parse_map(&MAP.replace("..O.\n", ""), "t.map")),
+            problem(parse_map(&MAP.replace("..O.\n", ""), "t.map", MAX_GRID_CELLS)),
             (
                 7,
                 MovingAiProblem::MissingRows {
@@ -448,15 +465,19 @@ mod tests {
             )
         );
         assert_eq!(
-            problem(parse_map(&format!("{MAP}....\n"), "t.map")),
+            problem(parse_map(&format!("{MAP}....\n"), "t.map", MAX_GRID_CELLS)),
             (8, MovingAiProblem::TrailingText { height: 3 })
         );
         assert_eq!(
-            problem(parse_map(&MAP.replace("octile", "tile"), "t.map")),
+            problem(parse_map(&MAP.replace("octile", "tile"), "t.map", MAX_GRID_CELLS)),
             (1, MovingAiProblem::UnsupportedType("tile".into()))
         );
         assert_eq!(
-            problem(parse_map(&MAP.replace("height 3", "height x"), "t.map")),
+            problem(parse_map(
+                &MAP.replace("height 3", "height x"),
+                "t.map",
+                MAX_GRID_CELLS
+            )),
             (
                 2,
                 MovingAiProblem::BadDimension {
@@ -466,7 +487,11 @@ mod tests {
             )
         );
         assert_eq!(
-            problem(parse_map(&MAP.replace("width 4", "width 0"), "t.map")),
+            problem(parse_map(
+                &MAP.replace("width 4", "width 0"),
+                "t.map",
+                MAX_GRID_CELLS
+            )),
             (
                 3,
                 MovingAiProblem::BadDimension {
@@ -478,7 +503,8 @@ mod tests {
         assert_eq!(
             problem(parse_map(
                 &MAP.replace("height 3\nwidth 4", "width 4\nheight 3"),
-                "t.map"
+                "t.map",
+                MAX_GRID_CELLS
             )),
             (
                 2,
@@ -489,7 +515,7 @@ mod tests {
             )
         );
         assert_eq!(
-            problem(parse_map("type octile\nheight 3\n", "t.map")),
+            problem(parse_map("type octile\nheight 3\n", "t.map", MAX_GRID_CELLS)),
             (
                 3,
                 MovingAiProblem::Header {
@@ -499,7 +525,7 @@ mod tests {
             )
         );
         assert_eq!(
-            problem(parse_map("", "t.map")),
+            problem(parse_map("", "t.map", MAX_GRID_CELLS)),
             (
                 1,
                 MovingAiProblem::Header {
@@ -515,7 +541,7 @@ mod tests {
 
     #[test]
     fn scen_flipped() {
-        let grid = parse_map(MAP, "t.map").unwrap();
+        let grid = parse_map(MAP, "t.map", MAX_GRID_CELLS).unwrap();
         let queries = parse_scen(SCEN, "t.scen", &grid).unwrap();
         assert_eq!(
             queries,
@@ -536,11 +562,36 @@ mod tests {
         );
         let crlf = SCEN.replace("version 1", "version 1.0").replace('\n', "\r\n");
         assert_eq!(parse_scen(crlf.trim_end(), "t.scen", &grid).unwrap(), queries);
+        // The older layout: the same fields separated by spaces (issue 20: refused before).
+        let spaced = SCEN.replace("version 1", "version 1.0").replace('\t', "   ");
+        assert_eq!(parse_scen(&spaced, "t.scen", &grid).unwrap(), queries);
+    }
+
+    #[test]
+    fn a_map_beyond_the_grid_limit_is_refused_at_its_header() {
+        let text = "type octile\nheight 100000\nwidth 100000\nmap\n";
+        let (line, p) = problem(parse_map(text, "t.map", MAX_GRID_CELLS));
+        assert_eq!(line, 3);
+        assert!(
+            matches!(
+                p,
+                MovingAiProblem::GridTooLarge(GridTooLarge {
+                    cells: 10_000_000_000,
+                    ..
+                })
+            ),
+            "{p:?}"
+        );
+        assert!(problem(parse_map(MAP, "t.map", 11))
+            .1
+            .to_string()
+            .contains("max_grid_cells"));
+        parse_map(MAP, "t.map", 12).unwrap();
     }
 
     #[test]
     fn scen_errors() {
-        let grid = parse_map(MAP, "t.map").unwrap();
+        let grid = parse_map(MAP, "t.map", MAX_GRID_CELLS).unwrap();
         let parse = |text: &str| problem(parse_scen(text, "t.scen", &grid));
         assert_eq!(
             parse("version 2\n"),
@@ -615,7 +666,7 @@ mod tests {
             ("Berlin_0_1024", 1024, 1024, 3850),
         ];
         for (name, width, height, count) in expected {
-            let grid = load_map(&dir.join(format!("{name}.map"))).unwrap();
+            let grid = load_map(&dir.join(format!("{name}.map")), MAX_GRID_CELLS).unwrap();
             assert_eq!((grid.width(), grid.height()), (width, height), "{name}");
             let queries = load_scen(&dir.join(format!("{name}.map.scen")), &grid).unwrap();
             assert_eq!(queries.len(), count, "{name}");

@@ -12,7 +12,11 @@ fn data_dir() -> PathBuf {
 
 fn golden(name: &str, expected_queries: usize) {
     let dir = data_dir();
-    let grid = load_map(&dir.join(format!("{name}.map"))).unwrap();
+    let grid = load_map(
+        &dir.join(format!("{name}.map")),
+        semnav_core::limits::MAX_GRID_CELLS,
+    )
+    .unwrap();
     let queries = load_scen(&dir.join(format!("{name}.map.scen")), &grid).unwrap();
     assert_eq!(queries.len(), expected_queries);
     let results = run_queries(&grid, &queries);
@@ -53,4 +57,16 @@ fn room32_000() {
 #[test]
 fn berlin_0_1024() {
     golden("Berlin_0_1024", 3850);
+}
+
+#[test]
+fn arena_in_the_older_space_separated_layout() {
+    // Issue 20: a `version 1.0` file with spaces between the fields was refused.
+    let dir = data_dir();
+    let grid = load_map(&dir.join("arena.map"), semnav_core::limits::MAX_GRID_CELLS).unwrap();
+    let spaced = load_scen(&dir.join("arena-spaces.map.scen"), &grid).unwrap();
+    let tabbed = load_scen(&dir.join("arena.map.scen"), &grid).unwrap();
+    let every_tenth: Vec<_> = tabbed.iter().step_by(10).copied().collect();
+    assert_eq!(spaced, every_tenth);
+    assert!(run_queries(&grid, &spaced).iter().all(|r| r.matches));
 }

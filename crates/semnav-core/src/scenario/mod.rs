@@ -4,14 +4,19 @@
 //! the line and the key. Parsing goes in two steps: serde (through `serde_path_to_error`, for the key
 //! path) turns the text into the file's shape and rejects unknown keys, missing keys and wrong types;
 //! then [`validate`] checks what types cannot say (unique ids, exactly one shape, positive sizes, grid
-//! size, references between sections) and finds each problem's line in a [`lines::LineIndex`].
+//! size, references between sections) and finds each problem's line in a [`lines::LineIndex`]. Before
+//! either, the file's size and its YAML's depth and node count are held to the limits of
+//! [`ParseOptions`] ([`yaml_budget`]), so that no file makes the parser itself run away.
 
 pub mod lines;
 mod wire;
+mod yaml_budget;
 
 use std::fmt;
 use std::path::Path;
 
+use crate::input::{read_text, ReadError};
+use crate::limits;
 use crate::scene::Scenario;
 use crate::yaml_error::{locate, YamlProblem};
 use lines::LineIndex;
@@ -20,17 +25,37 @@ use wire::ScenarioFile;
 /// The only version of the format this build reads and writes.
 pub const FORMAT_VERSION: u32 = 1;
 
-/// Settings of the parser that are not part of the file.
+/// Settings of the parser that are not part of the file: the limits a file is held to (their defaults
+/// are the constants of [`crate::limits`]; `docs/limits.md` lists them).
 #[derive(Debug, Clone, Copy)]
 pub struct ParseOptions {
-    /// Largest grid (columns x rows at the arena's resolution) a scenario may ask for.
+    /// Largest grid (columns x rows at the arena's resolution, each side rounded up) a scenario may ask
+    /// for.
     pub max_grid_cells: usize,
+    /// Largest file [`load`] reads, bytes.
+    pub max_file_bytes: u64,
+    /// Deepest nesting of YAML maps and lists.
+    pub max_yaml_depth: usize,
+    /// Most YAML nodes.
+    pub max_yaml_nodes: usize,
+    /// Most obstacles.
+    pub max_obstacles: usize,
+    /// Most vertices of one polygon.
+    pub max_polygon_vertices: usize,
+    /// Largest buffer in `planner.buffers_cells`, cells.
+    pub max_buffer_cells: u32,
 }
 
 impl Default for ParseOptions {
     fn default() -> Self {
         ParseOptions {
-            max_grid_cells: 25_000_000,
+            max_grid_cells: limits::MAX_GRID_CELLS,
+            max_file_bytes: limits::MAX_SCENARIO_BYTES,
+            max_yaml_depth: limits::MAX_YAML_DEPTH,
+            max_yaml_nodes: limits::MAX_YAML_NODES,
+            max_obstacles: limits::MAX_OBSTACLES,
+            max_polygon_vertices: limits::MAX_POLYGON_VERTICES,
+            max_buffer_cells: limits::MAX_BUFFER_CELLS,
         }
     }
 }
@@ -67,19 +92,45 @@ pub enum ProblemKind {
     /// NaN or infinite.
     #[error("must be a finite number, got {0}")]
     NotFinite(f64),
+    /// An id that must name something is empty.
+    #[error("must not be empty")]
+    EmptyId,
     /// The arena at its resolution is a larger grid than allowed.
-    #[error(
-        "a {cols} x {rows} grid ({cells} cells) exceeds the limit of {limit} cells; use a coarser resolution"
-    )]
-    GridTooLarge {
-        /// Columns.
-        cols: usize,
-        /// Rows.
-        rows: usize,
-        /// Cells.
-        cells: usize,
-        /// The configured limit.
+    #[error(transparent)]
+    GridTooLarge(#[from] limits::GridTooLarge),
+    /// More of something than its limit allows.
+    #[error("{found} {what} exceed the limit of {limit} ({limit_name})")]
+    TooMany {
+        /// What is counted: `obstacles`, `vertices`.
+        what: &'static str,
+        /// How many the file has.
+        found: usize,
+        /// The limit.
         limit: usize,
+        /// The limit's name in [`ParseOptions`] and `docs/limits.md`.
+        limit_name: &'static str,
+    },
+    /// The YAML nests deeper than the depth limit.
+    #[error("the YAML nests deeper than the limit of {0} levels (max_yaml_depth)")]
+    TooDeep(usize),
+    /// The YAML has more nodes than the node limit.
+    #[error("the YAML has more than the limit of {0} nodes (max_yaml_nodes)")]
+    TooManyNodes(usize),
+    /// A buffer above the buffer limit.
+    #[error("buffer {found} exceeds the limit of {limit} cells (max_buffer_cells)")]
+    BufferTooLarge {
+        /// The buffer listed, cells.
+        found: u32,
+        /// The limit, cells.
+        limit: u32,
+    },
+    /// A distance larger than the arena can hold.
+    #[error("must be at most the arena's diagonal, {diagonal_m} m, got {found_m}")]
+    BeyondArena {
+        /// The value given, metres.
+        found_m: f64,
+        /// The arena's diagonal, metres.
+        diagonal_m: f64,
     },
     /// A reference to a goal id that no goal has.
     #[error("names no goal: `{id}` (goals: {known})")]
@@ -134,13 +185,21 @@ pub struct Problem {
 /// Why a scenario could not be read.
 #[derive(Debug, thiserror::Error)]
 pub enum ScenarioError {
-    /// The file could not be read or written.
+    /// The file could not be written.
     #[error("{file}: {source}")]
     Io {
         /// The file.
         file: String,
         /// The cause.
         source: std::io::Error,
+    },
+    /// The file could not be read: missing, not a regular file, too large, not UTF-8.
+    #[error("{file}: {source}")]
+    Read {
+        /// The file.
+        file: String,
+        /// The cause.
+        source: ReadError,
     },
     /// The file is malformed; every problem found is listed.
     #[error("{}", Problems { file, problems })]
@@ -180,13 +239,15 @@ impl fmt::Display for Problems<'_> {
     }
 }
 
-/// Read and validate the scenario file at `path`.
+/// Read and validate the scenario file at `path` (a regular file of at most
+/// [`ParseOptions::max_file_bytes`]).
 pub fn load(path: &Path, options: &ParseOptions) -> Result<Scenario, ScenarioError> {
     let file = path.display().to_string();
-    let text = std::fs::read_to_string(path).map_err(|source| ScenarioError::Io {
-        file: file.clone(),
-        source,
-    })?;
+    let text =
+        read_text(path, options.max_file_bytes, "max_file_bytes").map_err(|source| ScenarioError::Read {
+            file: file.clone(),
+            source,
+        })?;
     let default_name = path
         .file_stem()
         .map(|s| s.to_string_lossy().into_owned())
@@ -195,7 +256,7 @@ pub fn load(path: &Path, options: &ParseOptions) -> Result<Scenario, ScenarioErr
 }
 
 /// Parse and validate scenario `text`; `file` names it in errors, `default_name` is used when the file
-/// gives no `name`.
+/// gives no `name`. A UTF-8 byte order mark at the start is skipped.
 pub fn parse(
     text: &str,
     file: &str,
@@ -206,6 +267,8 @@ pub fn parse(
         file: file.to_string(),
         problems,
     };
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+    yaml_budget::check(text, options).map_err(|p| invalid(vec![p]))?;
     let de = serde_norway::Deserializer::from_str(text);
     let parsed: ScenarioFile =
         serde_path_to_error::deserialize(de).map_err(|e| invalid(vec![serde_problem(e)]))?;

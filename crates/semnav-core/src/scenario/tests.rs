@@ -157,17 +157,155 @@ fn grid_limit() {
     assert!(
         matches!(
             p.kind,
-            ProblemKind::GridTooLarge {
+            ProblemKind::GridTooLarge(crate::limits::GridTooLarge {
                 cols: 10000,
                 rows: 10000,
                 ..
-            }
+            })
         ),
         "{p:?}"
     );
     assert_eq!((p.key.as_str(), p.line), ("arena.resolution_m", Some(5)));
-    let small = ParseOptions { max_grid_cells: 100 };
+    let small = ParseOptions {
+        max_grid_cells: 100,
+        ..ParseOptions::default()
+    };
     assert!(parse(GOOD, "t.yaml", "t", &small).is_err());
+}
+
+/// The arena's sides as `[w, h]` at `res`, in the documented example.
+fn arena(w: &str, h: &str, res: &str) -> String {
+    GOOD.replace("size_m: [1.0, 1.0]", &format!("size_m: [{w}, {h}]"))
+        .replace("resolution_m: 0.01", &format!("resolution_m: {res}"))
+        .replace("pose: [0.10, 0.10, 0.0]", "pose: [0.0, 0.0, 0.0]")
+}
+
+#[test]
+fn grid_limit_counts_the_rounded_sides() {
+    // Issue 20: 1e-9 columns times 1e10 rows passed as 10 cells, then each side was rounded up to one
+    // cell and 10 GB was asked for.
+    let p = problem(&arena("1.0e-9", "1.0e7", "0.001"));
+    let ProblemKind::GridTooLarge(e) = p.kind else {
+        panic!("{p:?}")
+    };
+    assert_eq!((e.cols, e.rows, e.cells), (1, 10_000_000_000, 10_000_000_000));
+    // 0.1 column x 1e8 rows passed as 1e7 cells and built 1e8.
+    let p = problem(&arena("0.0001", "100000", "0.001"));
+    assert!(matches!(p.kind, ProblemKind::GridTooLarge(_)), "{p:?}");
+    assert!(
+        p.kind.to_string().contains("(max_grid_cells)"),
+        "names the limit: {}",
+        p.kind
+    );
+    // Sides whose product overflows.
+    let p = problem(&arena("1.0e300", "1.0e300", "1.0e-300"));
+    assert!(matches!(p.kind, ProblemKind::GridTooLarge(_)), "{p:?}");
+    // Exactly at the limit is fine: 5000 x 5000.
+    parse_str(&arena("50.0", "50.0", "0.01")).unwrap();
+}
+
+#[test]
+fn a_byte_order_mark_is_skipped() {
+    let s = parse_str(&format!("\u{feff}{GOOD}")).unwrap();
+    assert_eq!(s.name, "toxic-spill-03");
+}
+
+#[test]
+fn empty_ids_are_rejected() {
+    let p = problem(&GOOD.replace("id: rock", "id: ''"));
+    assert_eq!(
+        (p.key.as_str(), p.kind),
+        ("obstacles[1].id", ProblemKind::EmptyId)
+    );
+    // The first stage expects goal B, which now names no goal: a second problem.
+    let Err(ScenarioError::Invalid { problems, .. }) = parse_str(&GOOD.replace("id: B", "id: \"\"")) else {
+        panic!()
+    };
+    let p = problems.iter().find(|p| p.key == "goals[1].id").unwrap();
+    assert_eq!((&p.kind, p.line), (&ProblemKind::EmptyId, Some(21)));
+}
+
+#[test]
+fn a_goal_tolerance_beyond_the_arena_is_rejected() {
+    let p = problem(&GOOD.replace("goal_tolerance_m: 0.05", "goal_tolerance_m: 1e308"));
+    assert_eq!(p.key, "planner.goal_tolerance_m");
+    assert!(matches!(p.kind, ProblemKind::BeyondArena { .. }), "{p:?}");
+    assert_eq!(p.line, Some(35));
+    parse_str(&GOOD.replace("goal_tolerance_m: 0.05", "goal_tolerance_m: 1.4")).unwrap();
+}
+
+#[test]
+fn buffers_above_the_limit_are_rejected() {
+    let p = problem(&GOOD.replace("buffers_cells: [0, 20]", "buffers_cells: [0, 4294967295]"));
+    assert_eq!(
+        p.kind,
+        ProblemKind::BufferTooLarge {
+            found: 4_294_967_295,
+            limit: 1000
+        }
+    );
+    assert!(p.kind.to_string().contains("max_buffer_cells"));
+    parse_str(&GOOD.replace("buffers_cells: [0, 20]", "buffers_cells: [0, 1000]")).unwrap();
+}
+
+#[test]
+fn obstacle_and_vertex_counts_are_limited() {
+    let o = ParseOptions {
+        max_obstacles: 2,
+        max_polygon_vertices: 3,
+        ..ParseOptions::default()
+    };
+    let Err(ScenarioError::Invalid { problems, .. }) = parse(GOOD, "t.yaml", "t", &o) else {
+        panic!()
+    };
+    assert_eq!(problems.len(), 1, "{problems:?}");
+    assert_eq!(problems[0].key, "obstacles");
+    assert!(
+        problems[0]
+            .kind
+            .to_string()
+            .ends_with("3 obstacles exceed the limit of 2 (max_obstacles)"),
+        "{}",
+        problems[0].kind
+    );
+    // Issue 20: one polygon of 100,000 vertices took 54 s. Its 300,000 YAML nodes are refused before
+    // it is parsed; one of 5,000 vertices is parsed and refused before anything is built.
+    let ring = |n: usize| {
+        let v: Vec<String> = (0..n)
+            .map(|i| {
+                let a = i as f64 / n as f64 * std::f64::consts::TAU;
+                format!("[{:.6}, {:.6}]", 0.5 + 0.2 * a.cos(), 0.5 + 0.2 * a.sin())
+            })
+            .collect();
+        GOOD.replace(
+            "polygon: [[0.20, 0.20], [0.30, 0.20], [0.25, 0.30]]",
+            &format!("polygon: [{}]", v.join(", ")),
+        )
+    };
+    let started = std::time::Instant::now();
+    assert_eq!(problem(&ring(100_000)).kind, ProblemKind::TooManyNodes(200_000));
+    let p = problem(&ring(5_000));
+    assert_eq!(p.key, "obstacles[2].polygon");
+    assert_eq!(
+        p.kind,
+        ProblemKind::TooMany {
+            what: "vertices",
+            found: 5_000,
+            limit: 1000,
+            limit_name: "max_polygon_vertices"
+        }
+    );
+    assert!(started.elapsed().as_secs() < 5, "{:?}", started.elapsed());
+}
+
+#[test]
+fn deep_nesting_is_refused_before_the_deserializer_sees_it() {
+    let started = std::time::Instant::now();
+    let p = problem(&"[".repeat(200_000));
+    assert_eq!(p.kind, ProblemKind::TooDeep(32));
+    assert!(started.elapsed().as_secs_f64() < 1.0, "{:?}", started.elapsed());
+    let flat = format!("[{}]", vec!["1"; 300_000].join(", "));
+    assert_eq!(problem(&flat).kind, ProblemKind::TooManyNodes(200_000));
 }
 
 #[test]

@@ -5,6 +5,7 @@ use std::collections::HashMap;
 use super::lines::LineIndex;
 use super::wire::{FootprintFile, ScenarioFile};
 use super::{ParseOptions, Problem, ProblemKind, FORMAT_VERSION};
+use crate::limits;
 use crate::scene::Arena;
 
 struct Checker<'a> {
@@ -49,11 +50,35 @@ impl Checker<'_> {
         }
     }
 
-    /// Ids unique within one list; the list's items are at `list[i]`.
+    /// At most `limit` of `what`, the limit named `limit_name`.
+    fn at_most(
+        &mut self,
+        key: &str,
+        what: &'static str,
+        found: usize,
+        limit: usize,
+        limit_name: &'static str,
+    ) {
+        if found > limit {
+            let kind = ProblemKind::TooMany {
+                what,
+                found,
+                limit,
+                limit_name,
+            };
+            self.report(key, kind);
+        }
+    }
+
+    /// Ids unique and not empty within one list; the list's items are at `list[i]`.
     fn unique_ids<'s>(&mut self, list: &str, ids: impl Iterator<Item = &'s str>) {
         let mut seen: HashMap<&str, usize> = HashMap::new();
         for (i, id) in ids.enumerate() {
             let key = format!("{list}[{i}].id");
+            if id.is_empty() {
+                self.report(key, ProblemKind::EmptyId);
+                continue;
+            }
             match seen.get(id) {
                 Some(&first) => {
                     let first_line = self
@@ -97,23 +122,10 @@ pub(super) fn validate(f: &ScenarioFile, options: &ParseOptions, index: &LineInd
         .chain([&arena.resolution_m])
         .all(|v| v.is_finite() && *v > 0.0);
     if arena_ok {
-        let (cols_f, rows_f) = (
-            arena.size_m[0] / arena.resolution_m,
-            arena.size_m[1] / arena.resolution_m,
-        );
-        let limit = options.max_grid_cells;
-        if cols_f * rows_f > limit as f64 {
-            let (cols, rows) = (cols_f.ceil() as usize, rows_f.ceil() as usize);
-            let cells = cols.saturating_mul(rows);
-            c.report(
-                "arena.resolution_m",
-                ProblemKind::GridTooLarge {
-                    cols,
-                    rows,
-                    cells,
-                    limit,
-                },
-            );
+        // The sides as the grid is built, each rounded up to a whole cell, before anything is allocated.
+        let (cols, rows) = arena.grid_dims();
+        if let Err(e) = limits::grid_cells(cols, rows, options.max_grid_cells) {
+            c.report("arena.resolution_m", ProblemKind::GridTooLarge(e));
         }
     }
 
@@ -130,6 +142,13 @@ pub(super) fn validate(f: &ScenarioFile, options: &ParseOptions, index: &LineInd
         }
     }
 
+    c.at_most(
+        "obstacles",
+        "obstacles",
+        f.obstacles.len(),
+        options.max_obstacles,
+        "max_obstacles",
+    );
     c.unique_ids("obstacles", f.obstacles.iter().map(|o| o.id.as_str()));
     for (i, o) in f.obstacles.iter().enumerate() {
         let at = format!("obstacles[{i}]");
@@ -151,6 +170,8 @@ pub(super) fn validate(f: &ScenarioFile, options: &ParseOptions, index: &LineInd
             if poly.len() < 3 {
                 c.report(key.clone(), ProblemKind::TooFewVertices(poly.len()));
             }
+            let limit = options.max_polygon_vertices;
+            c.at_most(&key, "vertices", poly.len(), limit, "max_polygon_vertices");
             let flat: Vec<f64> = poly.iter().flatten().copied().collect();
             c.finite(&key, &flat);
         }
@@ -202,9 +223,27 @@ pub(super) fn validate(f: &ScenarioFile, options: &ParseOptions, index: &LineInd
             if let Some(w) = sorted.windows(2).find(|w| w[0] == w[1]) {
                 c.report("planner.buffers_cells", ProblemKind::Repeated(w[0].to_string()));
             }
+            let limit = options.max_buffer_cells;
+            if let Some(&found) = sorted.last().filter(|&&b| b > limit) {
+                c.report(
+                    "planner.buffers_cells",
+                    ProblemKind::BufferTooLarge { found, limit },
+                );
+            }
         }
         if let Some(v) = p.goal_tolerance_m {
             c.positive("planner.goal_tolerance_m", &[v]);
+            // A tolerance the arena cannot hold makes every goal reached where the robot stands.
+            let diagonal_m = arena.size_m[0].hypot(arena.size_m[1]);
+            if arena_ok && v.is_finite() && v > diagonal_m {
+                c.report(
+                    "planner.goal_tolerance_m",
+                    ProblemKind::BeyondArena {
+                        found_m: v,
+                        diagonal_m,
+                    },
+                );
+            }
         }
         if let Some(v) = p.turn_threshold_deg {
             c.positive("planner.turn_threshold_deg", &[v]);
