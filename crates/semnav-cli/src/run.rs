@@ -219,6 +219,9 @@ fn describe_end(end: &StageEnd) -> String {
             collision.hit, collision.segment
         ),
         StageEnd::Collided { hit } => format!("collided with {hit:?}"),
+        StageEnd::TooLong { length_m, limit_m } => format!(
+            "not executed: the path is {length_m:.1} m long, beyond the stage path limit of {limit_m:.1} m (10 x the arena's width plus height)"
+        ),
         StageEnd::Timeout => "timed out".into(),
         StageEnd::Halted => "stopped on request".into(),
     }

@@ -5,9 +5,11 @@
 //! model's own waypoints), check it with the footprint against the real shapes, execute it on the
 //! [`Body`], and go on from where the robot actually stopped. A stage that cannot be completed ends the
 //! mission with a typed [`StageEnd`]. Every step is an [`Event`] for the run log. Scoring against a
-//! scenario's `expect` is separate ([`score`]) and never visible to the reasoner.
+//! scenario's `expect` is separate ([`score`]) and never visible to the reasoner. Each stage's path
+//! length and robot time are bounded ([`limits`]).
 
 pub mod body;
+pub mod limits;
 pub mod log;
 pub mod motion;
 pub mod raw;
@@ -103,6 +105,13 @@ pub enum StageEnd {
     Collided {
         /// What.
         hit: Hit,
+    },
+    /// The path is longer than the stage path limit ([`limits::max_path_m`]); it was not executed.
+    TooLong {
+        /// The path's length, metres.
+        length_m: f64,
+        /// The limit, metres.
+        limit_m: f64,
     },
     /// The body did not get there in time.
     Timeout,
@@ -407,6 +416,14 @@ fn execute(
     log: &mut dyn EventSink,
 ) -> std::io::Result<StageEnd> {
     let scene = &scenario.scene;
+    let (length_m, limit_m) = (
+        limits::path_length_m(&run.path_m),
+        limits::max_path_m(&scene.arena),
+    );
+    // Checked first: the collision check's cost grows with the length too.
+    if length_m > limit_m {
+        return Ok(StageEnd::TooLong { length_m, limit_m });
+    }
     let from = run.path_m[0];
     let path = &run.path_m[1..];
     if let Some(collision) = first_collision(scene, from, path, scene.arena.resolution_m) {

@@ -17,6 +17,7 @@ pub use follower::{follow, FollowOutcome, FollowParams, FollowResult};
 
 use semnav_core::geometry::Point2;
 use semnav_core::scene::{Pose2, Scene};
+use semnav_mission::limits::{execution_time_limit_s, path_length_m};
 use semnav_mission::{Body, Control, Execution, TrackPoint};
 
 /// The simulated Bittle as a mission body.
@@ -45,18 +46,17 @@ impl Body for SimBody {
         goal_tolerance_m: f64,
         watch: &mut dyn FnMut(&TrackPoint) -> Control,
     ) -> Execution {
-        // Long paths get time in proportion: three times the walk at full speed, at least the configured
-        // timeout.
-        let mut length_m = 0.0;
-        let mut at = self.robot.pose().position;
-        for w in waypoints {
-            length_m += at.distance(*w);
-            at = *w;
-        }
-        let walk_s = length_m / self.robot.gait().walk_speed_mps;
+        // Long paths get time in proportion to the walk, within the stage time limit.
+        let at = self.robot.pose().position;
+        let path: Vec<Point2> = std::iter::once(at).chain(waypoints.iter().copied()).collect();
+        let timeout_s = execution_time_limit_s(
+            self.params.timeout_s,
+            path_length_m(&path),
+            self.robot.gait().walk_speed_mps,
+        );
         let params = FollowParams {
             reached_m: self.params.reached_m.min(goal_tolerance_m),
-            timeout_s: self.params.timeout_s.max(3.0 * walk_s),
+            timeout_s,
             ..self.params
         };
         let result = follow(&mut self.robot, scene, waypoints, &params, watch);

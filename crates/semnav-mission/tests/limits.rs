@@ -1,0 +1,149 @@
+//! The stage limits on valid files that would otherwise run without end (issue 20): a path longer than
+//! the stage path limit is not executed, and a stage's robot time and pose samples are bounded.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
+
+use async_trait::async_trait;
+use semnav_core::geometry::Point2;
+use semnav_core::scenario::{self, ParseOptions};
+use semnav_core::scene::Scenario;
+use semnav_mission::limits::MAX_STAGE_TIME_S;
+use semnav_mission::raw::{RawPlan, RawRequest, Waypointer};
+use semnav_mission::{run_mission, Event, EventSink, Mode, NoLog, StageEnd};
+use semnav_reason::prompt::PromptError;
+use semnav_sim::{FollowParams, GaitModel, MotionNoise, SimBittle, SimBody};
+
+fn parse(text: &str) -> Scenario {
+    scenario::parse(text, "t.yaml", "t", &ParseOptions::default()).unwrap()
+}
+
+fn sim(s: &Scenario) -> SimBody {
+    SimBody {
+        robot: SimBittle::new(
+            s.scene.robot.pose,
+            GaitModel::default(),
+            MotionNoise::default(),
+            0,
+        ),
+        params: FollowParams::default(),
+    }
+}
+
+fn block_on<F: std::future::Future>(f: F) -> F::Output {
+    tokio::runtime::Builder::new_current_thread()
+        .enable_all()
+        .build()
+        .unwrap()
+        .block_on(f)
+}
+
+/// Counts the pose events of a run.
+#[derive(Default)]
+struct CountPoses(usize);
+
+impl EventSink for CountPoses {
+    fn event(&mut self, event: &Event<'_>) -> std::io::Result<()> {
+        if matches!(event, Event::Pose { .. }) {
+            self.0 += 1;
+        }
+        Ok(())
+    }
+}
+
+#[test]
+fn a_1000_km_arena_times_out_within_the_stage_time_limit() {
+    // Issue 20: 1 km cells over 1000 km; the walk was given three times 1414 km at 7 cm/s (490 days),
+    // and its track ran the process to 2.3 GB before it aborted.
+    let s = parse(
+        "version: 1
+arena: {size_m: [1.0e6, 1.0e6], resolution_m: 1000}
+robot: {pose: [1500, 1500, 0.0], footprint: {circle: {radius_m: 0.06}}}
+goals: [{id: A, position: [998500, 998500]}]
+mission: [{instruction: go to A}]
+",
+    );
+    let mut body = sim(&s);
+    let mut poses = CountPoses::default();
+    let run = block_on(run_mission(&s, Mode::Astar, &mut body, &mut poses)).unwrap();
+    assert_eq!(run.stages[0].end, StageEnd::Timeout);
+    assert!(
+        run.total_time_s <= MAX_STAGE_TIME_S + 1.0,
+        "{} s",
+        run.total_time_s
+    );
+    // One sample every 0.2 s of robot time, the first and last included.
+    let track = run.stages[0].execution.as_ref().unwrap().track.len();
+    assert!(track <= 18_002, "{track} pose samples kept");
+    assert!(poses.0 <= 18_002, "{} pose events", poses.0);
+}
+
+/// Proposes a zig-zag across the arena, back and forth `legs` times, then the goal.
+struct Zigzag {
+    legs: usize,
+}
+
+#[async_trait]
+impl Waypointer for Zigzag {
+    fn name(&self) -> &str {
+        "zigzag"
+    }
+    async fn plan(&self, request: &RawRequest<'_>) -> Result<RawPlan, PromptError> {
+        let goal = request.goals[0];
+        let mut waypoints: Vec<Point2> = (0..self.legs)
+            .map(|i| Point2::new(if i % 2 == 0 { 0.9 } else { 0.1 }, 0.5))
+            .collect();
+        waypoints.push(goal.position);
+        Ok(RawPlan {
+            scenario: request.context.scenario.to_string(),
+            stage: request.context.stage,
+            source: "zigzag".into(),
+            model: None,
+            waypoints_m: Some(waypoints),
+            goal: Some(goal.id.clone()),
+            attempts: vec![],
+            latency_s: 0.0,
+        })
+    }
+}
+
+#[test]
+fn a_path_beyond_the_stage_path_limit_is_not_executed() {
+    let s = parse(
+        "version: 1
+arena: {size_m: [1.0, 1.0], resolution_m: 0.01}
+robot: {pose: [0.1, 0.5, 0.0], footprint: {circle: {radius_m: 0.06}}}
+goals: [{id: A, position: [0.9, 0.5]}]
+mission: [{instruction: go to A}]
+",
+    );
+    // 27 legs of 0.8 m (26 turns, then the goal): 21.6 m, beyond 10 x (1 + 1) m.
+    let mut body = sim(&s);
+    let run = block_on(run_mission(
+        &s,
+        Mode::Raw(&Zigzag { legs: 26 }),
+        &mut body,
+        &mut NoLog,
+    ))
+    .unwrap();
+    let StageEnd::TooLong { length_m, limit_m } = run.stages[0].end else {
+        panic!("{:?}", run.stages[0].end)
+    };
+    assert!(
+        (length_m - 21.6).abs() < 1e-9 && limit_m == 20.0,
+        "{length_m} {limit_m}"
+    );
+    assert!(run.stages[0].execution.is_none(), "nothing was walked");
+    // 23 legs, 18.4 m, are walked.
+    let mut body = sim(&s);
+    let run = block_on(run_mission(
+        &s,
+        Mode::Raw(&Zigzag { legs: 22 }),
+        &mut body,
+        &mut NoLog,
+    ))
+    .unwrap();
+    assert!(
+        matches!(run.stages[0].end, StageEnd::Reached { .. }),
+        "{:?}",
+        run.stages[0].end
+    );
+}
