@@ -15,8 +15,8 @@ use semnav_core::scenario::{self, ParseOptions};
 use semnav_core::scene::Scenario;
 use semnav_eval::report::{self, paper_comparison};
 use semnav_eval::{
-    generate, read_results, results_file, run_eval, ConceptFamily, Contender, EvalOptions, Family, Split,
-    Suite, SuiteMode,
+    generate, read_results, results_file, run_eval, ConceptFamily, Contender, EvalError, EvalOptions, Family,
+    Split, Suite, SuiteMode,
 };
 use semnav_sim::MotionNoise;
 use semnav_viz::{histogram_chart, interval_chart, save_png, RateBar};
@@ -392,7 +392,14 @@ pub fn run(args: &EvalArgs) -> anyhow::Result<ExitCode> {
                 if r.success { "success" } else { "failure" }
             ));
         },
-    )?;
+    )
+    .map_err(|e| match e {
+        // A corrupted results file to resume, or contenders that cannot run a suite, are bad input.
+        EvalError::BadLine { .. } | EvalError::NoRawMode { .. } | EvalError::Exists { .. } => {
+            anyhow::Error::from(BadInput(e.into()))
+        }
+        other => other.into(),
+    })?;
     bar.finish_and_clear();
     let paper = args.suites.iter().any(|s| s == "paper");
     write_report(&args.out, &records, args.json, paper)?;
