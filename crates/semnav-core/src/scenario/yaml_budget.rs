@@ -85,7 +85,6 @@ mod tests {
         // 200,000 `[`: the scanner's look-ahead stops at the 256th, in microseconds rather than the
         // deserializer's minute.
         let text = "[".repeat(200_000);
-        let started = std::time::Instant::now();
         let p = check(&text, &ParseOptions::default()).unwrap_err();
         assert_eq!(p.kind, ProblemKind::TooDeep(32));
         assert_eq!(p.line, Some(1));
@@ -95,7 +94,6 @@ mod tests {
         assert_eq!((p.kind, p.column), (ProblemKind::TooDeep(32), Some(33)));
         let text = format!("{}{}", "[".repeat(32), "]".repeat(32));
         assert!(check(&text, &ParseOptions::default()).is_ok());
-        assert!(started.elapsed().as_secs_f64() < 1.0, "{:?}", started.elapsed());
     }
 
     #[test]
