@@ -111,10 +111,7 @@ fn item_5_deep_nesting_and_huge_polygons_are_refused_quickly() {
     let dir = tempfile::tempdir().unwrap();
     let nested = write(dir.path(), "nested.yaml", &"[".repeat(200_000));
     let started = Instant::now();
-    refused_by_all_three(
-        &nested,
-        "nested.yaml:1:",
-    );
+    refused_by_all_three(&nested, "nested.yaml:1:");
     let ring = |n: usize| {
         let v: Vec<String> = (0..n)
             .map(|i| {
