@@ -7,10 +7,11 @@ use semnav_core::geometry::Point2;
 use semnav_core::scenario::{self, ParseOptions};
 use semnav_core::scene::Scenario;
 use semnav_mission::limits::MAX_STAGE_TIME_S;
+use semnav_mission::motion::GaitModel;
 use semnav_mission::raw::{RawPlan, RawRequest, Waypointer};
 use semnav_mission::{run_mission, Event, EventSink, Mode, NoLog, StageEnd};
 use semnav_reason::prompt::PromptError;
-use semnav_sim::{FollowParams, GaitModel, MotionNoise, SimBittle, SimBody};
+use semnav_sim::{FollowParams, MotionNoise, SimBittle, SimBody};
 
 fn parse(text: &str) -> Scenario {
     scenario::parse(text, "t.yaml", "t", &ParseOptions::default()).unwrap()
