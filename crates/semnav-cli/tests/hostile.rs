@@ -1,4 +1,4 @@
-//! The `semnav` binary on the hostile inputs of issue 20 (items 2, 5, 6, 7 and 11): each is refused with
+//! The `semnav` binary on hostile inputs (grid, depth, size, robot-time and buffer limits, odd files): each is refused with
 //! exit status 2 and an error naming the limit or the problem, or ends the mission with a recorded
 //! outcome; none panics (101), aborts (134) or crashes (139), and none takes long.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
@@ -142,7 +142,7 @@ fn item_5_deep_nesting_and_huge_polygons_are_refused_quickly() {
             &format!("polygon: [{}]", v.join(", ")),
         )
     };
-    // The issue's polygon of 100,000 vertices is 300,000 YAML nodes: refused before it is parsed.
+    // A polygon of 100,000 vertices is 300,000 YAML nodes: refused before it is parsed.
     let huge = write(dir.path(), "huge.yaml", &ring(100_000));
     refused_by_all_three(
         &huge,

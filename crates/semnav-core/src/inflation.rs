@@ -15,7 +15,7 @@
 //! an obstacle than the endpoint is, and keeps the full threshold once it is `2 + sqrt 2 x (threshold -
 //! own)` cells away. The relaxation only ever asks less where the endpoint forces it: a larger buffer
 //! never makes a cell passable that a smaller one refuses, so a buffer is kept or its path is
-//! unreachable. (A zone of fixed shape around the endpoint, as before issue 20, grew with the buffer
+//! unreachable. (A zone of fixed shape around the endpoint, as it once was, grew with the buffer
 //! until it covered the arena, and a large buffer then planned with less clearance than a small one.)
 
 use crate::astar::Traversable;
@@ -186,7 +186,7 @@ mod tests {
 
     #[test]
     fn a_large_buffer_relaxes_no_more_than_a_small_one() {
-        // Issue 20: the zone around the endpoints grew with the buffer until it covered the arena, so
+        // Regression: the zone around the endpoints grew with the buffer until it covered the arena, so
         // buffers of 30 and 40 cells planned paths that buffer 20 could not, with less clearance.
         let (w, h) = (100, 100);
         let field = DistanceField::from_blocked(w, h, 0.01, Border::Blocked, |i| {

@@ -562,7 +562,7 @@ mod tests {
         );
         let crlf = SCEN.replace("version 1", "version 1.0").replace('\n', "\r\n");
         assert_eq!(parse_scen(crlf.trim_end(), "t.scen", &grid).unwrap(), queries);
-        // The older layout: the same fields separated by spaces (issue 20: refused before).
+        // The older layout: the same fields separated by spaces (once refused).
         let spaced = SCEN.replace("version 1", "version 1.0").replace('\t', "   ");
         assert_eq!(parse_scen(&spaced, "t.scen", &grid).unwrap(), queries);
     }

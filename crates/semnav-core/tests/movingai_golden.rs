@@ -61,7 +61,7 @@ fn berlin_0_1024() {
 
 #[test]
 fn arena_in_the_older_space_separated_layout() {
-    // Issue 20: a `version 1.0` file with spaces between the fields was refused.
+    // Regression: a `version 1.0` file with spaces between the fields was refused.
     let dir = data_dir();
     let grid = load_map(&dir.join("arena.map"), semnav_core::limits::MAX_GRID_CELLS).unwrap();
     let spaced = load_scen(&dir.join("arena-spaces.map.scen"), &grid).unwrap();

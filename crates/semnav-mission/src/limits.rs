@@ -47,7 +47,7 @@ mod tests {
     fn the_time_limit_follows_the_walk_and_is_capped() {
         assert_eq!(execution_time_limit_s(120.0, 1.0, 0.1), 120.0);
         assert!((execution_time_limit_s(120.0, 10.0, 0.1) - 300.0).abs() < 1e-9);
-        // Issue 20: a 1000 km path at a Bittle's 7 cm/s was given 490 days and 2.3 GB of track.
+        // Without it, a 1000 km path at a Bittle's 7 cm/s was given 490 days and 2.3 GB of track.
         assert_eq!(execution_time_limit_s(120.0, 1.0e6, 0.07), MAX_STAGE_TIME_S);
         assert_eq!(execution_time_limit_s(120.0, 1.0, 0.0), MAX_STAGE_TIME_S);
         assert_eq!(execution_time_limit_s(f64::NAN, f64::NAN, 0.1), MAX_STAGE_TIME_S);

@@ -1,4 +1,4 @@
-//! The stage limits on valid files that would otherwise run without end (issue 20): a path longer than
+//! The stage limits on valid files that would otherwise run without end: a path longer than
 //! the stage path limit is not executed, and a stage's robot time and pose samples are bounded.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
@@ -52,7 +52,7 @@ impl EventSink for CountPoses {
 
 #[test]
 fn a_1000_km_arena_times_out_within_the_stage_time_limit() {
-    // Issue 20: 1 km cells over 1000 km; the walk was given three times 1414 km at 7 cm/s (490 days),
+    // Regression: 1 km cells over 1000 km; the walk was given three times 1414 km at 7 cm/s (490 days),
     // and its track ran the process to 2.3 GB before it aborted.
     let s = parse(
         "version: 1

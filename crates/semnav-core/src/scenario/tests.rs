@@ -182,7 +182,7 @@ fn arena(w: &str, h: &str, res: &str) -> String {
 
 #[test]
 fn grid_limit_counts_the_rounded_sides() {
-    // Issue 20: 1e-9 columns times 1e10 rows passed as 10 cells, then each side was rounded up to one
+    // Regression: 1e-9 columns times 1e10 rows passed as 10 cells, then each side was rounded up to one
     // cell and 10 GB was asked for.
     let p = problem(&arena("1.0e-9", "1.0e7", "0.001"));
     let ProblemKind::GridTooLarge(e) = p.kind else {
@@ -268,7 +268,7 @@ fn obstacle_and_vertex_counts_are_limited() {
         "{}",
         problems[0].kind
     );
-    // Issue 20: one polygon of 100,000 vertices took 54 s. Its 300,000 YAML nodes are refused before
+    // Regression: one polygon of 100,000 vertices took 54 s. Its 300,000 YAML nodes are refused before
     // it is parsed; one of 5,000 vertices is parsed and refused before anything is built.
     let ring = |n: usize| {
         let v: Vec<String> = (0..n)
