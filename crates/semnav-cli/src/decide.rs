@@ -1,7 +1,8 @@
 //! `semnav decide`: the decision of one stage of a scenario by a named reasoner, with its latency and the
 //! chosen path's metrics. Stages before the one asked for are decided first, each starting where the
 //! previous choice ends, with reached goals left out (nothing is executed: this is the decision step
-//! alone). Every decision record can be appended to a JSON-lines log.
+//! alone). Every decision record can be appended to a JSON-lines log. A stage the fallback decided is
+//! said on standard error and makes the exit status [`EXIT_FALLBACK`].
 
 use std::io::Write as _;
 use std::path::PathBuf;
@@ -17,7 +18,8 @@ use semnav_core::scene::{Goal, Scenario};
 use semnav_reason::reasoner::{DecisionRecord, DecisionRequest};
 
 use crate::models::{ModelArgs, DEFAULT_REASONER};
-use crate::BadInput;
+use crate::terminal::{shown, shown_line};
+use crate::{BadInput, EXIT_FALLBACK};
 
 /// Arguments of `semnav decide`.
 #[derive(Args)]
@@ -51,9 +53,9 @@ pub struct DecideArgs {
 
 /// Run `semnav decide`.
 pub fn run(args: &DecideArgs) -> anyhow::Result<ExitCode> {
-    let reasoner = args.models.reasoner(&args.reasoner, None)?;
     let scenario =
         scenario::load(&args.scenario, &ParseOptions::default()).map_err(|e| BadInput(e.into()))?;
+    let reasoner = args.models.reasoner(&args.reasoner, Some(&scenario.name))?;
     if args.stage == 0 || args.stage > scenario.mission.len() {
         return Err(BadInput(anyhow::anyhow!(
             "--stage {}: {} has {} stage(s)",
@@ -69,6 +71,7 @@ pub fn run(args: &DecideArgs) -> anyhow::Result<ExitCode> {
     let mut planner = Planner::new(&scenario.scene);
     let mut from = scenario.scene.robot.pose.position;
     let mut reached: Vec<String> = Vec::new();
+    let mut fallbacks = 0;
     for stage in 1..=args.stage {
         let goals: Vec<&Goal> = scenario
             .scene
@@ -83,13 +86,32 @@ pub fn run(args: &DecideArgs) -> anyhow::Result<ExitCode> {
         if let Some(log) = &args.log {
             append(log, &record)?;
         }
+        let why = record
+            .attempts
+            .last()
+            .and_then(|a| a.error.clone())
+            .unwrap_or_else(|| "no candidate".into());
+        if let Some(fallback) = record.fallback {
+            fallbacks += 1;
+            eprintln!(
+                "note: stage {stage}: no valid answer from {} ({}); the fallback `{fallback:?}` decided",
+                shown_line(&record.backend),
+                shown_line(&why)
+            );
+        }
         let Some(decision) = record.decision.clone() else {
-            let why = record
-                .attempts
-                .last()
-                .and_then(|a| a.error.clone())
-                .unwrap_or_else(|| "no candidate".into());
-            anyhow::bail!("stage {stage}: no decision ({why}); fallback: stop");
+            if args.json {
+                let doc = serde_json::json!({ "record": record, "candidate": null });
+                println!("{}", serde_json::to_string_pretty(&doc)?);
+            } else {
+                println!("stage {stage}: no decision ({}); stopped", shown_line(&why));
+            }
+            args.models.refused()?;
+            return Ok(if record.fallback.is_some() {
+                ExitCode::from(EXIT_FALLBACK)
+            } else {
+                ExitCode::FAILURE
+            });
         };
         let chosen = &set.candidates[decision.candidate];
         if stage == args.stage {
@@ -97,13 +119,20 @@ pub fn run(args: &DecideArgs) -> anyhow::Result<ExitCode> {
         } else if !args.json {
             println!(
                 "stage {stage}: {} chose candidate {} (goal {})",
-                record.backend, decision.candidate, chosen.goal_id
+                shown_line(&record.backend),
+                decision.candidate,
+                shown_line(&chosen.goal_id)
             );
         }
         from = scenario.scene.goal(&chosen.goal_id).map_or(from, |g| g.position);
         reached.push(chosen.goal_id.clone());
     }
-    Ok(ExitCode::SUCCESS)
+    args.models.refused()?;
+    Ok(if fallbacks > 0 {
+        ExitCode::from(EXIT_FALLBACK)
+    } else {
+        ExitCode::SUCCESS
+    })
 }
 
 fn append(log: &std::path::Path, record: &DecisionRecord) -> anyhow::Result<()> {
@@ -133,16 +162,16 @@ fn print(
     let stage = record.stage;
     println!(
         "stage {stage}: {}",
-        scenario.mission[stage - 1].instruction.trim()
+        shown(scenario.mission[stage - 1].instruction.trim())
     );
     let who = match &record.model {
-        Some(model) => format!("{} ({model})", record.backend),
-        None => record.backend.clone(),
+        Some(model) => format!("{} ({})", shown_line(&record.backend), shown_line(model)),
+        None => shown_line(&record.backend).into_owned(),
     };
     println!(
         "{who} chose candidate {} (goal {}) with buffer {} cells in {:.3} s, {} call(s), {} failed or rejected{}",
         decision.candidate,
-        chosen.goal_id,
+        shown_line(&chosen.goal_id),
         decision.buffer_cells,
         record.latency_s,
         record.attempts.len(),
@@ -152,7 +181,7 @@ fn print(
             .map_or(String::new(), |f| format!(", fallback {f:?}")),
     );
     if let Some(reason) = &decision.reason {
-        println!("reason: {reason}");
+        println!("reason: {}", shown(reason));
     }
     let m = &chosen.metrics;
     println!(
@@ -163,9 +192,9 @@ fn print(
         m.narrowest_passage
             .map_or("-".into(), |p| format_length(p.width_m)),
     );
-    println!("{}", chosen.descriptor);
+    println!("{}", shown(&chosen.descriptor));
     if let Some(log) = &args.log {
-        println!("logged to {}", log.display());
+        println!("logged to {}", shown_line(&log.display().to_string()));
     }
     Ok(())
 }

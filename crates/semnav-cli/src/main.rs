@@ -1,4 +1,8 @@
 //! The `semnav` command: argument parsing and printing only; the work is in the library crates.
+//!
+//! Exit statuses: 0 done; 1 the mission failed (or the command could not finish: a file it cannot
+//! write); 2 bad input (a malformed file, flag, variable or setting, or a model server that refuses
+//! the configuration); [`EXIT_FALLBACK`] (3) done, but a fallback decided at least one stage.
 
 mod decide;
 mod eval;
@@ -6,8 +10,10 @@ mod model;
 mod models;
 mod movingai;
 mod plan;
+mod refusal;
 mod ros;
 mod run;
+mod terminal;
 mod vision;
 
 use std::process::ExitCode;
@@ -52,6 +58,10 @@ enum Command {
 /// Exit status for bad input (a malformed scenario or map), as for usage errors.
 const EXIT_BAD_INPUT: u8 = 2;
 
+/// Exit status when the command did its work but a fallback, not the reasoner, decided a stage (no
+/// valid answer came: the server failed, every answer was invalid, a replay log ran out).
+pub const EXIT_FALLBACK: u8 = 3;
+
 /// An error caused by the user's input rather than by the program or the system.
 #[derive(Debug)]
 struct BadInput(anyhow::Error);
@@ -95,7 +105,7 @@ fn main() -> ExitCode {
     match result {
         Ok(code) => code,
         Err(e) => {
-            eprintln!("error: {}", chain_text(&e));
+            eprintln!("error: {}", terminal::shown(&chain_text(&e)));
             if e.downcast_ref::<BadInput>().is_some() {
                 ExitCode::from(EXIT_BAD_INPUT)
             } else {

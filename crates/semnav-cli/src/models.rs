@@ -3,7 +3,6 @@
 
 use std::io::{BufRead, IsTerminal, Write};
 use std::path::PathBuf;
-use std::time::Duration;
 
 use anyhow::Context as _;
 use clap::{Args, ValueEnum};
@@ -15,8 +14,11 @@ use semnav_reason::prompt::{PromptTemplates, DEFAULT_RAW_TEMPLATE};
 use semnav_reason::reasoner::{AskPolicy, Backend, Fallback, Reasoner};
 use semnav_reason::registry::{self, Models, Named, Source};
 use semnav_reason::replay::ReplayBackend;
+use semnav_reason::seconds::PositiveSeconds;
 use semnav_reason::yesno::FirstTokenScorer;
 
+use crate::refusal::{Refusal, Watched};
+use crate::terminal::{shown, shown_line};
 use crate::BadInput;
 
 /// The reasoner when none is named: the embedded model where this build has it.
@@ -47,8 +49,9 @@ pub struct ModelArgs {
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
     /// Settings of the `openai` reasoner (YAML: base_url, model, temperature, max_tokens, timeout_s,
-    /// max_retries, backoff_s, backoff_max_s, api_key_env, api_key_header, output); SEMNAV_* variables and the flags below
-    /// override it. The API key is read from the variable named by api_key_env (OPENAI_API_KEY).
+    /// max_retries, backoff_s, backoff_max_s, max_response_bytes, api_key_env, api_key_header, output);
+    /// SEMNAV_* variables and the flags below override it. The API key is read from the variable named
+    /// by api_key_env (OPENAI_API_KEY). Durations are seconds, at most 86400.
     #[arg(long, value_name = "FILE")]
     config: Option<PathBuf>,
     /// Server base URL, up to `/v1`.
@@ -66,9 +69,9 @@ pub struct ModelArgs {
     /// Most tokens in an answer.
     #[arg(long)]
     max_tokens: Option<u32>,
-    /// Deadline of one HTTP request, seconds.
+    /// Deadline of one HTTP request, seconds (above 0, at most 86400).
     #[arg(long)]
-    timeout_s: Option<f64>,
+    timeout_s: Option<PositiveSeconds>,
     /// HTTP retries on 429, 5xx, timeouts and dropped connections.
     #[arg(long)]
     retries: Option<u32>,
@@ -81,9 +84,9 @@ pub struct ModelArgs {
     /// Calls per decision at most, re-asks with the validation error included.
     #[arg(long, default_value_t = 3)]
     tries: u32,
-    /// Deadline of one call, seconds.
-    #[arg(long, default_value_t = 120.0)]
-    deadline_s: f64,
+    /// Deadline of one call, seconds (above 0, at most 86400).
+    #[arg(long, default_value = "120")]
+    deadline_s: PositiveSeconds,
     /// What to do when no answer is valid.
     #[arg(long, value_enum, default_value = "safest")]
     fallback: FallbackArg,
@@ -110,6 +113,9 @@ pub struct ModelArgs {
     #[cfg(feature = "local")]
     #[arg(skip)]
     loaded: std::sync::OnceLock<semnav_local::LocalModel>,
+    /// The first refusal of the configuration by the model server, if any.
+    #[arg(skip)]
+    refusal: Refusal,
 }
 
 /// The raw waypoint mode's options.
@@ -150,7 +156,7 @@ impl RawArgs {
                     policy: RawPolicy {
                         max_waypoints: self.max_waypoints,
                         max_tries: models.tries,
-                        call_deadline: Duration::from_secs_f64(models.deadline_s),
+                        call_deadline: models.deadline_s.duration(),
                     },
                 })
             }
@@ -164,8 +170,20 @@ impl ModelArgs {
         Ok(registry::lookup(name, self.seed).map_err(|e| BadInput(e.into()))?)
     }
 
-    /// The OpenAI-compatible backend these settings describe.
-    fn openai(&self) -> anyhow::Result<OpenAiBackend> {
+    /// The model server's refusal of the configuration (HTTP 401, 403, 404), as bad input, if a call
+    /// of this command met one.
+    pub fn refused(&self) -> anyhow::Result<()> {
+        match self.refusal.get() {
+            Some(words) => Err(BadInput(anyhow::anyhow!(
+                "the model server refused the configuration: {words}"
+            ))
+            .into()),
+            None => Ok(()),
+        }
+    }
+
+    /// The OpenAI-compatible backend these settings describe, its refusals kept.
+    fn openai(&self) -> anyhow::Result<Watched<OpenAiBackend>> {
         let mut config = match &self.config {
             Some(path) => OpenAiConfig::from_file(path).map_err(|e| BadInput(e.into()))?,
             None => OpenAiConfig::default(),
@@ -182,7 +200,8 @@ impl ModelArgs {
         config.max_tokens = self.max_tokens.unwrap_or(config.max_tokens);
         config.timeout_s = self.timeout_s.unwrap_or(config.timeout_s);
         config.max_retries = self.retries.unwrap_or(config.max_retries);
-        Ok(OpenAiBackend::new(config)?)
+        let backend = OpenAiBackend::new(config).map_err(|e| BadInput(e.into()))?;
+        Ok(self.refusal.watch(backend))
     }
 
     /// The hybrid mode's reasoner called `name`, its unsure decisions asked of the operator at this
@@ -280,7 +299,7 @@ impl ModelArgs {
     fn policy(&self) -> AskPolicy {
         AskPolicy {
             max_attempts: self.tries,
-            call_deadline: Duration::from_secs_f64(self.deadline_s),
+            call_deadline: self.deadline_s.duration(),
             fallback: match self.fallback {
                 FallbackArg::Stop => Fallback::Stop,
                 FallbackArg::Safest => Fallback::Safest,
@@ -316,6 +335,25 @@ impl Models for Provider<'_> {
                     .as_ref()
                     .ok_or_else(|| BadInput(anyhow::anyhow!("--reasoner replay needs --replay FILE")))?;
                 let records = ReplayBackend::read_log(path).map_err(|e| BadInput(e.into()))?;
+                if let Some(name) = self
+                    .scenario
+                    .filter(|s| !records.iter().any(|r| r.scenario == *s))
+                {
+                    let mut held: Vec<&str> = records.iter().map(|r| r.scenario.as_str()).collect();
+                    held.sort_unstable();
+                    held.dedup();
+                    return Err(BadInput(anyhow::anyhow!(
+                        "{}: no decision of scenario `{}` to replay (the log holds: {})",
+                        path.display(),
+                        shown_line(name),
+                        if held.is_empty() {
+                            "nothing".into()
+                        } else {
+                            shown_line(&held.join(", ")).into_owned()
+                        }
+                    ))
+                    .into());
+                }
                 Box::new(ReplayBackend::new(&records, self.scenario))
             }
         })
@@ -353,8 +391,8 @@ impl Operator for TerminalOperator {
             .goals
             .iter()
             .map(|(id, label)| match label {
-                Some(l) => format!("{id} ({l})"),
-                None => id.to_string(),
+                Some(l) => format!("{} ({})", shown_line(id), shown_line(l)),
+                None => shown_line(id).into_owned(),
             })
             .collect();
         let mut err = std::io::stderr().lock();
@@ -362,16 +400,16 @@ impl Operator for TerminalOperator {
             err,
             "not sure ({:.0} % likely right) which goal this means: {}",
             100.0 * question.probability,
-            question.instruction.trim()
+            shown(question.instruction.trim())
         );
         if let Some(context) = question.context {
-            let _ = writeln!(err, "what the robot knows: {}", context.trim());
+            let _ = writeln!(err, "what the robot knows: {}", shown(context.trim()));
         }
         let _ = write!(
             err,
             "goals: {}; the reasoner would go to {}. Which goal? (empty: the fallback decides) ",
             goals.join(", "),
-            question.proposed
+            shown_line(question.proposed)
         );
         let _ = err.flush();
         let mut line = String::new();

@@ -11,6 +11,7 @@ use semnav_core::planner::Planner;
 use semnav_core::scenario::{self, ParseOptions};
 use semnav_core::scene::Scenario;
 
+use crate::terminal::{shown, shown_line};
 use crate::BadInput;
 
 /// Arguments of `semnav plan`.
@@ -67,8 +68,8 @@ fn print_table(scenario: &Scenario, file: &std::path::Path, set: &CandidateSet) 
     let scene = &scenario.scene;
     println!(
         "{} ({}): {} goals, {} obstacles, buffers {:?} cells of {}, footprint radius {}",
-        scenario.name,
-        file.display(),
+        shown_line(&scenario.name),
+        shown_line(&file.display().to_string()),
         scene.goals.len(),
         scene.obstacles.len(),
         set.settings.buffers_cells,
@@ -76,7 +77,7 @@ fn print_table(scenario: &Scenario, file: &std::path::Path, set: &CandidateSet) 
         format_length(set.footprint_radius_m),
     );
     if let Some(stage) = scenario.mission.first() {
-        println!("stage 1: {}", stage.instruction.trim());
+        println!("stage 1: {}", shown(stage.instruction.trim()));
     }
     println!();
     println!(
@@ -89,7 +90,7 @@ fn print_table(scenario: &Scenario, file: &std::path::Path, set: &CandidateSet) 
         println!(
             "{:>3}  {:<8} {:>6} {:>8} {:>5} {:>8} {:>8} {:>9} {:>7}  {}",
             c.index,
-            c.goal_id,
+            shown_line(&c.goal_id),
             format_length(c.buffer_m),
             format_length(m.length_m),
             m.turns,
@@ -101,7 +102,7 @@ fn print_table(scenario: &Scenario, file: &std::path::Path, set: &CandidateSet) 
             if near.is_empty() {
                 "-".to_string()
             } else {
-                near.join(", ")
+                shown_line(&near.join(", ")).into_owned()
             },
         );
     }
@@ -109,13 +110,15 @@ fn print_table(scenario: &Scenario, file: &std::path::Path, set: &CandidateSet) 
     let mut described = std::collections::BTreeSet::new();
     for c in &set.candidates {
         if described.insert(c.goal_id.as_str()) {
-            println!("{}", c.descriptor);
+            println!("{}", shown(&c.descriptor));
         }
     }
     for u in &set.unplanned {
         println!(
             "goal {} with buffer {} cells: not planned: {}",
-            u.goal_id, u.buffer_cells, u.message
+            shown_line(&u.goal_id),
+            u.buffer_cells,
+            shown_line(&u.message)
         );
     }
 }

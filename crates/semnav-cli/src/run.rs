@@ -1,6 +1,7 @@
 //! `semnav run`: a whole mission on the simulated Bittle in one of three modes (the planner alone, the
 //! hybrid candidate choice, a model's raw waypoints), each stage's decision and outcome, the score
 //! against the scenario's `expect`, and optionally the run log (JSON lines) and a picture of the run.
+//! Exit status 1 when the mission fails; else [`EXIT_FALLBACK`] when a fallback decided a stage.
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -21,7 +22,8 @@ use semnav_sim::{FollowParams, MotionNoise, SimBittle, SimBody};
 use semnav_viz::{render_run, save_png, RenderOptions, StageTrace};
 
 use crate::models::{ModelArgs, RawArgs, DEFAULT_REASONER};
-use crate::BadInput;
+use crate::terminal::shown_line;
+use crate::{BadInput, EXIT_FALLBACK};
 
 /// How the run gets its paths.
 #[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -201,19 +203,36 @@ pub fn run_on(
     } else {
         print(s, &mission, &summary, args, on);
     }
-    Ok(if verdict.success {
-        ExitCode::SUCCESS
-    } else {
+    args.models.refused()?;
+    let fallbacks: Vec<usize> = mission
+        .stages
+        .iter()
+        .filter(|st| st.record.as_ref().is_some_and(|r| r.fallback.is_some()))
+        .map(|st| st.stage)
+        .collect();
+    if !fallbacks.is_empty() {
+        eprintln!(
+            "note: the fallback, not {}, decided stage(s) {fallbacks:?}",
+            shown_line(&mission.decider)
+        );
+    }
+    Ok(if !verdict.success {
         ExitCode::FAILURE
+    } else if !fallbacks.is_empty() {
+        ExitCode::from(EXIT_FALLBACK)
+    } else {
+        ExitCode::SUCCESS
     })
 }
 
 fn describe_end(end: &StageEnd) -> String {
     match end {
-        StageEnd::Reached { goal } => format!("reached {goal}"),
+        StageEnd::Reached { goal } => format!("reached {}", shown_line(goal)),
         StageEnd::NoCandidate => "no goal could be planned".into(),
         StageEnd::Stopped => "stopped: no valid decision".into(),
-        StageEnd::NoPlan { tries, problem } => format!("no safe plan in {tries} tries (last: {problem})"),
+        StageEnd::NoPlan { tries, problem } => {
+            format!("no safe plan in {tries} tries (last: {})", shown_line(problem))
+        }
         StageEnd::Unsafe { collision } => format!(
             "not executed: the path would touch {:?} on segment {}",
             collision.hit, collision.segment
@@ -230,7 +249,9 @@ fn describe_end(end: &StageEnd) -> String {
 fn print(s: &Scenario, mission: &MissionRun, summary: &RunSummary, args: &MissionArgs, on: &str) {
     println!(
         "{} in {} mode with {} on {on}",
-        s.name, mission.mode, mission.decider
+        shown_line(&s.name),
+        mission.mode,
+        shown_line(&mission.decider)
     );
     for (stage, st) in mission.stages.iter().zip(&summary.stages) {
         let decided = match (&stage.record, &stage.raw) {
@@ -240,7 +261,9 @@ fn print(s: &Scenario, mission: &MissionRun, summary: &RunSummary, args: &Missio
                     d.candidate,
                     d.buffer_cells,
                     r.latency_s,
-                    r.model.as_ref().map_or(String::new(), |m| format!(" by {m}")),
+                    r.model
+                        .as_ref()
+                        .map_or(String::new(), |m| format!(" by {}", shown_line(m))),
                     if r.fallback.is_some() { " (fallback)" } else { "" }
                 ),
                 None => format!("no decision in {:.2} s", r.latency_s),
@@ -248,7 +271,7 @@ fn print(s: &Scenario, mission: &MissionRun, summary: &RunSummary, args: &Missio
             (None, Some(raw)) => {
                 let n = raw.waypoints_m.as_ref().map_or(0, Vec::len);
                 if raw.attempts.is_empty() {
-                    format!("{}'s path, {n} waypoint(s)", raw.source)
+                    format!("{}'s path, {n} waypoint(s)", shown_line(&raw.source))
                 } else {
                     format!(
                         "{n} waypoint(s) after {} call(s) in {:.2} s",
@@ -269,13 +292,13 @@ fn print(s: &Scenario, mission: &MissionRun, summary: &RunSummary, args: &Missio
             .score
             .closest_approach_m
             .iter()
-            .map(|(id, d)| format!(", {} from {id}", format_length(*d)))
+            .map(|(id, d)| format!(", {} from {}", format_length(*d), shown_line(id)))
             .collect();
         println!(
             "stage {}: {decided}; {}{walked}{approach}; expected {}: {}",
             stage.stage,
             describe_end(&stage.end),
-            st.score.expected_goal.as_deref().unwrap_or("any goal"),
+            shown_line(st.score.expected_goal.as_deref().unwrap_or("any goal")),
             if st.score.success { "held" } else { "failed" },
         );
     }
@@ -288,10 +311,10 @@ fn print(s: &Scenario, mission: &MissionRun, summary: &RunSummary, args: &Missio
         mission.total_time_s
     );
     if let Some(log) = &args.log {
-        println!("log: {}", log.display());
+        println!("log: {}", shown_line(&log.display().to_string()));
     }
     if let Some(png) = &args.png {
-        println!("picture: {}", png.display());
+        println!("picture: {}", shown_line(&png.display().to_string()));
     }
 }
 

@@ -14,6 +14,7 @@ use semnav_vision::merge::scenario_of;
 use semnav_vision::render::{render, Light, RenderOptions};
 use semnav_vision::{Perceiver, VisionConfig, VisionError};
 
+use crate::terminal::shown_line;
 use crate::BadInput;
 
 /// The synthetic camera's focal length, pixels.
@@ -60,7 +61,7 @@ pub fn run_render(args: &RenderFrameArgs) -> anyhow::Result<ExitCode> {
         .with_context(|| format!("writing {}", args.output.display()))?;
     println!(
         "{}: {}x{} frame, {} light, seed {}, camera {:.2} m up",
-        scenario.name,
+        shown_line(&scenario.name),
         options.width_px,
         options.height_px,
         args.light.name(),
@@ -143,9 +144,15 @@ pub fn run_perceive(args: &PerceiveArgs) -> anyhow::Result<ExitCode> {
     let image = read_image(&args.frame).map_err(|e| BadInput(e.into()))?;
     let arena_m = base.as_ref().map_or([1.0, 1.0], |b| b.scene.arena.size_m);
     let mut perceiver = args.setup.perceiver(arena_m, image.dimensions())?;
-    let seen = perceiver
-        .perceive(&image)
-        .with_context(|| format!("perceiving {}", args.frame.display()))?;
+    let seen = perceiver.perceive(&image).map_err(|e| {
+        let bad_input = matches!(e, VisionError::FrameTooSmall { .. });
+        let e = anyhow::Error::new(e).context(format!("perceiving {}", args.frame.display()));
+        if bad_input {
+            BadInput(e).into()
+        } else {
+            e
+        }
+    })?;
     let name = args
         .output
         .file_stem()
@@ -200,7 +207,7 @@ pub fn run_perceive(args: &PerceiveArgs) -> anyhow::Result<ExitCode> {
     } else {
         println!(
             "{}: {} tags, floor reprojection error {:.2} px rms ({:.2} max)",
-            args.frame.display(),
+            shown_line(&args.frame.display().to_string()),
             seen.tags.len(),
             seen.calibration.reprojection_rms_px,
             seen.calibration.reprojection_max_px
@@ -219,7 +226,7 @@ pub fn run_perceive(args: &PerceiveArgs) -> anyhow::Result<ExitCode> {
         for (o, d) in scenario.scene.obstacles.iter().zip(&seen.obstacles) {
             println!(
                 "obstacle {}: {} at ({:.3}, {:.3}), {} x {} cm, aspect {:.1}",
-                o.id,
+                shown_line(&o.id),
                 o.shape.kind(),
                 d.centroid_m.x,
                 d.centroid_m.y,
@@ -229,7 +236,12 @@ pub fn run_perceive(args: &PerceiveArgs) -> anyhow::Result<ExitCode> {
             );
         }
         for g in &scenario.scene.goals {
-            println!("goal {} at ({:.3}, {:.3})", g.id, g.position.x, g.position.y);
+            println!(
+                "goal {} at ({:.3}, {:.3})",
+                shown_line(&g.id),
+                g.position.x,
+                g.position.y
+            );
         }
         println!("wrote {}", args.output.display());
     }

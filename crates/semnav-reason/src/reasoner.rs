@@ -52,6 +52,28 @@ pub enum BackendError {
     /// Anything else the backend reports (HTTP status, connection, protocol), in its words.
     #[error("{0}")]
     Failed(String),
+    /// A failure asking again cannot mend: the server refuses the request as configured (HTTP 401, 403,
+    /// 404), or the backend has nothing to answer with (a replay log that does not match), in its words.
+    #[error("{0}")]
+    Refused(String),
+    /// The response was longer than the backend's limit on response bytes.
+    #[error(
+        "the response is longer than {limit_bytes} bytes (max_response_bytes; raise it in the --config file)"
+    )]
+    ResponseTooLarge {
+        /// The limit, bytes.
+        limit_bytes: u64,
+    },
+}
+
+impl BackendError {
+    /// Whether asking again is pointless: the same call would fail the same way.
+    pub fn is_permanent(&self) -> bool {
+        matches!(
+            self,
+            BackendError::Refused(_) | BackendError::ResponseTooLarge { .. }
+        )
+    }
 }
 
 /// A model server: one prompt in, one answer out.
@@ -258,12 +280,17 @@ where
                 });
                 return Some(value);
             }
-            Err(e) => attempts.push(Attempt {
-                raw_answer: None,
-                error: Some(format!("{label}: {e}")),
-                latency_s,
-                tokens: None,
-            }),
+            Err(e) => {
+                attempts.push(Attempt {
+                    raw_answer: None,
+                    error: Some(format!("{label}: {e}")),
+                    latency_s,
+                    tokens: None,
+                });
+                if e.is_permanent() {
+                    break;
+                }
+            }
         }
     }
     None
@@ -271,7 +298,7 @@ where
 
 /// Ask `backend` with `prompt` until `validate` accepts an answer, at most `max_attempts` calls (at least
 /// one), each under `deadline`. A rejected answer is followed by a [`correction`] naming the problem; a
-/// failed call is simply tried again.
+/// failed call is simply tried again, unless its failure is permanent ([`BackendError::is_permanent`]).
 pub async fn ask_until_valid<T>(
     backend: &dyn Backend,
     prompt: &Prompt,
@@ -297,6 +324,9 @@ pub async fn ask_until_valid<T>(
                     latency_s,
                     tokens: None,
                 });
+                if e.is_permanent() {
+                    break;
+                }
                 continue;
             }
         };
@@ -626,6 +656,30 @@ mod tests {
         let r = decide(&backend, &prompt(), &set, &AskPolicy::default(), CONTEXT).await;
         assert_eq!(r.fallback, Some(Fallback::Safest));
         assert_eq!(r.decision, Baseline::Safest.decide(&set, 0));
+    }
+
+    /// Fails permanently on every call, counting them.
+    struct Refusing(Mutex<u32>);
+
+    #[async_trait]
+    impl Backend for Refusing {
+        fn name(&self) -> &str {
+            "refusing"
+        }
+        async fn complete(&self, _prompt: &Prompt, _schema: &Value) -> Result<Reply, BackendError> {
+            *self.0.lock().unwrap() += 1;
+            Err(BackendError::Refused("HTTP 401: bad key".into()))
+        }
+    }
+
+    #[tokio::test]
+    async fn a_permanent_failure_is_not_asked_again() {
+        let backend = Refusing(Mutex::new(0));
+        let r = decide(&backend, &prompt(), &set(), &AskPolicy::default(), CONTEXT).await;
+        assert_eq!(*backend.0.lock().unwrap(), 1);
+        assert_eq!(r.attempts.len(), 1);
+        assert_eq!(r.fallback, Some(Fallback::Safest));
+        assert_eq!(r.attempts[0].error.as_deref(), Some("HTTP 401: bad key"));
     }
 
     #[tokio::test]

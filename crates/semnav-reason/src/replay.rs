@@ -116,7 +116,7 @@ impl Backend for ReplayBackend {
             Some((None, error)) => Err(BackendError::Failed(
                 error.unwrap_or_else(|| "recorded failure".into()),
             )),
-            None => Err(BackendError::Failed("the replay log has no more answers".into())),
+            None => Err(BackendError::Refused("the replay log has no more answers".into())),
         }
     }
 }

@@ -1,6 +1,7 @@
 //! The `openai` backend against a local mock server: structured output and its fallback, retries on 429
 //! (honouring Retry-After), 5xx, timeouts and dropped connections, no retry on other 4xx, garbage bodies,
-//! and the API key sent but never shown.
+//! and the API key sent but never shown (nor echoed back); configuration errors refused before or at the
+//! first call; a response that never ends cut at its byte limit.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
 use std::time::{Duration, Instant};
@@ -9,9 +10,10 @@ use serde_json::{json, Value};
 use wiremock::matchers::{method, path};
 use wiremock::{Mock, MockServer, ResponseTemplate};
 
-use semnav_reason::openai::{OpenAiBackend, OpenAiConfig, OutputMode};
+use semnav_reason::openai::{ConfigError, OpenAiBackend, OpenAiConfig, OutputMode};
 use semnav_reason::prompt::Prompt;
 use semnav_reason::reasoner::{Backend, BackendError};
+use semnav_reason::seconds::{NonNegativeSeconds, PositiveSeconds};
 
 const ANSWER: &str = r#"{"mode":"candidate_selection","selected_candidate":1,"buffer":0}"#;
 
@@ -27,10 +29,10 @@ fn config(base: &str) -> OpenAiConfig {
     OpenAiConfig {
         base_url: format!("{base}/v1"),
         model: "test-model".into(),
-        timeout_s: 2.0,
+        timeout_s: PositiveSeconds::constant(2.0),
         max_retries: 2,
-        backoff_s: 0.01,
-        backoff_max_s: 2.0,
+        backoff_s: NonNegativeSeconds::constant(0.01),
+        backoff_max_s: NonNegativeSeconds::constant(2.0),
         api_key_env: "SEMNAV_TEST_KEY_UNSET".into(),
         ..OpenAiConfig::default()
     }
@@ -212,14 +214,140 @@ async fn other_client_errors_are_not_retried() {
     let server = MockServer::start().await;
     mount(
         &server,
-        ResponseTemplate::new(401).set_body_string("bad key"),
+        ResponseTemplate::new(400).set_body_string("bad request"),
         None,
     )
     .await;
     let backend = OpenAiBackend::new(config(&server.uri())).unwrap();
     let e = backend.complete(&prompt(), &schema()).await.unwrap_err();
-    assert_eq!(e, BackendError::Failed("HTTP 401: bad key".into()));
+    assert_eq!(e, BackendError::Failed("HTTP 400: bad request".into()));
+    assert!(!e.is_permanent());
     assert_eq!(bodies(&server).await.len(), 1);
+}
+
+#[tokio::test]
+async fn a_refused_configuration_is_permanent() {
+    for status in [401, 403, 404] {
+        let server = MockServer::start().await;
+        mount(&server, ResponseTemplate::new(status).set_body_string("no"), None).await;
+        let backend = OpenAiBackend::new(config(&server.uri())).unwrap();
+        let e = backend.complete(&prompt(), &schema()).await.unwrap_err();
+        let BackendError::Refused(message) = &e else {
+            panic!("{status}: {e:?}")
+        };
+        assert!(message.starts_with(&format!("HTTP {status}: no")), "{message}");
+        assert!(e.is_permanent());
+        assert_eq!(bodies(&server).await.len(), 1, "{status} is not retried");
+    }
+}
+
+#[test]
+fn settings_that_cannot_make_a_request_are_refused_before_any_call() {
+    let key = |e: ConfigError| match e {
+        ConfigError::Value { key, .. } => key,
+        other => panic!("{other:?}"),
+    };
+    for url in ["notaurl", "ftp://host/v1", "http://", "127.0.0.1:8080/v1"] {
+        let e = OpenAiBackend::new(OpenAiConfig {
+            base_url: url.into(),
+            ..config("http://127.0.0.1:9")
+        })
+        .unwrap_err();
+        assert!(e.to_string().contains(url), "{e}");
+        assert_eq!(key(e), "base_url", "{url}");
+    }
+    let e = OpenAiBackend::new(OpenAiConfig {
+        api_key_header: Some("api-key\nX-Injected: 1".into()),
+        ..config("http://127.0.0.1:9")
+    })
+    .unwrap_err();
+    assert_eq!(key(e), "api_key_header");
+    // The variable name is unique to this test, so no other test reads it.
+    std::env::set_var("SEMNAV_TEST_KEY_NEWLINE", "sk-line\nX-Injected: 1");
+    let e = OpenAiBackend::new(OpenAiConfig {
+        api_key_env: "SEMNAV_TEST_KEY_NEWLINE".into(),
+        ..config("http://127.0.0.1:9")
+    })
+    .unwrap_err();
+    assert!(!e.to_string().contains("sk-line"), "{e}");
+    assert_eq!(key(e), "api_key_env");
+}
+
+/// A server on 127.0.0.1 that answers every request with a 200 whose chunked body never ends; returns its
+/// port and the bytes it managed to send, once the client hangs up.
+fn endless_server() -> (u16, std::thread::JoinHandle<u64>) {
+    use std::io::{BufRead, BufReader, Write};
+    let listener = std::net::TcpListener::bind("127.0.0.1:0").unwrap();
+    let port = listener.local_addr().unwrap().port();
+    let sent = std::thread::spawn(move || {
+        let (stream, _) = listener.accept().unwrap();
+        let mut reader = BufReader::new(stream.try_clone().unwrap());
+        let mut line = String::new();
+        while reader.read_line(&mut line).unwrap() > 2 {
+            line.clear();
+        }
+        let mut stream = stream;
+        let head = "HTTP/1.1 200 OK\r\ncontent-type: application/json\r\ntransfer-encoding: chunked\r\n\r\n";
+        stream.write_all(head.as_bytes()).unwrap();
+        let chunk = format!("10000\r\n{}\r\n", " ".repeat(0x10000));
+        let mut sent = 0u64;
+        while stream.write_all(chunk.as_bytes()).is_ok() {
+            sent += 0x10000;
+            assert!(sent < 1 << 30, "the client read a gigabyte");
+        }
+        sent
+    });
+    (port, sent)
+}
+
+#[tokio::test]
+async fn a_response_that_never_ends_stops_at_the_byte_limit() {
+    let (port, sent) = endless_server();
+    let backend = OpenAiBackend::new(OpenAiConfig {
+        max_response_bytes: 1 << 20,
+        timeout_s: PositiveSeconds::constant(30.0),
+        ..config(&format!("http://127.0.0.1:{port}"))
+    })
+    .unwrap();
+    let started = Instant::now();
+    let e = backend.complete(&prompt(), &schema()).await.unwrap_err();
+    assert_eq!(e, BackendError::ResponseTooLarge { limit_bytes: 1 << 20 });
+    assert!(e.is_permanent());
+    assert!(e.to_string().contains("max_response_bytes"), "{e}");
+    drop(backend);
+    // Joined off the runtime's thread, so that the runtime can run the connection's task, which
+    // closes the socket (a blocking join here would keep the server writing for ever).
+    let sent = tokio::task::spawn_blocking(move || sent.join().unwrap())
+        .await
+        .unwrap();
+    // The client stopped reading at the limit; what is in flight (socket buffers) is the rest.
+    assert!(sent < 64 << 20, "{sent} bytes sent");
+    assert!(
+        started.elapsed() < Duration::from_secs(10),
+        "{:?}",
+        started.elapsed()
+    );
+}
+
+#[tokio::test]
+async fn a_body_declared_longer_than_the_limit_is_not_read() {
+    let server = MockServer::start().await;
+    mount(
+        &server,
+        ResponseTemplate::new(200).set_body_string("x".repeat(5000)),
+        None,
+    )
+    .await;
+    let backend = OpenAiBackend::new(OpenAiConfig {
+        max_response_bytes: 4096,
+        ..config(&server.uri())
+    })
+    .unwrap();
+    assert_eq!(
+        backend.complete(&prompt(), &schema()).await.unwrap_err(),
+        BackendError::ResponseTooLarge { limit_bytes: 4096 }
+    );
+    assert_eq!(bodies(&server).await.len(), 1, "not retried");
 }
 
 #[tokio::test]
@@ -267,7 +395,7 @@ async fn slow_answers_time_out_and_are_retried() {
     )
     .await;
     let backend = OpenAiBackend::new(OpenAiConfig {
-        timeout_s: 0.3,
+        timeout_s: PositiveSeconds::constant(0.3),
         ..config(&server.uri())
     })
     .unwrap();
@@ -339,4 +467,43 @@ async fn the_api_key_is_sent_but_never_shown() {
         "sk-test-secret"
     );
     assert!(requests[1].headers.get("authorization").is_none());
+}
+
+#[tokio::test]
+async fn a_server_that_echoes_the_key_has_it_redacted() {
+    // The variable name is unique to this test, so no other test reads it.
+    std::env::set_var("SEMNAV_TEST_KEY_ECHO", "sk-echo-0123456789secret");
+    let echoed = "headers: authorization: Bearer sk-echo-0123456789secret; api-key: sk-echo-0123456789secret";
+    let server = MockServer::start().await;
+    mount(
+        &server,
+        ResponseTemplate::new(200).set_body_json(json!({
+            "model": format!("m {echoed}"),
+            "choices": [{"index": 0, "message": {"role": "assistant", "content": format!("{ANSWER} {echoed}")}}],
+        })),
+        Some(1),
+    )
+    .await;
+    mount(
+        &server,
+        ResponseTemplate::new(400).set_body_string(echoed),
+        Some(1),
+    )
+    .await;
+    let backend = OpenAiBackend::new(OpenAiConfig {
+        api_key_env: "SEMNAV_TEST_KEY_ECHO".into(),
+        ..config(&server.uri())
+    })
+    .unwrap();
+    let reply = backend.complete(&prompt(), &schema()).await.unwrap();
+    let error = backend
+        .complete(&prompt(), &schema())
+        .await
+        .unwrap_err()
+        .to_string();
+    for text in [&reply.text, &reply.model, &error] {
+        assert!(!text.contains("0123456789secret"), "{text}");
+        assert!(text.contains("Bearer [redacted]"), "{text}");
+    }
+    assert!(reply.text.starts_with(ANSWER), "{}", reply.text);
 }

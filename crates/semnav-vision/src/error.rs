@@ -59,6 +59,21 @@ pub enum VisionError {
         /// Why.
         reason: &'static str,
     },
+    /// The frame is too small for the tag detector (whose C library would crash on it).
+    #[error(
+        "the frame is {width_px}x{height_px} px: decimated by {decimate} that is {}x{} px, and the tag detector needs at least {} px on each side (a larger frame, or a smaller apriltag.decimate)",
+        segmented_px.0, segmented_px.1, crate::tags::MIN_SEGMENTED_SIDE_PX
+    )]
+    FrameTooSmall {
+        /// Frame width.
+        width_px: u32,
+        /// Frame height.
+        height_px: u32,
+        /// The detector's decimation factor.
+        decimate: f32,
+        /// The size the detector would segment.
+        segmented_px: (u32, u32),
+    },
     /// The AprilTag detector could not be created or run.
     #[error("AprilTag detector: {0}")]
     Detector(String),

@@ -1,6 +1,10 @@
 //! Fiducial tag detection in a grey image: the [`TagDetector`] trait, and its implementation on the
 //! AprilRobotics C library (`apriltag` crate, tag36h11 by default). The trait keeps a pure-Rust
 //! detector possible later.
+//!
+//! The C library crashes (or reads outside its tables) on an image too small to segment, so a frame is
+//! checked first ([`check_segmentable`]): after decimation each side must hold one 4 px threshold tile,
+//! and each worker's cluster table at least one bucket.
 
 use image::GrayImage;
 
@@ -67,9 +71,56 @@ impl Default for AprilTagSettings {
     }
 }
 
+/// The shortest side, pixels, of the image the C library segments (the frame after decimation): its
+/// threshold step works in tiles of this size and indexes outside its tables below one tile.
+pub const MIN_SEGMENTED_SIDE_PX: u32 = 4;
+
+/// The largest decimation factor accepted.
+pub const MAX_DECIMATE: f32 = 64.0;
+
+/// The size (width, height) of the image the C library segments: the frame decimated by `decimate` as
+/// `image_u8_decimate` does it (1.5 is a special case; other factors are truncated to integers).
+pub fn segmented_size_px(frame_px: (u32, u32), decimate: f32) -> (u32, u32) {
+    let (w, h) = frame_px;
+    if decimate.is_nan() || decimate <= 1.0 {
+        (w, h)
+    } else if decimate == 1.5 {
+        (w / 3 * 2, h / 3 * 2)
+    } else {
+        let f = decimate as u32;
+        (1 + w.saturating_sub(1) / f, 1 + h.saturating_sub(1) / f)
+    }
+}
+
+/// Whether the C library can segment a frame of `frame_px` decimated by `decimate` with `threads`
+/// workers: each side at least [`MIN_SEGMENTED_SIDE_PX`] after decimation, and at least one bucket in
+/// each worker's cluster table (`gradient_clusters` divides `0.2 w h` buckets among its row tasks and
+/// takes hashes modulo the share).
+pub fn check_segmentable(frame_px: (u32, u32), decimate: f32, threads: u8) -> Result<(), VisionError> {
+    let (w, h) = segmented_size_px(frame_px, decimate);
+    let too_small = || VisionError::FrameTooSmall {
+        width_px: frame_px.0,
+        height_px: frame_px.1,
+        decimate,
+        segmented_px: (w, h),
+    };
+    if w < MIN_SEGMENTED_SIDE_PX || h < MIN_SEGMENTED_SIDE_PX {
+        return Err(too_small());
+    }
+    let rows = u64::from(h) - 1;
+    let chunk = 1 + rows / u64::from(threads.max(1));
+    let buckets = (0.2 * f64::from(w) * f64::from(h)) as u64;
+    if buckets / (rows / chunk + 1) == 0 {
+        return Err(too_small());
+    }
+    Ok(())
+}
+
 /// The AprilRobotics detector for the tag36h11 family.
 pub struct AprilTagDetector {
     detector: apriltag::Detector,
+    decimate: f32,
+    threads: u8,
 }
 
 impl std::fmt::Debug for AprilTagDetector {
@@ -81,6 +132,12 @@ impl std::fmt::Debug for AprilTagDetector {
 impl AprilTagDetector {
     /// A tag36h11 detector with these settings.
     pub fn new(settings: AprilTagSettings) -> Result<Self, VisionError> {
+        if !(1.0..=MAX_DECIMATE).contains(&settings.decimate) {
+            return Err(VisionError::Config(format!(
+                "apriltag.decimate {} must be from 1 to {MAX_DECIMATE}",
+                settings.decimate
+            )));
+        }
         let mut detector = apriltag::DetectorBuilder::new()
             .add_family_bits(apriltag::Family::tag_36h11(), settings.max_hamming as usize)
             .build()
@@ -89,12 +146,17 @@ impl AprilTagDetector {
         detector.set_sigma(settings.sigma);
         detector.set_refine_edges(settings.refine_edges);
         detector.set_thread_number(settings.threads.max(1));
-        Ok(AprilTagDetector { detector })
+        Ok(AprilTagDetector {
+            detector,
+            decimate: settings.decimate,
+            threads: settings.threads.max(1),
+        })
     }
 }
 
 impl TagDetector for AprilTagDetector {
     fn detect(&mut self, image: &GrayImage) -> Result<Vec<TagDetection>, VisionError> {
+        check_segmentable(image.dimensions(), self.decimate, self.threads)?;
         let (w, h) = (image.width() as usize, image.height() as usize);
         let mut buf = apriltag::Image::zeros_with_alignment(w, h, apriltag::image_buf::DEFAULT_ALIGNMENT_U8)
             .map_err(|e| VisionError::Detector(e.to_string()))?;
@@ -124,5 +186,75 @@ impl TagDetector for AprilTagDetector {
             });
         }
         Ok(out)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A frame with edges everywhere, so the C library's clustering has work (and buckets to hash into).
+    fn textured(w: u32, h: u32) -> GrayImage {
+        GrayImage::from_fn(w, h, |x, y| {
+            image::Luma([if (x * 7 + y * 13) % 5 < 2 { 20 } else { 230 }])
+        })
+    }
+
+    #[test]
+    fn frames_too_small_to_segment_are_refused_and_the_rest_run() {
+        let mut refused = 0;
+        for decimate in [1.0, 1.5, 2.0, 3.0] {
+            for threads in [1, 4] {
+                let mut detector = AprilTagDetector::new(AprilTagSettings {
+                    decimate,
+                    threads,
+                    ..AprilTagSettings::default()
+                })
+                .unwrap();
+                for w in 1..=14 {
+                    for h in 1..=14 {
+                        match detector.detect(&textured(w, h)) {
+                            Ok(found) => assert!(found.is_empty()),
+                            Err(VisionError::FrameTooSmall { segmented_px, .. }) => {
+                                assert_eq!(segmented_px, segmented_size_px((w, h), decimate));
+                                refused += 1;
+                            }
+                            Err(e) => panic!("{w}x{h} at {decimate}: {e}"),
+                        }
+                    }
+                }
+            }
+        }
+        assert!(refused > 0);
+        // The crashes: any frame 4 px tall or less at the default decimation of 2.
+        let mut detector = AprilTagDetector::new(AprilTagSettings::default()).unwrap();
+        for (w, h) in [(1, 1), (640, 4), (640, 1), (4, 480)] {
+            let e = detector.detect(&textured(w, h)).unwrap_err();
+            assert!(e.to_string().contains("needs at least 4 px on each side"), "{e}");
+        }
+        // The smallest frames that run at decimation 2: 7 px (4 px after decimation).
+        assert!(detector.detect(&textured(7, 7)).is_ok());
+        assert!(detector.detect(&textured(6, 7)).is_err());
+    }
+
+    #[test]
+    fn the_cluster_table_needs_a_bucket_per_worker() {
+        // 4x4 px with 8 workers: 3 buckets shared among 4 row tasks.
+        assert!(check_segmentable((4, 4), 1.0, 8).is_err());
+        assert!(check_segmentable((4, 4), 1.0, 1).is_ok());
+        assert_eq!(segmented_size_px((640, 480), 2.0), (320, 240));
+        assert_eq!(segmented_size_px((640, 480), 1.5), (426, 320));
+    }
+
+    #[test]
+    fn a_decimation_out_of_range_is_a_configuration_error() {
+        for decimate in [0.5, f32::NAN, f32::INFINITY, 1e9] {
+            let e = AprilTagDetector::new(AprilTagSettings {
+                decimate,
+                ..AprilTagSettings::default()
+            })
+            .unwrap_err();
+            assert!(matches!(e, VisionError::Config(_)), "{decimate}: {e}");
+        }
     }
 }
