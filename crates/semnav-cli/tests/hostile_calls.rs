@@ -1,4 +1,4 @@
-//! The `semnav` binary against hostile input and misbehaving model servers (issue 20): every case ends
+//! The `semnav` binary against hostile input and misbehaving model servers: every case ends
 //! with a documented exit status (0 done, 1 mission failed, 2 bad input, 3 a fallback decided), never a
 //! panic (101), an abort (134) or a crash (139); a server that echoes the API key never gets it into an
 //! output; text with escape sequences reaches the terminal escaped.

@@ -226,7 +226,7 @@ mod tests {
             }
         }
         assert!(refused > 0);
-        // The crashes: any frame 4 px tall or less at the default decimation of 2.
+        // The crashes once seen: any frame 4 px tall or less at the default decimation of 2.
         let mut detector = AprilTagDetector::new(AprilTagSettings::default()).unwrap();
         for (w, h) in [(1, 1), (640, 4), (640, 1), (4, 480)] {
             let e = detector.detect(&textured(w, h)).unwrap_err();
