@@ -3,54 +3,13 @@
 //! outcome; none panics (101), aborts (134) or crashes (139), and none takes long.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
-use std::io::Read;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output, Stdio};
+use std::process::{Command, Output};
 use std::time::{Duration, Instant};
 
-/// Run `semnav args`, killing it after `limit`; panics if it ran that long or did not exit normally.
-/// Its output is read while it runs, so that a long output cannot fill the pipe and stall it.
-fn semnav_within(args: &[&str], limit: Duration) -> Output {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_semnav"))
-        .args(args)
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
-    let drain = |mut pipe: Box<dyn Read + Send>| {
-        std::thread::spawn(move || {
-            let mut bytes = Vec::new();
-            pipe.read_to_end(&mut bytes).unwrap();
-            bytes
-        })
-    };
-    let stdout = drain(Box::new(child.stdout.take().unwrap()));
-    let stderr = drain(Box::new(child.stderr.take().unwrap()));
-    let started = Instant::now();
-    let status = loop {
-        if let Some(status) = child.try_wait().unwrap() {
-            break status;
-        }
-        if started.elapsed() > limit {
-            child.kill().unwrap();
-            panic!("semnav {args:?} still running after {limit:?}");
-        }
-        std::thread::sleep(Duration::from_millis(20));
-    };
-    let o = Output {
-        status,
-        stdout: stdout.join().unwrap(),
-        stderr: stderr.join().unwrap(),
-    };
-    let code = o.status.code();
-    assert!(
-        code.is_some() && ![101, 134, 139].contains(&code.unwrap()),
-        "semnav {args:?} ended with {:?}: {}",
-        o.status,
-        String::from_utf8_lossy(&o.stderr)
-    );
-    o
-}
+mod common;
+
+use common::semnav_within;
 
 fn semnav(args: &[&str]) -> Output {
     semnav_within(args, Duration::from_secs(60))

@@ -6,7 +6,7 @@
 
 use std::io::{BufRead, BufReader, Read, Write};
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::Output;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Arc;
 use std::time::{Duration, Instant};
@@ -15,28 +15,11 @@ use std::time::{Duration, Instant};
 const KEY: &str = "sk-hostile-0123456789abcdefSECRET";
 const KEY_TAIL: &str = "0123456789abcdefSECRET";
 
+mod common;
+
+/// `semnav args` with `env`, none of this environment's server settings, killed after 2 minutes.
 fn semnav_env(args: &[&str], env: &[(&str, &str)]) -> Output {
-    let mut command = Command::new(env!("CARGO_BIN_EXE_semnav"));
-    command.args(args).env_remove("OPENAI_API_KEY");
-    for var in [
-        "SEMNAV_BASE_URL",
-        "SEMNAV_MODEL",
-        "SEMNAV_TIMEOUT_S",
-        "SEMNAV_MAX_RETRIES",
-    ] {
-        command.env_remove(var);
-    }
-    for (k, v) in env {
-        command.env(k, v);
-    }
-    let o = command.output().unwrap();
-    assert!(
-        !matches!(o.status.code(), Some(101 | 134 | 139) | None),
-        "semnav {args:?} crashed: {:?}\n{}",
-        o.status,
-        text(&o.stderr)
-    );
-    o
+    common::semnav_env_within(args, env, Duration::from_secs(120))
 }
 
 fn semnav(args: &[&str]) -> Output {
