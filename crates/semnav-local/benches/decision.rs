@@ -9,6 +9,9 @@
 //! - `toxic-spill/stage-1-running`: the same decision right after another example's (`low-battery`), as
 //!   in a process that has decided before: only the system message, common to every question, is
 //!   cached.
+//! - `toxic-spill/stage-1-running/relevance`: the same with the relevance reasoner (`local-relevance`:
+//!   one question per thing next to a goal, one on the mission, one on the buffer), for the ratio to
+//!   the per-goal reasoner in the same run.
 //! - `two-stage/stage-2-warm`: the second stage's decision right after the first stage's (as in a
 //!   mission: the shared prefix is cached) against `two-stage/stage-2-cold`: the same decision after an
 //!   unrelated prompt. Their ratio is what prefix reuse saves.
@@ -30,6 +33,7 @@ use semnav_local::catalog;
 use semnav_local::LocalModel;
 use semnav_reason::prompt::Prompt;
 use semnav_reason::reasoner::{AskPolicy, DecisionRequest, Reasoner};
+use semnav_reason::relevance::RelevanceReasoner;
 use semnav_reason::yesno::{FirstTokenScorer, YesNoReasoner};
 
 fn example(name: &str) -> Scenario {
@@ -72,17 +76,19 @@ fn bench(c: &mut Criterion) {
     let threads = std::thread::available_parallelism().map_or(1, usize::from);
     let model = LocalModel::load(&file, threads).unwrap();
     let reasoner = YesNoReasoner::new("local", Box::new(model.clone()), AskPolicy::default());
+    let relevance = RelevanceReasoner::new("local-relevance", Box::new(model.clone()), AskPolicy::default());
     let runtime = tokio::runtime::Builder::new_current_thread()
         .enable_all()
         .build()
         .unwrap();
-    let decide = |r: &DecisionRequest<'_>| {
+    let decide_by = |reasoner: &dyn Reasoner, r: &DecisionRequest<'_>| {
         let record = runtime.block_on(reasoner.decide(r)).unwrap();
         assert!(
             record.decision.is_some() && record.fallback.is_none(),
             "{record:?}"
         );
     };
+    let decide = |r: &DecisionRequest<'_>| decide_by(&reasoner, r);
     let evict = |k: u64| {
         runtime.block_on(model.first_tokens(&unrelated(k))).unwrap();
     };
@@ -102,6 +108,15 @@ fn bench(c: &mut Criterion) {
                 iters,
                 |_| decide(&request(&battery, &battery_sets, 0)),
                 || decide(&request(&toxic, &toxic_sets, 0)),
+            )
+        });
+    });
+    group.bench_function("toxic-spill/stage-1-running/relevance", |b| {
+        b.iter_custom(|iters| {
+            timed_after(
+                iters,
+                |_| decide_by(&relevance, &request(&battery, &battery_sets, 0)),
+                || decide_by(&relevance, &request(&toxic, &toxic_sets, 0)),
             )
         });
     });
