@@ -22,6 +22,7 @@ pub mod objects;
 pub mod openai;
 pub mod prompt;
 pub mod reasoner;
+#[cfg(feature = "openai")]
 pub mod redact;
 pub mod registry;
 pub mod relevance;
