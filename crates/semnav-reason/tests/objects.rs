@@ -8,9 +8,11 @@ use std::sync::{Arc, Mutex};
 
 mod common;
 
-use common::{example, first_candidates, first_stage, stop_after_two, Scripted};
+use common::{
+    example, falls_back_when_the_scorer_fails, first_candidates, first_stage, stop_after_two, Scripted,
+};
 use semnav_reason::objects::ObjectReasoner;
-use semnav_reason::reasoner::{Fallback, Reasoner};
+use semnav_reason::reasoner::Reasoner;
 
 fn reasoner(rule: fn(&str) -> Option<f64>) -> (ObjectReasoner, Arc<Mutex<Vec<String>>>) {
     let (scorer, seen) = Scripted::new(rule);
@@ -107,14 +109,8 @@ async fn the_goal_the_mission_sends_the_robot_to_wins_by_its_label() {
 
 #[tokio::test]
 async fn a_scorer_that_fails_falls_back_and_the_record_says_so() {
-    let s = example("toxic-spill.yaml");
-    let set = first_candidates(&s);
     let (r, _) = reasoner(|_| None);
-    let record = r.decide(&first_stage(&s, &set)).await.unwrap();
-    assert_eq!(record.fallback, Some(Fallback::Stop));
-    assert_eq!(record.decision, None);
-    assert_eq!(record.confidence, None);
-    assert_eq!(record.attempts.len(), 2, "tried twice");
+    let record = falls_back_when_the_scorer_fails(&r).await;
     assert!(
         record
             .attempts

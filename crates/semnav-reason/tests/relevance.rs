@@ -8,8 +8,10 @@ use std::sync::{Arc, Mutex};
 
 mod common;
 
-use common::{example, first_candidates, first_stage, stop_after_two, Scripted};
-use semnav_reason::reasoner::{Fallback, Reasoner};
+use common::{
+    example, falls_back_when_the_scorer_fails, first_candidates, first_stage, stop_after_two, Scripted,
+};
+use semnav_reason::reasoner::Reasoner;
 use semnav_reason::relevance::RelevanceReasoner;
 
 fn reasoner(rule: fn(&str) -> Option<f64>) -> (RelevanceReasoner, Arc<Mutex<Vec<String>>>) {
@@ -99,12 +101,6 @@ async fn a_goal_label_counts_for_its_goal() {
 
 #[tokio::test]
 async fn a_scorer_that_fails_falls_back_and_the_record_says_so() {
-    let s = example("toxic-spill.yaml");
-    let set = first_candidates(&s);
     let (r, _) = reasoner(|_| None);
-    let record = r.decide(&first_stage(&s, &set)).await.unwrap();
-    assert_eq!(record.fallback, Some(Fallback::Stop));
-    assert_eq!(record.decision, None);
-    assert_eq!(record.confidence, None);
-    assert_eq!(record.attempts.len(), 2, "tried twice");
+    falls_back_when_the_scorer_fails(&r).await;
 }

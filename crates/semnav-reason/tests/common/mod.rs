@@ -1,5 +1,6 @@
 //! What the reasoner tests share: an example scenario, its first stage's candidates, the request
-//! a reasoner gets for that stage, and a scripted yes/no scorer.
+//! a reasoner gets for that stage, a scripted yes/no scorer, and the check that a reasoner whose scorer
+//! fails falls back.
 #![allow(clippy::unwrap_used, dead_code)]
 
 use std::path::Path;
@@ -12,7 +13,7 @@ use semnav_core::planner::Planner;
 use semnav_core::scenario::{self, ParseOptions};
 use semnav_core::scene::Scenario;
 use semnav_reason::prompt::Prompt;
-use semnav_reason::reasoner::{AskPolicy, BackendError, DecisionRequest, Fallback};
+use semnav_reason::reasoner::{AskPolicy, BackendError, DecisionRecord, DecisionRequest, Fallback, Reasoner};
 use semnav_reason::yesno::{FirstTokenScorer, FirstTokens};
 
 /// `examples/NAME`, parsed.
@@ -78,4 +79,17 @@ pub fn stop_after_two() -> AskPolicy {
         fallback: Fallback::Stop,
         ..AskPolicy::default()
     }
+}
+
+/// `reasoner`'s record of `toxic-spill.yaml`'s first stage when its scorer (built with
+/// [`stop_after_two`]) always fails: no decision, no confidence, the `stop` fallback, two tries.
+pub async fn falls_back_when_the_scorer_fails(reasoner: &dyn Reasoner) -> DecisionRecord {
+    let s = example("toxic-spill.yaml");
+    let set = first_candidates(&s);
+    let record = reasoner.decide(&first_stage(&s, &set)).await.unwrap();
+    assert_eq!(record.fallback, Some(Fallback::Stop));
+    assert_eq!(record.decision, None);
+    assert_eq!(record.confidence, None);
+    assert_eq!(record.attempts.len(), 2, "tried twice");
+    record
 }
