@@ -42,9 +42,13 @@ async fn decide_all(reasoner: &dyn Reasoner, s: &Scenario) -> Vec<(CandidateSet,
     sets.into_iter().zip(records).collect()
 }
 
+/// No fallback, and a deadline far above any answer's time: these tests check the answers, not their
+/// latency (the decision bench measures that). On a loaded CI machine the first, uncached warehouse
+/// prompt (1010 tokens) took over the default 60 s, and the timeout counted as an invalid first try.
 fn policy() -> AskPolicy {
     AskPolicy {
         fallback: Fallback::Stop,
+        call_deadline: std::time::Duration::from_secs(600),
         ..AskPolicy::default()
     }
 }
