@@ -55,7 +55,28 @@ fn list() -> anyhow::Result<ExitCode> {
             path.display()
         );
     }
+    print_build_features();
     Ok(ExitCode::SUCCESS)
+}
+
+/// The CPU features the embedded llama.cpp was compiled with: what a decision's speed rests on.
+#[cfg(feature = "local")]
+fn print_build_features() {
+    use semnav_local::build_info;
+    let amx = if build_info::has_amx() {
+        "yes (GGML_SEMNAV_NO_AMX=1 at build time leaves it out)"
+    } else {
+        "no"
+    };
+    println!(
+        "embedded llama.cpp built for: {}; AMX: {amx}",
+        build_info::cpu_features().join(" ")
+    );
+}
+
+#[cfg(not(feature = "local"))]
+fn print_build_features() {
+    println!("embedded llama.cpp: not in this build (the feature `local` is off)");
 }
 
 /// The SHA-256 of `path`, hex.

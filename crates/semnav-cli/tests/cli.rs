@@ -575,3 +575,26 @@ fn the_main_job_runs_the_two_stage_mission_on_the_default_local_model() {
     );
     assert!(png.exists());
 }
+
+/// `semnav model list` names the known models and the CPU features the embedded llama.cpp was built
+/// with (this CPU's: the build is native), AMX included or not.
+#[test]
+fn model_list_names_the_models_and_the_build_features() {
+    let o = semnav(&["model", "list"]);
+    let out = stdout(&o);
+    assert!(o.status.success(), "{out}{}", stderr(&o));
+    assert!(out.contains("qwen2.5-coder-1.5b-instruct"), "{out}");
+    let line = out
+        .lines()
+        .find(|l| l.starts_with("embedded llama.cpp built for: "))
+        .unwrap_or_else(|| panic!("{out}"));
+    assert!(
+        line.contains("; AMX: yes") || line.ends_with("; AMX: no"),
+        "{line}"
+    );
+    let cpu_has_avx2 =
+        std::fs::read_to_string("/proc/cpuinfo").is_ok_and(|c| c.split_whitespace().any(|f| f == "avx2"));
+    if cpu_has_avx2 {
+        assert!(line.split_whitespace().any(|f| f == "AVX2"), "{line}");
+    }
+}

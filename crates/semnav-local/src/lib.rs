@@ -10,12 +10,14 @@
 //! the same tokens (the same system message and scene) decodes only what is new. Several first-token
 //! questions asked together (the yes/no reasoner's questions of a decision) are decoded in one pass as a
 //! tree of tokens (module `prompt_tree`): what they share is decoded once, and their answers do not depend
-//! on what was asked before. llama.cpp is compiled for the building CPU, without AMX
-//! (`.cargo/llama-host.cmake` in the workspace).
+//! on what was asked before. llama.cpp is compiled for the building CPU (`.cargo/llama-host.cmake` in the
+//! workspace); [`build_info`] says which CPU features it was built with.
 //!
 //! Without the feature the crate holds only the [`catalog`] of known models, so the workspace builds
 //! without cmake.
 
+#[cfg(feature = "local")]
+pub mod build_info;
 pub mod catalog;
 #[cfg(feature = "local")]
 mod model;
