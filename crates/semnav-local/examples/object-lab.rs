@@ -56,6 +56,13 @@ fn relevance_wordings() -> Vec<(&'static str, RelevanceWording)> {
             },
         ),
         ("relevance-split", chosen),
+        (
+            "relevance-attributed",
+            RelevanceWording {
+                attributes_context: true,
+                ..chosen
+            },
+        ),
     ]
 }
 

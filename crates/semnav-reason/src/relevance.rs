@@ -25,6 +25,7 @@ use async_trait::async_trait;
 
 use semnav_core::candidates::{Candidate, CandidateSet};
 
+use crate::attribution::{attribute, Attributed};
 use crate::objects::{
     goal_ids, question, subjects, with_blanks, MarginCalibration, Questions, Subject, SubjectKind,
 };
@@ -55,6 +56,9 @@ pub struct RelevanceWording {
     pub speaks_of_goal: &'static str,
     /// The question on the mission alone, whose yes means it says to keep away from something.
     pub keeps_away: &'static str,
+    /// Ask first which of the context's sentences are about each obstacle without a label, and say
+    /// them again after the sentence that introduces it ([`crate::attribution`]).
+    pub attributes_context: bool,
 }
 
 impl RelevanceWording {
@@ -69,6 +73,7 @@ impl RelevanceWording {
         speaks_of_labelled: "Does the mission speak of {it}, in any words?",
         speaks_of_goal: "Does the mission speak of {it}, in any words?",
         keeps_away: "Does the mission tell the robot to stay away from something?",
+        attributes_context: false,
     };
 }
 
@@ -201,8 +206,16 @@ impl Reasoner for RelevanceReasoner {
         let context = request.input.context;
         let instruction = request.input.instruction;
         let goals = set.tightest_per_goal();
+        let mut attributed = Attributed::default();
         let things = if goals.len() > 1 {
             let mut things = subjects(request.input.scene, &goals, self.wording.labelled);
+            let blank = with_blanks(&things)
+                .into_iter()
+                .find(|s| s.goals.is_empty() && s.kind == SubjectKind::Obstacle);
+            if let (true, Some(knows), Some(blank)) = (self.wording.attributes_context, context, blank) {
+                attributed =
+                    attribute(self.scorer.as_ref(), &self.policy, knows, &blank, &mut things).await?;
+            }
             things.extend(groups(&things, &goals));
             things
         } else {
@@ -233,7 +246,7 @@ impl Reasoner for RelevanceReasoner {
             labels.push("the mission asks for distance from obstacles (a wider buffer)".to_string());
             asked.push(Question::Buffer);
         }
-        let mut attempts = Vec::new();
+        let mut attempts = attributed.attempts;
         let mut model = None;
         let answers = ask_in_batches(
             self.scorer.as_ref(),
@@ -259,9 +272,9 @@ impl Reasoner for RelevanceReasoner {
             })
         });
         let asked = Questions {
-            prompts,
+            prompts: attributed.prompts.into_iter().chain(prompts).collect(),
             attempts,
-            model,
+            model: model.or(attributed.model),
         };
         Ok(asked.record(request, self.scorer.name(), &self.policy, decided, started))
     }
