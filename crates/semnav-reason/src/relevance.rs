@@ -209,12 +209,14 @@ impl Reasoner for RelevanceReasoner {
         let mut attributed = Attributed::default();
         let things = if goals.len() > 1 {
             let mut things = subjects(request.input.scene, &goals, self.wording.labelled);
-            let blank = with_blanks(&things)
-                .into_iter()
-                .find(|s| s.goals.is_empty() && s.kind == SubjectKind::Obstacle);
-            if let (true, Some(knows), Some(blank)) = (self.wording.attributes_context, context, blank) {
-                attributed =
-                    attribute(self.scorer.as_ref(), &self.policy, knows, &blank, &mut things).await?;
+            if let (true, Some(knows)) = (self.wording.attributes_context, context) {
+                let blank = with_blanks(&things)
+                    .into_iter()
+                    .find(|s| s.goals.is_empty() && s.kind == SubjectKind::Obstacle);
+                if let Some(blank) = blank {
+                    attributed =
+                        attribute(self.scorer.as_ref(), &self.policy, knows, &blank, &mut things).await?;
+                }
             }
             things.extend(groups(&things, &goals));
             things
