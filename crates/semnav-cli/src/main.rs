@@ -88,7 +88,23 @@ fn chain_text(e: &anyhow::Error) -> String {
 
 impl std::error::Error for BadInput {}
 
+/// Let a write to a closed pipe end the process by SIGPIPE, as it does other Unix tools (`semnav plan
+/// ... | head`): Rust ignores the signal, and `println!` then panics (exit 101).
+#[cfg(unix)]
+fn die_quietly_on_closed_pipes() {
+    // SAFETY: called first in main, before any thread is started; SIG_DFL is a valid disposition
+    // for SIGPIPE.
+    #[allow(unsafe_code)]
+    unsafe {
+        libc::signal(libc::SIGPIPE, libc::SIG_DFL);
+    }
+}
+
+#[cfg(not(unix))]
+fn die_quietly_on_closed_pipes() {}
+
 fn main() -> ExitCode {
+    die_quietly_on_closed_pipes();
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Plan(args) => plan::run(&args),

@@ -598,3 +598,24 @@ fn model_list_names_the_models_and_the_build_features() {
         assert!(line.split_whitespace().any(|f| f == "AVX2"), "{line}");
     }
 }
+
+/// Output to a pipe whose reader has gone (`semnav plan ... | head`) ends the process by SIGPIPE, as
+/// it does other Unix tools, not with a panic (exit 101).
+#[test]
+#[cfg(unix)]
+fn a_closed_pipe_ends_the_output_quietly() {
+    use std::os::unix::process::ExitStatusExt as _;
+    use std::process::{Command, Stdio};
+    let mut child = Command::new(env!("CARGO_BIN_EXE_semnav"))
+        .args(["plan", &example("warehouse.yaml")])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    drop(child.stdout.take());
+    let out = child.wait_with_output().unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    // SIGPIPE is 13 on Linux and the BSDs.
+    assert_eq!(out.status.signal(), Some(13), "{:?}: {stderr}", out.status);
+    assert!(!stderr.contains("panicked"), "{stderr}");
+}
