@@ -18,9 +18,9 @@
 
 use minijinja::context;
 
-use crate::objects::{Subject, SubjectKind};
-use crate::prompt::{Prompt, PromptError};
-use crate::reasoner::{AskPolicy, Attempt};
+use crate::objects::{Questions, Subject, SubjectKind};
+use crate::prompt::PromptError;
+use crate::reasoner::AskPolicy;
 use crate::yesno::{ask_in_batches, render, FirstTokenScorer};
 
 /// The attribution question's template: the sentence, the obstacle, the question.
@@ -28,17 +28,6 @@ const TEMPLATE: &str = "Sentence: {{ sentence }}\n{{ subject }}\n{{ question }}"
 
 /// The question.
 pub const QUESTION: &str = "Is the sentence about this obstacle, or about the goal next to it?";
-
-/// What the attribution asked and got.
-#[derive(Debug, Default)]
-pub(crate) struct Attributed {
-    /// Each question, in order.
-    pub(crate) prompts: Vec<Prompt>,
-    /// Every call and its answers.
-    pub(crate) attempts: Vec<Attempt>,
-    /// The model that answered.
-    pub(crate) model: Option<String>,
-}
 
 /// The context's sentences: split after `.`, `!` or `?` followed by white space.
 fn sentences(context: &str) -> Vec<&str> {
@@ -61,15 +50,15 @@ fn sentences(context: &str) -> Vec<&str> {
 /// (see the module's docs), appended to its introducing sentence; `blank` is the obstacle with no
 /// words of its own. With fewer than two such obstacles there is nothing to tell apart, and nothing
 /// is asked (a scene whose other things are labelled: the context speaks of those). A failed call
-/// leaves every obstacle as it was; the record keeps the calls.
+/// leaves every obstacle as it was; the questions and calls are returned for the record.
 pub(crate) async fn attribute(
     scorer: &dyn FirstTokenScorer,
     policy: &AskPolicy,
     context: &str,
     blank: &Subject,
     things: &mut [Subject],
-) -> Result<Attributed, PromptError> {
-    let mut done = Attributed::default();
+) -> Result<Questions, PromptError> {
+    let mut done = Questions::default();
     let described: Vec<usize> = (0..things.len())
         .filter(|&k| things[k].kind == SubjectKind::Obstacle && !things[k].labelled)
         .collect();

@@ -256,7 +256,7 @@ pub(crate) fn with_blanks(things: &[Subject]) -> Vec<Subject> {
 }
 
 /// The subjects with no words of their own that calibrate each kind of question.
-fn blanks() -> [Subject; 2] {
+pub(crate) fn blanks() -> [Subject; 2] {
     [
         Subject {
             name: "a plain obstacle".into(),
@@ -389,6 +389,7 @@ impl Reasoner for ObjectReasoner {
 }
 
 /// The questions of a decision asked one by one (yes/no or choices), and how they went.
+#[derive(Debug, Default)]
 pub(crate) struct Questions {
     /// Every question.
     pub(crate) prompts: Vec<Prompt>,

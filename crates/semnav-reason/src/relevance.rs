@@ -25,9 +25,9 @@ use async_trait::async_trait;
 
 use semnav_core::candidates::{Candidate, CandidateSet};
 
-use crate::attribution::{attribute, Attributed};
+use crate::attribution::attribute;
 use crate::objects::{
-    goal_ids, question, subjects, with_blanks, MarginCalibration, Questions, Subject, SubjectKind,
+    blanks, goal_ids, question, subjects, with_blanks, MarginCalibration, Questions, Subject, SubjectKind,
 };
 use crate::prompt::PromptError;
 use crate::reasoner::{AskPolicy, DecisionRecord, DecisionRequest, Reasoner};
@@ -206,13 +206,11 @@ impl Reasoner for RelevanceReasoner {
         let context = request.input.context;
         let instruction = request.input.instruction;
         let goals = set.tightest_per_goal();
-        let mut attributed = Attributed::default();
+        let mut attributed = Questions::default();
         let things = if goals.len() > 1 {
             let mut things = subjects(request.input.scene, &goals, self.wording.labelled);
             if let (true, Some(knows)) = (self.wording.attributes_context, context) {
-                let blank = with_blanks(&things)
-                    .into_iter()
-                    .find(|s| s.goals.is_empty() && s.kind == SubjectKind::Obstacle);
+                let blank = blanks().into_iter().find(|b| b.kind == SubjectKind::Obstacle);
                 if let Some(blank) = blank {
                     attributed =
                         attribute(self.scorer.as_ref(), &self.policy, knows, &blank, &mut things).await?;
