@@ -104,12 +104,14 @@ async fn prompts_decoded_together_answer_as_alone_and_do_not_depend_on_the_cache
     assert_eq!(together.len(), 4);
     assert_eq!(together[0], together[3], "one prompt, one answer");
     // Each as a single prompt (decoding only its tail on the cached prefix): the same answers up to
-    // llama.cpp's summation order (see above).
+    // llama.cpp's summation order (see above). How far that goes depends on the kernels the build
+    // chose: with AVX2 under 0.15 on the log-odds; with AVX-512 the repeated A, decoded alone after C,
+    // moved 0.20 (1.08 together, 1.11 and 1.28 alone). A mixed-up sequence or cache would flip answers.
     for (prompt, t) in prompts.iter().zip(&together) {
         let alone = model.first_tokens(prompt).await.unwrap();
         assert_eq!(t.top[0].0, alone.top[0].0);
         let drift = (t.yes_log_odds() - alone.yes_log_odds()).abs();
-        assert!(drift < 0.15, "{drift}: {:?} vs {:?}", t.top, alone.top);
+        assert!(drift < 0.3, "{drift}: {:?} vs {:?}", t.top, alone.top);
     }
     // Together again, after the cache was filled otherwise: with a prompt that shares nothing, then
     // with one question decoded whole (the system message in one batch with the rest). The common
