@@ -589,4 +589,44 @@ mod tests {
             );
         }
     }
+
+    /// The context of a described variant names each thing it speaks of by outline or place, so that
+    /// `semnav_reason::grounding` (which reads no model) names each one: the hazard, the resource,
+    /// the places.
+    #[test]
+    fn the_things_a_described_context_speaks_of_are_each_named_by_grounding() {
+        use semnav_reason::grounding::Grounding;
+        for split in Split::ALL {
+            for family in Family::concepts(split) {
+                if matches!(family, Family::Concept(ConceptFamily::Buffer, _)) {
+                    continue;
+                }
+                for index in (0..40).filter(|&i| family.variant(i).ends_with("description")) {
+                    let s = generate(family, index, 7).unwrap();
+                    let context = s.context.as_deref().unwrap();
+                    let g = Grounding::of(&s.scene, context);
+                    let references = context
+                        .split(". ")
+                        .filter(|t| {
+                            t.starts_with("The ") && t.split(" is ").next().unwrap().contains(" obstacle")
+                        })
+                        .count();
+                    assert!(references > 0, "{}: {context}", s.name);
+                    assert_eq!(
+                        g.obstacles.len() + g.goals.len(),
+                        references,
+                        "{}: {context}: {g:?}",
+                        s.name
+                    );
+                    if let Some(avoid) = s.mission[0].expect.as_ref().unwrap().avoid.as_ref() {
+                        assert!(
+                            g.obstacle(&avoid.obstacles[0]).is_some(),
+                            "{}: {context}: {g:?}",
+                            s.name
+                        );
+                    }
+                }
+            }
+        }
+    }
 }

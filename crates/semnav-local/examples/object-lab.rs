@@ -63,6 +63,13 @@ fn relevance_wordings() -> Vec<(&'static str, RelevanceWording)> {
                 ..chosen
             },
         ),
+        (
+            "relevance-grounded",
+            RelevanceWording {
+                grounds_context: true,
+                ..chosen
+            },
+        ),
     ]
 }
 

@@ -17,6 +17,7 @@ pub mod baseline;
 pub mod confirm;
 pub mod decision;
 pub mod grammar;
+pub mod grounding;
 pub mod likelihood;
 pub mod objects;
 #[cfg(feature = "openai")]

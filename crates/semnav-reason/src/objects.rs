@@ -25,9 +25,11 @@ use async_trait::async_trait;
 use minijinja::context;
 
 use semnav_core::candidates::{Candidate, CandidateSet};
+use semnav_core::metrics::NearbyObstacle;
 use semnav_core::scene::Scene;
 
 use crate::decision::Decision;
+use crate::grounding::Grounding;
 use crate::prompt::{Prompt, PromptError};
 use crate::reasoner::{
     AskPolicy, Attempt, Confidence, DecisionRecord, DecisionRequest, Reasoner, Transcript,
@@ -208,11 +210,18 @@ impl ObjectReasoner {
     }
 }
 
-/// The things next to the goals (each goal through its tightest candidate) and the goals' labels.
-pub(crate) fn subjects(scene: &Scene, goals: &[&Candidate], labelled: LabelledWords) -> Vec<Subject> {
+/// The things next to the goals (each goal through its tightest candidate) and the goals' labels;
+/// an unlabelled obstacle or goal that `grounding` names is asked about under that name.
+pub(crate) fn subjects(
+    scene: &Scene,
+    goals: &[&Candidate],
+    labelled: LabelledWords,
+    grounding: &Grounding,
+) -> Vec<Subject> {
     let mut out: Vec<Subject> = Vec::new();
     for (g, c) in goals.iter().enumerate() {
-        if let Some(label) = &c.goal_label {
+        let goal_label = c.goal_label.as_deref().or_else(|| grounding.goal(&c.goal_id));
+        if let Some(label) = goal_label {
             out.push(Subject {
                 name: format!("goal {}'s label", c.goal_id),
                 sentence: format!("One of the goals is the {label}."),
@@ -227,14 +236,21 @@ pub(crate) fn subjects(scene: &Scene, goals: &[&Candidate], labelled: LabelledWo
             match out.iter_mut().find(|s| s.name == name) {
                 Some(s) => s.goals.push(g),
                 None => {
-                    let (words, noun) = obstacle_words(scene, o, labelled);
+                    let named = NearbyObstacle {
+                        label: o
+                            .label
+                            .clone()
+                            .or_else(|| grounding.obstacle(&o.id).map(Into::into)),
+                        ..o.clone()
+                    };
+                    let (words, noun) = obstacle_words(scene, &named, labelled);
                     out.push(Subject {
                         name,
                         sentence: format!("Next to one of the goals there is {words}."),
                         noun,
                         goals: vec![g],
                         kind: SubjectKind::Obstacle,
-                        labelled: o.label.is_some(),
+                        labelled: named.label.is_some(),
                     })
                 }
             }
@@ -311,7 +327,12 @@ impl Reasoner for ObjectReasoner {
         // (subject index, ask) of each question; blanks after the subjects.
         let mut asked: Vec<(usize, Ask)> = Vec::new();
         let things = if goals.len() > 1 {
-            subjects(request.input.scene, &goals, self.wording.labelled())
+            subjects(
+                request.input.scene,
+                &goals,
+                self.wording.labelled(),
+                &Grounding::default(),
+            )
         } else {
             Vec::new()
         };

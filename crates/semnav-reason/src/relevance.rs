@@ -26,6 +26,7 @@ use async_trait::async_trait;
 use semnav_core::candidates::{Candidate, CandidateSet};
 
 use crate::attribution::attribute;
+use crate::grounding::Grounding;
 use crate::objects::{
     blanks, goal_ids, question, subjects, with_blanks, MarginCalibration, Questions, Subject, SubjectKind,
 };
@@ -59,6 +60,9 @@ pub struct RelevanceWording {
     /// Ask first which of the context's sentences are about each obstacle without a label, and say
     /// them again after the sentence that introduces it ([`crate::attribution`]).
     pub attributes_context: bool,
+    /// Name the unlabelled obstacles and goals a context sentence picks out by outline or place
+    /// ([`crate::grounding`]), and ask about them under that name.
+    pub grounds_context: bool,
 }
 
 impl RelevanceWording {
@@ -74,6 +78,7 @@ impl RelevanceWording {
         speaks_of_goal: "Does the mission speak of {it}, in any words?",
         keeps_away: "Does the mission tell the robot to stay away from something?",
         attributes_context: false,
+        grounds_context: false,
     };
 }
 
@@ -207,8 +212,12 @@ impl Reasoner for RelevanceReasoner {
         let instruction = request.input.instruction;
         let goals = set.tightest_per_goal();
         let mut attributed = Questions::default();
+        let grounding = match context {
+            Some(knows) if self.wording.grounds_context => Grounding::of(request.input.scene, knows),
+            _ => Grounding::default(),
+        };
         let things = if goals.len() > 1 {
-            let mut things = subjects(request.input.scene, &goals, self.wording.labelled);
+            let mut things = subjects(request.input.scene, &goals, self.wording.labelled, &grounding);
             if let (true, Some(knows)) = (self.wording.attributes_context, context) {
                 let blank = blanks().into_iter().find(|b| b.kind == SubjectKind::Obstacle);
                 if let Some(blank) = blank {
@@ -263,7 +272,10 @@ impl Reasoner for RelevanceReasoner {
                 .position(|q| *q == Question::Buffer)
                 .map(|k| answers[k]);
             let judgement = Judgement::of(&all, &asked, answers, goals.len());
-            let (best, margin, why) = choose(&goals, &judgement);
+            let (best, margin, mut why) = choose(&goals, &judgement);
+            if let Some(named) = grounding.summary() {
+                why = format!("{named}; {why}");
+            }
             best.map(|c| {
                 (
                     buffered(set, c, buffer_odds, why),

@@ -1,6 +1,7 @@
 //! The things next to the goals in a person's words, for the reasoners that ask a model about them:
 //! "a wasp nest", "a round obstacle 8 cm across in the lower right of the arena".
 
+use semnav_core::geometry::Point2;
 use semnav_core::metrics::NearbyObstacle;
 use semnav_core::scene::Scene;
 
@@ -22,9 +23,10 @@ pub(crate) fn article(word: &str) -> &'static str {
     }
 }
 
-/// An obstacle's outline in a person's words: "round", "long thin", "elongated", "square".
-fn outline_words(o: &NearbyObstacle) -> &'static str {
-    match (o.shape, o.aspect_ratio) {
+/// An outline in a person's words: "round", "long thin", "elongated", "square", from the shape's
+/// kind (`circle`, `rect`, `polygon`) and its length over width.
+pub(crate) fn outline_words(shape: &str, aspect_ratio: Option<f64>) -> &'static str {
+    match (shape, aspect_ratio) {
         (_, Some(a)) if a >= semnav_core::descriptor::SKINNY_ASPECT => "long thin",
         (_, Some(a)) if a >= semnav_core::descriptor::ELONGATED_ASPECT => "elongated",
         ("circle", _) => "round",
@@ -32,18 +34,19 @@ fn outline_words(o: &NearbyObstacle) -> &'static str {
     }
 }
 
-/// Where in the arena a point is: "upper right", "middle left".
-fn place_words(scene: &Scene, x_m: f64, y_m: f64) -> String {
+/// Which third of the arena's height a point is in ("upper", "middle", "lower") and which half of
+/// its width ("left", "right").
+pub(crate) fn row_and_column(scene: &Scene, p: Point2) -> (&'static str, &'static str) {
     let [w, h] = scene.arena.size_m;
-    let row = if y_m > 0.62 * h {
+    let row = if p.y > 0.62 * h {
         "upper"
-    } else if y_m < 0.38 * h {
+    } else if p.y < 0.38 * h {
         "lower"
     } else {
         "middle"
     };
-    let column = if x_m >= 0.5 * w { "right" } else { "left" };
-    format!("{row} {column}")
+    let column = if p.x >= 0.5 * w { "right" } else { "left" };
+    (row, column)
 }
 
 /// An obstacle as a question introduces it, and what a question naming it calls it: its label if it
@@ -57,8 +60,8 @@ pub(crate) fn obstacle_words(scene: &Scene, o: &NearbyObstacle, labelled: Labell
         .filter(|_| o.label.is_none() || labelled.place)
         .map(|ob| {
             let b = ob.shape.aabb();
-            let c = (b.min.plus(b.max)).scale(0.5);
-            format!(" in the {} of the arena", place_words(scene, c.x, c.y))
+            let (row, column) = row_and_column(scene, b.min.plus(b.max).scale(0.5));
+            format!(" in the {row} {column} of the arena")
         })
         .unwrap_or_default();
     let size = if o.shape == "circle" {
@@ -66,7 +69,7 @@ pub(crate) fn obstacle_words(scene: &Scene, o: &NearbyObstacle, labelled: Labell
     } else {
         format!("{:.0} x {:.0} cm", o.size_m[0] * 100.0, o.size_m[1] * 100.0)
     };
-    let outline = outline_words(o);
+    let outline = outline_words(o.shape, o.aspect_ratio);
     let shaped = format!("{} {outline} obstacle {size}", article(outline));
     match &o.label {
         Some(label) if labelled.shape => (

@@ -1,8 +1,9 @@
 //! The relevance reasoner against a scripted scorer: each thing next to a goal is asked whether the
 //! mission speaks of it, calibrated against a blank thing; the mission alone whether it says to keep
 //! away; the most relevant goal wins when the mission sends the robot, the least relevant when it says
-//! to keep away; a failing scorer falls back and the record says so. Attributing the context, an
-//! obstacle known only by its outline is asked about with the context's sentences about it.
+//! to keep away; a failing scorer falls back and the record says so. An obstacle known only by its
+//! outline is asked about by the name the context gives it (grounding), or with the context's
+//! sentences about it (attribution).
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
 use std::sync::{Arc, Mutex};
@@ -143,6 +144,41 @@ fn described_rule(q: &str) -> Option<f64> {
     } else {
         0.6
     })
+}
+
+#[tokio::test]
+async fn an_obstacle_the_context_names_by_its_outline_is_asked_about_by_that_name() {
+    let s = described_spill();
+    let set = first_candidates(&s);
+    let (r, seen) = reasoner(|q| spill_rule(2.0)(q));
+    let grounding = RelevanceWording {
+        grounds_context: true,
+        ..RelevanceWording::DEFAULT
+    };
+    let record = r.with_wording(grounding).decide(&first_stage(&s, &set)).await.unwrap();
+    let d = record.decision.as_ref().unwrap();
+    assert_eq!(set.candidates[d.candidate].goal_id, "B", "{record:?}");
+    // "The long skinny obstacle is a toxic spill.": the long thin obstacle is the toxic spill.
+    let seen = seen.lock().unwrap();
+    assert!(
+        seen.iter().any(|q| q.ends_with(
+            "Next to one of the goals there is a toxic spill.\nDoes the mission speak of the toxic spill, in any words?"
+        )),
+        "{seen:#?}"
+    );
+    assert!(
+        d.reason
+            .as_deref()
+            .is_some_and(|r| r.starts_with("the context names obstacle spill the toxic spill; ")),
+        "{d:?}"
+    );
+    // Without grounding, the same obstacle is asked about by its outline.
+    let (plain, seen) = reasoner(|q| spill_rule(2.0)(q));
+    plain.decide(&first_stage(&s, &set)).await.unwrap();
+    assert!(
+        !seen.lock().unwrap().iter().any(|q| q.contains("there is a toxic spill")),
+        "without grounding"
+    );
 }
 
 #[tokio::test]
