@@ -155,7 +155,11 @@ async fn an_obstacle_the_context_names_by_its_outline_is_asked_about_by_that_nam
         grounds_context: true,
         ..RelevanceWording::DEFAULT
     };
-    let record = r.with_wording(grounding).decide(&first_stage(&s, &set)).await.unwrap();
+    let record = r
+        .with_wording(grounding)
+        .decide(&first_stage(&s, &set))
+        .await
+        .unwrap();
     let d = record.decision.as_ref().unwrap();
     assert_eq!(set.candidates[d.candidate].goal_id, "B", "{record:?}");
     // "The long skinny obstacle is a toxic spill.": the long thin obstacle is the toxic spill.
@@ -176,7 +180,11 @@ async fn an_obstacle_the_context_names_by_its_outline_is_asked_about_by_that_nam
     let (plain, seen) = reasoner(|q| spill_rule(2.0)(q));
     plain.decide(&first_stage(&s, &set)).await.unwrap();
     assert!(
-        !seen.lock().unwrap().iter().any(|q| q.contains("there is a toxic spill")),
+        !seen
+            .lock()
+            .unwrap()
+            .iter()
+            .any(|q| q.contains("there is a toxic spill")),
         "without grounding"
     );
 }
