@@ -21,7 +21,7 @@ robot:
   footprint: {circle: {radius_m: 0.06}}
 obstacles:
   - id: bar
-    rect: {center: [0.70, 0.62], size: [0.30, 0.03], angle_rad: 0.3}
+    rect: {center: [0.70, 0.55], size: [0.30, 0.03], angle_rad: 0.3}
     label: toxic spill
   - id: rock
     circle: {center: [0.40, 0.45], radius_m: 0.05}
@@ -39,6 +39,9 @@ planner:
   buffers_cells: [0, 10]
 ";
 
+/// The bar leaves room above it for buffer 10: since the near-endpoint relaxation needs clearance that
+/// grows away from the goal, a goal boxed in by the bar and two walls closer than the buffer allows is
+/// unreachable at that buffer (as it should be).
 struct Fixture {
     scenario: Scenario,
     planner: Planner,
@@ -143,7 +146,7 @@ fn goals_are_green_and_obstacles_dark() {
     }
     for p in [
         Point2::new(0.40, 0.45),
-        Point2::new(0.70, 0.62),
+        Point2::new(0.70, 0.55),
         Point2::new(0.61, 0.17),
     ] {
         let (r, g, b) = at(&pixmap, p);
