@@ -32,10 +32,15 @@ enum Wording {
 /// The relevance reasoner's wordings compared.
 fn relevance_wordings() -> Vec<(&'static str, RelevanceWording)> {
     let chosen = RelevanceWording::DEFAULT;
-    let first = RelevanceWording {
-        speaks_of_obstacle: chosen.speaks_of_goal,
-        speaks_of_labelled: chosen.speaks_of_goal,
+    // The wording before grounding: the others below are variations of it.
+    let split = RelevanceWording {
+        grounds_context: false,
         ..chosen
+    };
+    let first = RelevanceWording {
+        speaks_of_obstacle: split.speaks_of_goal,
+        speaks_of_labelled: split.speaks_of_goal,
+        ..split
     };
     vec![
         ("relevance", first),
@@ -51,25 +56,12 @@ fn relevance_wordings() -> Vec<(&'static str, RelevanceWording)> {
         (
             "relevance-goal",
             RelevanceWording {
-                speaks_of_labelled: chosen.speaks_of_obstacle,
-                ..chosen
+                speaks_of_labelled: split.speaks_of_obstacle,
+                ..split
             },
         ),
-        ("relevance-split", chosen),
-        (
-            "relevance-attributed",
-            RelevanceWording {
-                attributes_context: true,
-                ..chosen
-            },
-        ),
-        (
-            "relevance-grounded",
-            RelevanceWording {
-                grounds_context: true,
-                ..chosen
-            },
-        ),
+        ("relevance-split", split),
+        ("relevance-grounded", chosen),
     ]
 }
 

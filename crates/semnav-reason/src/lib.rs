@@ -12,7 +12,6 @@
 //! OpenAI-compatible server backend ([`openai`]) is behind the default feature `openai`, so crates that
 //! only need the traits compile no HTTP client; the embedded model is `semnav-local`'s.
 pub mod answer;
-pub mod attribution;
 pub mod baseline;
 pub mod confirm;
 pub mod decision;

@@ -272,7 +272,7 @@ pub(crate) fn with_blanks(things: &[Subject]) -> Vec<Subject> {
 }
 
 /// The subjects with no words of their own that calibrate each kind of question.
-pub(crate) fn blanks() -> [Subject; 2] {
+fn blanks() -> [Subject; 2] {
     [
         Subject {
             name: "a plain obstacle".into(),

@@ -25,10 +25,9 @@ use async_trait::async_trait;
 
 use semnav_core::candidates::{Candidate, CandidateSet};
 
-use crate::attribution::attribute;
 use crate::grounding::Grounding;
 use crate::objects::{
-    blanks, goal_ids, question, subjects, with_blanks, MarginCalibration, Questions, Subject, SubjectKind,
+    goal_ids, question, subjects, with_blanks, MarginCalibration, Questions, Subject, SubjectKind,
 };
 use crate::prompt::PromptError;
 use crate::reasoner::{AskPolicy, DecisionRecord, DecisionRequest, Reasoner};
@@ -57,9 +56,6 @@ pub struct RelevanceWording {
     pub speaks_of_goal: &'static str,
     /// The question on the mission alone, whose yes means it says to keep away from something.
     pub keeps_away: &'static str,
-    /// Ask first which of the context's sentences are about each obstacle without a label, and say
-    /// them again after the sentence that introduces it ([`crate::attribution`]).
-    pub attributes_context: bool,
     /// Name the unlabelled obstacles and goals a context sentence picks out by outline or place
     /// ([`crate::grounding`]), and ask about them under that name.
     pub grounds_context: bool,
@@ -77,8 +73,7 @@ impl RelevanceWording {
         speaks_of_labelled: "Does the mission speak of {it}, in any words?",
         speaks_of_goal: "Does the mission speak of {it}, in any words?",
         keeps_away: "Does the mission tell the robot to stay away from something?",
-        attributes_context: false,
-        grounds_context: false,
+        grounds_context: true,
     };
 }
 
@@ -211,20 +206,12 @@ impl Reasoner for RelevanceReasoner {
         let context = request.input.context;
         let instruction = request.input.instruction;
         let goals = set.tightest_per_goal();
-        let mut attributed = Questions::default();
         let grounding = match context {
             Some(knows) if self.wording.grounds_context => Grounding::of(request.input.scene, knows),
             _ => Grounding::default(),
         };
         let things = if goals.len() > 1 {
             let mut things = subjects(request.input.scene, &goals, self.wording.labelled, &grounding);
-            if let (true, Some(knows)) = (self.wording.attributes_context, context) {
-                let blank = blanks().into_iter().find(|b| b.kind == SubjectKind::Obstacle);
-                if let Some(blank) = blank {
-                    attributed =
-                        attribute(self.scorer.as_ref(), &self.policy, knows, &blank, &mut things).await?;
-                }
-            }
             things.extend(groups(&things, &goals));
             things
         } else {
@@ -255,7 +242,7 @@ impl Reasoner for RelevanceReasoner {
             labels.push("the mission asks for distance from obstacles (a wider buffer)".to_string());
             asked.push(Question::Buffer);
         }
-        let mut attempts = attributed.attempts;
+        let mut attempts = Vec::new();
         let mut model = None;
         let answers = ask_in_batches(
             self.scorer.as_ref(),
@@ -284,9 +271,9 @@ impl Reasoner for RelevanceReasoner {
             })
         });
         let asked = Questions {
-            prompts: attributed.prompts.into_iter().chain(prompts).collect(),
+            prompts,
             attempts,
-            model: model.or(attributed.model),
+            model,
         };
         Ok(asked.record(request, self.scorer.name(), &self.policy, decided, started))
     }

@@ -2,8 +2,7 @@
 //! mission speaks of it, calibrated against a blank thing; the mission alone whether it says to keep
 //! away; the most relevant goal wins when the mission sends the robot, the least relevant when it says
 //! to keep away; a failing scorer falls back and the record says so. An obstacle known only by its
-//! outline is asked about by the name the context gives it (grounding), or with the context's
-//! sentences about it (attribution).
+//! outline is asked about by the name the context gives it.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
 use std::sync::{Arc, Mutex};
@@ -13,7 +12,6 @@ mod common;
 use common::{
     example, falls_back_when_the_scorer_fails, first_candidates, first_stage, stop_after_two, Scripted,
 };
-use semnav_reason::attribution::QUESTION;
 use semnav_reason::reasoner::Reasoner;
 use semnav_reason::relevance::{RelevanceReasoner, RelevanceWording};
 
@@ -117,49 +115,12 @@ fn described_spill() -> semnav_core::scene::Scenario {
     s
 }
 
-fn attributing(rule: fn(&str) -> Option<f64>) -> (RelevanceReasoner, Arc<Mutex<Vec<String>>>) {
-    let (r, seen) = reasoner(rule);
-    let wording = RelevanceWording {
-        attributes_context: true,
-        ..RelevanceWording::DEFAULT
-    };
-    (r.with_wording(wording), seen)
-}
-
-/// The context's first sentence resembles the long obstacle most; asked about with it, the spill is
-/// what the mission speaks of.
-fn described_rule(q: &str) -> Option<f64> {
-    Some(if q.starts_with("Sentence: ") {
-        if q.starts_with("Sentence: The long skinny") && q.contains("a long thin obstacle") {
-            1.0
-        } else {
-            0.2
-        }
-    } else if q.ends_with("stay away from something?") {
-        2.0
-    } else if q.contains(
-        "The long skinny obstacle is a toxic spill.\nDoes the mission speak of the long thin obstacle",
-    ) {
-        2.5
-    } else {
-        0.6
-    })
-}
-
 #[tokio::test]
 async fn an_obstacle_the_context_names_by_its_outline_is_asked_about_by_that_name() {
     let s = described_spill();
     let set = first_candidates(&s);
     let (r, seen) = reasoner(|q| spill_rule(2.0)(q));
-    let grounding = RelevanceWording {
-        grounds_context: true,
-        ..RelevanceWording::DEFAULT
-    };
-    let record = r
-        .with_wording(grounding)
-        .decide(&first_stage(&s, &set))
-        .await
-        .unwrap();
+    let record = r.decide(&first_stage(&s, &set)).await.unwrap();
     let d = record.decision.as_ref().unwrap();
     assert_eq!(set.candidates[d.candidate].goal_id, "B", "{record:?}");
     // "The long skinny obstacle is a toxic spill.": the long thin obstacle is the toxic spill.
@@ -178,6 +139,11 @@ async fn an_obstacle_the_context_names_by_its_outline_is_asked_about_by_that_nam
     );
     // Without grounding, the same obstacle is asked about by its outline.
     let (plain, seen) = reasoner(|q| spill_rule(2.0)(q));
+    let ungrounded = RelevanceWording {
+        grounds_context: false,
+        ..RelevanceWording::DEFAULT
+    };
+    let plain = plain.with_wording(ungrounded);
     plain.decide(&first_stage(&s, &set)).await.unwrap();
     assert!(
         !seen
@@ -187,63 +153,4 @@ async fn an_obstacle_the_context_names_by_its_outline_is_asked_about_by_that_nam
             .any(|q| q.contains("there is a toxic spill")),
         "without grounding"
     );
-}
-
-#[tokio::test]
-async fn a_context_sentence_goes_with_the_obstacle_it_is_most_about() {
-    let s = described_spill();
-    let set = first_candidates(&s);
-    let (r, seen) = attributing(described_rule);
-    let record = r.decide(&first_stage(&s, &set)).await.unwrap();
-    let d = record.decision.as_ref().unwrap();
-    assert_eq!(set.candidates[d.candidate].goal_id, "B", "{record:?}");
-    let seen = seen.lock().unwrap();
-    // Two sentences, each asked of the spill, the box and the blank obstacle.
-    let attributions: Vec<&String> = seen.iter().filter(|q| q.starts_with("Sentence: ")).collect();
-    assert_eq!(attributions.len(), 6, "{attributions:#?}");
-    assert!(
-        attributions.iter().all(|q| q.ends_with(QUESTION)),
-        "{attributions:#?}"
-    );
-    // Only the first sentence went to the spill; "Do not go near it." is as much the blank's.
-    let spill = "there is a long thin obstacle 30 x 3 cm in the upper right of the arena. \
-                 The long skinny obstacle is a toxic spill.\nDoes the mission";
-    assert!(seen.iter().any(|q| q.contains(spill)), "{seen:#?}");
-    assert!(
-        !seen
-            .iter()
-            .any(|q| q.contains("Do not go near it.\nDoes the mission")),
-        "{seen:#?}"
-    );
-    // The record keeps the attribution's answers.
-    assert!(record.attempts.iter().any(|a| a
-        .raw_answer
-        .as_deref()
-        .is_some_and(|t| t.starts_with("sentence \"The long skinny"))));
-}
-
-#[tokio::test]
-async fn a_failing_attribution_leaves_the_obstacles_as_they_were_and_the_decision_is_made() {
-    let s = described_spill();
-    let set = first_candidates(&s);
-    let (r, seen) = attributing(|q| {
-        if q.starts_with("Sentence: ") {
-            None
-        } else {
-            described_rule(q)
-        }
-    });
-    let record = r.decide(&first_stage(&s, &set)).await.unwrap();
-    assert!(
-        record.decision.is_some() && record.fallback.is_none(),
-        "{record:?}"
-    );
-    let seen = seen.lock().unwrap();
-    assert!(
-        seen.iter().any(|q| q.contains("in the upper right of the arena.\nDoes the mission speak of the long thin obstacle, or of the goal next to it")),
-        "{seen:#?}"
-    );
-    // The attribution's call, tried twice (stop_after_two), both failures in the record.
-    let failed = record.attempts.iter().filter(|a| a.error.is_some()).count();
-    assert_eq!(failed, 2, "{:#?}", record.attempts);
 }
