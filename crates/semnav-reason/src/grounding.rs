@@ -425,7 +425,11 @@ mission:
             .scene
     }
 
-    fn names(context: &str) -> (Vec<(&'static str, String)>, Vec<(&'static str, String)>) {
+    /// (id, name) pairs.
+    type Names = Vec<(&'static str, String)>;
+
+    /// What `context` names in the test scene: its obstacles, its goals.
+    fn names(context: &str) -> (Names, Names) {
         let g = Grounding::of(&scene(), context);
         let ids = ["o1", "o2", "o3", "o4", "A", "B"];
         let pick = |v: &[(String, String)]| {
@@ -436,7 +440,7 @@ mission:
         (pick(&g.obstacles), pick(&g.goals))
     }
 
-    fn one(id: &'static str, name: &str) -> Vec<(&'static str, String)> {
+    fn one(id: &'static str, name: &str) -> Names {
         vec![(id, name.to_string())]
     }
 

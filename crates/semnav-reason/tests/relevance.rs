@@ -124,12 +124,12 @@ async fn an_obstacle_the_context_names_by_its_outline_is_asked_about_by_that_nam
     let d = record.decision.as_ref().unwrap();
     assert_eq!(set.candidates[d.candidate].goal_id, "B", "{record:?}");
     // "The long skinny obstacle is a toxic spill.": the long thin obstacle is the toxic spill.
-    let seen = seen.lock().unwrap();
+    let asked = seen.lock().unwrap().clone();
     assert!(
-        seen.iter().any(|q| q.ends_with(
+        asked.iter().any(|q| q.ends_with(
             "Next to one of the goals there is a toxic spill.\nDoes the mission speak of the toxic spill, in any words?"
         )),
-        "{seen:#?}"
+        "{asked:#?}"
     );
     assert!(
         d.reason
