@@ -307,6 +307,7 @@ fn the_watcher_and_a_touch_stop_the_robot() -> TestResult {
             angle_rad: 0.0,
         },
         label: None,
+        keepout_m: None,
     });
     let (device, mut body) = setup(pose(0.1, 0.5, 0.0), PER_POSE, None)?;
     let execution = body.follow(&blocked, &[Point2::new(1.0, 0.5)], 0.05, &mut |_| {

@@ -259,6 +259,7 @@ mod tests {
                         angle_rad: 0.0,
                     },
                     label: None,
+                    keepout_m: None,
                 },
                 Obstacle {
                     id: "rock".into(),
@@ -267,6 +268,7 @@ mod tests {
                         radius_m: 0.05,
                     },
                     label: None,
+                    keepout_m: None,
                 },
             ],
             goals: vec![],

@@ -134,6 +134,46 @@ impl Traversable for InflatedMap<'_> {
     }
 }
 
+/// The buffer, in cells, that keeps a path at least `keepout_m` beyond the footprint from an
+/// obstacle: the keepout rounded up to whole cells.
+pub fn keepout_cells(keepout_m: f64, resolution_m: f64) -> u32 {
+    (keepout_m / resolution_m - 1e-9)
+        .ceil()
+        .clamp(0.0, f64::from(u32::MAX)) as u32
+}
+
+/// Several inflated views of one grid at once: a cell is passable when every one lets it pass. With
+/// per-obstacle keepout, the scene at the path's buffer and each group of obstacles whose keepout is
+/// larger at its own; each view keeps its own guarantee and start and goal rules.
+#[derive(Debug, Clone)]
+pub struct AllOf<'a> {
+    first: InflatedMap<'a>,
+    rest: Vec<InflatedMap<'a>>,
+}
+
+impl<'a> AllOf<'a> {
+    /// `first` and `rest`, which must all be of one grid's size.
+    pub fn new(first: InflatedMap<'a>, rest: Vec<InflatedMap<'a>>) -> Self {
+        debug_assert!(rest
+            .iter()
+            .all(|m| m.width() == first.width() && m.height() == first.height()));
+        AllOf { first, rest }
+    }
+}
+
+impl Traversable for AllOf<'_> {
+    fn width(&self) -> usize {
+        self.first.width()
+    }
+    fn height(&self) -> usize {
+        self.first.height()
+    }
+    #[inline]
+    fn passable(&self, index: usize) -> bool {
+        self.first.passable(index) && self.rest.iter().all(|m| m.passable(index))
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

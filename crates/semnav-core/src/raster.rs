@@ -99,6 +99,7 @@ mod tests {
                     id: format!("o{i}"),
                     shape,
                     label: None,
+                    keepout_m: None,
                 })
                 .collect(),
             goals: vec![],

@@ -90,6 +90,9 @@ pub struct Obstacle {
     pub shape: Shape,
     /// What it is, as perception or an operator knows it ("toxic spill").
     pub label: Option<String>,
+    /// How far beyond the footprint every path stays from it, metres, whatever buffer the path is
+    /// planned with (a hot stove, a sleeping dog); `None`: the buffer's distance, as for any obstacle.
+    pub keepout_m: Option<f64>,
 }
 
 /// A place the robot may be sent to.

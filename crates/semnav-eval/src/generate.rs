@@ -188,6 +188,7 @@ pub(crate) fn obstacle(id: &str, shape: Shape, label: Option<&str>) -> Obstacle 
         id: id.into(),
         shape,
         label: label.map(Into::into),
+        keepout_m: None,
     }
 }
 

@@ -181,6 +181,7 @@ impl Perceiver {
                     id: format!("obstacle-{}", i + 1),
                     shape: grown(&o.outline.shape, cfg.segment.safety_margin_m),
                     label: None,
+                    keepout_m: None,
                 })
                 .collect(),
             goals: goals

@@ -369,3 +369,34 @@ fn planner_buffers() {
     let s = parse_str(&GOOD.replace("buffers_cells: [0, 20]", "buffers_cells: [20, 0]")).unwrap();
     assert_eq!(s.planner.buffers_cells, vec![0, 20], "sorted");
 }
+
+#[test]
+fn a_hand_set_keepout_is_read_and_written_back() {
+    let text = GOOD.replace(
+        "    label: toxic spill\n",
+        "    label: toxic spill\n    keepout_m: 0.15\n",
+    );
+    let s = parse_str(&text).unwrap();
+    assert_eq!(s.scene.obstacles[0].keepout_m, Some(0.15));
+    assert_eq!(s.scene.obstacles[1].keepout_m, None);
+    let again = parse_str(&to_yaml(&s).unwrap()).unwrap();
+    assert_eq!(again, s);
+}
+
+#[test]
+fn a_negative_or_non_numeric_keepout_is_rejected_with_its_key_and_line() {
+    let with = |value: &str| {
+        GOOD.replace(
+            "    label: toxic spill\n",
+            &format!("    label: toxic spill\n    keepout_m: {value}\n"),
+        )
+    };
+    let p = problem(&with("-0.1"));
+    assert_eq!(p.kind, ProblemKind::Negative(-0.1));
+    assert_eq!((p.key.as_str(), p.line), ("obstacles[0].keepout_m", Some(13)));
+    let p = problem(&with(".inf"));
+    assert!(matches!(p.kind, ProblemKind::NotFinite(_)), "{p:?}");
+    let p = problem(&with("far"));
+    assert!(matches!(p.kind, ProblemKind::Syntax(_)), "{p:?}");
+    assert_eq!((p.key.as_str(), p.line), ("obstacles[0].keepout_m", Some(13)));
+}

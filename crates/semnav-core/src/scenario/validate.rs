@@ -156,6 +156,9 @@ pub(super) fn validate(f: &ScenarioFile, options: &ParseOptions, index: &LineInd
         if kinds.len() != 1 {
             c.report(at.clone(), ProblemKind::ShapeCount(kinds));
         }
+        if let Some(k) = o.keepout_m {
+            c.non_negative(&format!("{at}.keepout_m"), k);
+        }
         if let Some(r) = &o.rect {
             c.finite(&format!("{at}.rect.center"), &r.center);
             c.positive(&format!("{at}.rect.size"), &r.size);

@@ -62,6 +62,8 @@ pub(crate) struct ObstacleFile {
     pub polygon: Option<Vec<[f64; 2]>>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub label: Option<String>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub keepout_m: Option<f64>,
 }
 
 #[derive(Debug, Serialize, Deserialize)]
@@ -190,6 +192,7 @@ impl ScenarioFile {
                     shape: o.shape()?,
                     id: o.id,
                     label: o.label,
+                    keepout_m: o.keepout_m,
                 })
             })
             .collect();
@@ -310,6 +313,7 @@ fn obstacle_file(o: &Obstacle) -> ObstacleFile {
         circle: None,
         polygon: None,
         label: o.label.clone(),
+        keepout_m: o.keepout_m,
     };
     match &o.shape {
         Shape::Rect {

@@ -34,6 +34,7 @@ pub fn scene_parts(detections: &[Detection], calibration: &Calibration) -> (Vec<
                         id: format!("obstacle-{}", obstacles.len() + 1),
                         shape: Shape::Polygon(corners),
                         label: None,
+                        keepout_m: None,
                     });
                 }
             }

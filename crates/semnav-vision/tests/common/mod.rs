@@ -105,6 +105,7 @@ pub fn generated(seed: u64) -> Scene {
                 id: format!("o{}", obstacles.len()),
                 shape,
                 label: None,
+                keepout_m: None,
             });
         }
     }
