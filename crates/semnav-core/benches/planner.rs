@@ -194,15 +194,34 @@ fn bench_edt(c: &mut Criterion) {
     });
 }
 
+/// `scene` with a keepout of `keepout_m` on the obstacles whose id starts with `prefix`.
+fn kept_out(scene: &Scene, prefix: &str, keepout_m: f64) -> Scene {
+    let mut s = scene.clone();
+    for o in s.obstacles.iter_mut().filter(|o| o.id.starts_with(prefix)) {
+        o.keepout_m = Some(keepout_m);
+    }
+    s
+}
+
+/// Candidate sets, and the same with a keepout larger than every buffer on some obstacles (the spill;
+/// the warehouse's pillars) beside them.
 fn bench_candidates(c: &mut Criterion) {
     let (paper, paper_config) = example("toxic-spill");
+    let paper_kept = kept_out(&paper, "spill", 0.15);
     c.bench_function("candidates/paper-arena-1m-1cm", |b| {
         b.iter(|| candidate_set(&paper, &paper_config))
     });
+    c.bench_function("candidates/paper-arena-1m-1cm-keepout", |b| {
+        b.iter(|| candidate_set(&paper_kept, &paper_config))
+    });
     let (wh, wh_config) = example("warehouse");
+    let wh_kept = kept_out(&wh, "pillar", 0.30);
     let mut group = c.benchmark_group("candidates");
     group.sample_size(10);
     group.bench_function("warehouse-20m-1cm", |b| b.iter(|| candidate_set(&wh, &wh_config)));
+    group.bench_function("warehouse-20m-1cm-keepout", |b| {
+        b.iter(|| candidate_set(&wh_kept, &wh_config))
+    });
     group.finish();
 }
 

@@ -10,7 +10,7 @@ use serde::Serialize;
 use crate::collision::first_collision;
 use crate::descriptor::{describe_goal, wall_distance_m};
 use crate::geometry::Point2;
-use crate::metrics::{self, NearbyObstacle, Passage};
+use crate::metrics::{self, KeptOut, NearbyObstacle, Passage};
 use crate::planner::{PlanError, PlannedPath, Planner};
 use crate::scene::{Goal, PlannerConfig, Scenario, Scene};
 
@@ -30,6 +30,9 @@ pub struct PathMetrics {
     pub obstacles_near_path: Vec<NearbyObstacle>,
     /// Obstacles within `near_goal_m` of the goal point, nearest first.
     pub obstacles_near_goal: Vec<NearbyObstacle>,
+    /// Each obstacle with a keepout of its own, and the path's clearance from it.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub kept_out: Vec<KeptOut>,
     /// The narrowest gap the path goes through.
     pub narrowest_passage: Option<Passage>,
     /// Whether this buffer sent the path a different way than the smallest buffer did (its largest
@@ -254,6 +257,7 @@ fn measure(
         mean_clearance_m: clearance.map(|c| c.1),
         obstacles_near_path: metrics::obstacles_near_path(&scene.obstacles, wp, r, config.near_path_m),
         obstacles_near_goal,
+        kept_out: metrics::kept_out(&scene.obstacles, wp, r),
         narrowest_passage: metrics::narrowest_passage(planner.grid(), planner.field(), wp),
         route_changed_by_buffer: deviation.map(|d| d > 1.5 * buffer_m + 2.0 * res),
         deviation_from_tightest_m: deviation,

@@ -194,6 +194,17 @@ fn nearby(o: &Obstacle, distance_m: f64) -> NearbyObstacle {
     }
 }
 
+/// The distance from `o`'s outline to the polyline through `waypoints`, metres.
+fn distance_to_path_m(o: &Obstacle, waypoints: &[Point2]) -> f64 {
+    match waypoints {
+        [single] => o.shape.distance_to_point(*single),
+        _ => waypoints
+            .windows(2)
+            .map(|w| o.shape.distance_to_segment(w[0], w[1]))
+            .fold(f64::INFINITY, f64::min),
+    }
+}
+
 /// Obstacles whose edge comes within `within_m` of the footprint's edge along the path (centre-line
 /// distance less `footprint_radius_m`), nearest first.
 pub fn obstacles_near_path(
@@ -205,19 +216,38 @@ pub fn obstacles_near_path(
     let mut out: Vec<NearbyObstacle> = obstacles
         .iter()
         .filter_map(|o| {
-            let d = match waypoints {
-                [single] => o.shape.distance_to_point(*single),
-                _ => waypoints
-                    .windows(2)
-                    .map(|w| o.shape.distance_to_segment(w[0], w[1]))
-                    .fold(f64::INFINITY, f64::min),
-            };
-            let d = d - footprint_radius_m;
+            let d = distance_to_path_m(o, waypoints) - footprint_radius_m;
             (d <= within_m).then(|| nearby(o, d))
         })
         .collect();
     out.sort_by(|a, b| a.distance_m.total_cmp(&b.distance_m));
     out
+}
+
+/// An obstacle with a keepout of its own, and how far a path keeps from it.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct KeptOut {
+    /// The obstacle's id.
+    pub id: String,
+    /// Its keepout, metres beyond the footprint.
+    pub keepout_m: f64,
+    /// The path's clearance from it, from the footprint's edge, metres.
+    pub clearance_m: f64,
+}
+
+/// Each obstacle with a keepout and the clearance of the path through `waypoints` from it, in the
+/// scene's order.
+pub fn kept_out(obstacles: &[Obstacle], waypoints: &[Point2], footprint_radius_m: f64) -> Vec<KeptOut> {
+    obstacles
+        .iter()
+        .filter_map(|o| {
+            o.keepout_m.map(|keepout_m| KeptOut {
+                id: o.id.clone(),
+                keepout_m,
+                clearance_m: distance_to_path_m(o, waypoints) - footprint_radius_m,
+            })
+        })
+        .collect()
 }
 
 /// Obstacles whose edge is within `within_m` of `point`, nearest first.

@@ -243,3 +243,43 @@ fn a_planned_path_the_robot_would_touch_something_on_is_not_offered() {
         );
     }
 }
+
+/// toxic-spill with a 15 cm keepout on the spill: every path to B keeps it, at either buffer; a path
+/// to A (whose goal point lies inside the keepout) may only come nearer at the end, and its metrics
+/// say how near. Without a keepout the metrics list none.
+#[test]
+fn candidates_report_their_clearance_from_each_kept_out_obstacle() {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/toxic-spill.yaml");
+    let mut s = scenario::load(&path, &ParseOptions::default()).unwrap();
+    let (_, plain) = plan(&s);
+    assert!(plain.candidates.iter().all(|c| c.metrics.kept_out.is_empty()));
+    s.scene
+        .obstacles
+        .iter_mut()
+        .find(|o| o.id == "spill")
+        .unwrap()
+        .keepout_m = Some(0.15);
+    let (planner, set) = plan(&s);
+    assert_sound(&s, &planner, &set);
+    let to = |goal: &'static str| set.candidates.iter().filter(move |c| c.goal_id == goal);
+    assert_eq!(to("B").count(), 2);
+    for c in to("B") {
+        let [k] = &c.metrics.kept_out[..] else {
+            panic!("{:?}", c.metrics.kept_out)
+        };
+        assert_eq!((k.id.as_str(), k.keepout_m), ("spill", 0.15));
+        assert!(k.clearance_m >= 0.15, "{k:?}");
+    }
+    for c in to("A") {
+        assert!(
+            c.metrics.kept_out[0].clearance_m < 0.15,
+            "{:?}",
+            c.metrics.kept_out
+        );
+    }
+    let json = serde_json::to_string(&set).unwrap();
+    assert!(
+        json.contains("\"kept_out\":[{\"id\":\"spill\",\"keepout_m\":0.15,"),
+        "{json}"
+    );
+}
