@@ -122,6 +122,10 @@ impl Planner {
     pub fn field(&self) -> &DistanceField {
         &self.field
     }
+    /// Whether some obstacle has a keepout of its own (of a cell or more).
+    pub fn has_keepout(&self) -> bool {
+        !self.keepouts.is_empty()
+    }
     /// The footprint's inscribed radius the planner inflates by, metres.
     pub fn footprint_radius_m(&self) -> f64 {
         self.footprint_radius_m

@@ -7,11 +7,11 @@ use semnav_core::geometry::{Aabb, Point2, Shape};
 use semnav_core::grid::OccupancyGrid;
 use semnav_core::scene::Pose2;
 use tiny_skia::{
-    Color, FillRule, LineCap, LineJoin, Paint, Path, PathBuilder, Pixmap, PremultipliedColorU8, Rect, Stroke,
-    StrokeDash, Transform,
+    Color, FillRule, LineCap, LineJoin, Paint, Path, PathBuilder, Pixmap, PixmapPaint, PremultipliedColorU8,
+    Rect, Stroke, StrokeDash, Transform,
 };
 
-use crate::style::Style;
+use crate::style::{with_alpha, Style};
 use crate::text::{draw_text, text_height, text_width};
 use crate::RenderError;
 
@@ -304,6 +304,33 @@ impl Canvas {
         if let Some((color, width)) = stroke {
             self.stroke_path(&path, color, width, false);
         }
+    }
+
+    /// Shade the zone within `distance_m` of `shape` (the shape grown by a disc of that radius: its
+    /// fill and a round-joined stroke twice as wide) in `color`, at `opacity`, evenly where fill and
+    /// stroke overlap.
+    pub fn draw_zone(&mut self, shape: &Shape, distance_m: f64, color: Color, opacity: f32) {
+        let (Some(path), Some(mut layer)) = (
+            self.shape_path(shape),
+            Pixmap::new(self.pixmap.width(), self.pixmap.height()),
+        ) else {
+            return;
+        };
+        let opaque = paint(with_alpha(color, 1.0));
+        layer.fill_path(&path, &opaque, FillRule::EvenOdd, Transform::identity(), None);
+        let stroke = Stroke {
+            width: 2.0 * self.len_px(distance_m),
+            line_cap: LineCap::Round,
+            line_join: LineJoin::Round,
+            ..Stroke::default()
+        };
+        layer.stroke_path(&path, &opaque, &stroke, Transform::identity(), None);
+        let over = PixmapPaint {
+            opacity,
+            ..PixmapPaint::default()
+        };
+        self.pixmap
+            .draw_pixmap(0, 0, layer.as_ref(), &over, Transform::identity(), None);
     }
 
     /// Draw a goal: a square in the style's goal colour, `goal_side_m` wide but at least

@@ -10,7 +10,7 @@ use tiny_skia::Pixmap;
 
 use crate::canvas::Canvas;
 use crate::legend::{Legend, LegendRow, Swatch};
-use crate::style::{candidate_color, Style};
+use crate::style::{candidate_color, with_alpha, Style};
 use crate::RenderError;
 
 /// How big a picture is and what it is called.
@@ -107,6 +107,11 @@ pub fn scene_canvas(
         style,
     )?;
     draw_planner_grid(&mut canvas, planner, largest_buffer_cells);
+    let r = planner.footprint_radius_m();
+    for (k, (o, keepout_m)) in kept_out(scene).enumerate() {
+        let color = style.keepout[k % style.keepout.len()];
+        canvas.draw_zone(&o.shape, r + keepout_m, color, style.keepout_opacity);
+    }
     canvas.stroke_frame(style.frame, 1.5);
     for o in &scene.obstacles {
         canvas.draw_shape(&o.shape, None, Some((style.outline, style.outline_px)));
@@ -135,8 +140,20 @@ pub fn finish_scene(canvas: &mut Canvas, scene: &Scene) {
     }
     for o in &scene.obstacles {
         let near = canvas.aabb_px(o.shape.aabb());
-        canvas.label(near, &named(&o.id, o.label.as_deref()), style.text);
+        let mut name = named(&o.id, o.label.as_deref());
+        if let Some(k) = o.keepout_m.filter(|k| *k > 0.0) {
+            name.push_str(&format!(" keepout {k:.2} m"));
+        }
+        canvas.label(near, &name, style.text);
     }
+}
+
+/// The obstacles with a keepout of their own (above zero), and it.
+fn kept_out(scene: &Scene) -> impl Iterator<Item = (&semnav_core::scene::Obstacle, f64)> {
+    scene
+        .obstacles
+        .iter()
+        .filter_map(|o| o.keepout_m.filter(|k| *k > 0.0).map(|k| (o, k)))
 }
 
 /// Paint the planner's grid: occupied (and unknown) cells, the inflated zone of the footprint at buffer 0
@@ -274,6 +291,15 @@ pub fn map_legend(planner: &Planner, largest_buffer_cells: u32, style: &Style) -
             ),
         ),
     ];
+    if planner.has_keepout() {
+        rows.push(LegendRow::new(
+            Swatch::Area {
+                fill: with_alpha(style.keepout[0], style.keepout_opacity),
+                outline: None,
+            },
+            "an obstacle's own keepout (labelled with it)",
+        ));
+    }
     if largest_buffer_cells > 0 {
         rows.push(LegendRow::new(
             Swatch::Area {

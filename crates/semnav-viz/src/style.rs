@@ -14,6 +14,10 @@ pub struct Style {
     pub inflated: Color,
     /// Cells inside the inflated zone at the largest buffer (outside the buffer-0 zone).
     pub inflated_buffer: Color,
+    /// The zones of obstacles with a keepout of their own, in turn.
+    pub keepout: [Color; 3],
+    /// How opaque a keepout zone is drawn.
+    pub keepout_opacity: f32,
     /// Obstacle outlines drawn from the scene's shapes.
     pub outline: Color,
     /// Outline width, pixels.
@@ -55,6 +59,8 @@ impl Default for Style {
             occupied: rgb(55, 55, 55),
             inflated: rgb(200, 200, 200),
             inflated_buffer: rgb(226, 231, 240),
+            keepout: [rgb(230, 110, 30), rgb(200, 40, 140), rgb(30, 150, 160)],
+            keepout_opacity: 0.3,
             outline: Color::BLACK,
             outline_px: 1.5,
             frame: rgb(30, 30, 30),
@@ -73,6 +79,11 @@ impl Default for Style {
             title_scale: 2,
         }
     }
+}
+
+/// `c` with opacity `alpha` (0 to 1).
+pub fn with_alpha(c: Color, alpha: f32) -> Color {
+    Color::from_rgba(c.red(), c.green(), c.blue(), alpha).unwrap_or(c)
 }
 
 /// An opaque colour.

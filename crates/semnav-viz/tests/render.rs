@@ -240,3 +240,61 @@ fn writes_a_png_and_names_the_file_it_cannot_write() {
     assert!(matches!(err, RenderError::Write { .. }));
     assert!(err.to_string().contains("no/such/dir/plan.png"), "{err}");
 }
+
+/// Whether `p` is at least `margin_m` from every candidate's path.
+fn off_the_paths(set: &CandidateSet, p: Point2, margin_m: f64) -> bool {
+    set.candidates.iter().all(|c| {
+        c.waypoints_m
+            .windows(2)
+            .all(|w| point_segment_distance(p, w[0], w[1]) > margin_m)
+    })
+}
+
+#[test]
+fn an_obstacles_keepout_zone_is_shaded_out_to_its_distance_and_labelled() {
+    let text = SCENARIO.replace(
+        "    circle: {center: [0.40, 0.45], radius_m: 0.05}\n",
+        "    circle: {center: [0.40, 0.45], radius_m: 0.05}\n    keepout_m: 0.10\n",
+    );
+    let scenario = parse(&text, "t.yaml", "t", &ParseOptions::default()).unwrap();
+    let mut planner = Planner::new(&scenario.scene);
+    let set = plan_from_start(&mut planner, &scenario);
+    let pixmap = render_plan(&scenario.scene, &planner, &set, &RenderOptions::default()).unwrap();
+    let f = Fixture {
+        scenario,
+        planner,
+        set,
+    };
+    let plain = render(&fixture(), &RenderOptions::default());
+    // Above the rock: 13 cm from its edge is inside the zone (footprint 6 cm + keepout 10 cm), 22 cm
+    // is not (nor in buffer 10's zone). Neither is on a path.
+    let (inside, outside) = (Point2::new(0.40, 0.63), Point2::new(0.40, 0.72));
+    assert!(off_the_paths(&f.set, inside, 0.01) && off_the_paths(&f.set, outside, 0.01));
+    let (r, g, b) = at(&pixmap, inside);
+    assert!(
+        r > b + 40 && r > g + 20,
+        "the zone is shaded warm: {:?}",
+        (r, g, b)
+    );
+    let (r, _, b) = at(&plain, inside);
+    assert!(
+        r <= b,
+        "without the keepout, the buffer's cool grey: {:?}",
+        (r, b)
+    );
+    assert_eq!(at(&pixmap, outside), (255, 255, 255));
+    // The legend says what the shade is; the label says the distance.
+    let legend = plan_legend(
+        &f.scenario.scene,
+        &f.planner,
+        &f.set,
+        &RenderOptions::default(),
+        &Style::default(),
+    );
+    assert!(
+        legend.rows.iter().any(|r| r.text.contains("keepout")),
+        "{:?}",
+        legend.rows.iter().map(|r| &r.text).collect::<Vec<_>>()
+    );
+    assert_ne!(pixmap.data(), plain.data());
+}
