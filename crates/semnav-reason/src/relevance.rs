@@ -37,8 +37,8 @@ use crate::yesno::{ask_in_batches, buffer_question, buffered, wider, FirstTokenS
 /// The margin's calibration, fitted on the concept benchmark's development half with the default
 /// model and wording (`scripts/concept-lab --margins`, `docs/reasoning.md`).
 pub const CALIBRATION: MarginCalibration = MarginCalibration {
-    intercept: -0.461,
-    slope: 5.111,
+    intercept: 0.207,
+    slope: 2.403,
 };
 
 /// How the relevance reasoner words its questions. `{it}` is the subject's name ("the wasp nest",
