@@ -31,6 +31,9 @@ pub const MAX_POLYGON_VERTICES: usize = 1_000;
 /// Largest safety buffer a scenario may list, in cells beyond the footprint.
 pub const MAX_BUFFER_CELLS: u32 = 1_000;
 
+/// Most distinct `keepout_m` values in a scenario (the planner keeps a distance field per value).
+pub const MAX_KEEPOUTS: usize = 8;
+
 /// A grid's cell count, or why it may not be built: the sides are counted as built (each rounded up to
 /// a whole cell) and multiplied without overflow.
 pub fn grid_cells(cols: usize, rows: usize, max_cells: usize) -> Result<usize, GridTooLarge> {

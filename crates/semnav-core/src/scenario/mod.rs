@@ -44,6 +44,8 @@ pub struct ParseOptions {
     pub max_polygon_vertices: usize,
     /// Largest buffer in `planner.buffers_cells`, cells.
     pub max_buffer_cells: u32,
+    /// Most distinct `keepout_m` values among the obstacles.
+    pub max_keepouts: usize,
 }
 
 impl Default for ParseOptions {
@@ -56,6 +58,7 @@ impl Default for ParseOptions {
             max_obstacles: limits::MAX_OBSTACLES,
             max_polygon_vertices: limits::MAX_POLYGON_VERTICES,
             max_buffer_cells: limits::MAX_BUFFER_CELLS,
+            max_keepouts: limits::MAX_KEEPOUTS,
         }
     }
 }

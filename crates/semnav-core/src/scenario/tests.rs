@@ -400,3 +400,39 @@ fn a_negative_or_non_numeric_keepout_is_rejected_with_its_key_and_line() {
     assert!(matches!(p.kind, ProblemKind::Syntax(_)), "{p:?}");
     assert_eq!((p.key.as_str(), p.line), ("obstacles[0].keepout_m", Some(13)));
 }
+
+#[test]
+fn keepouts_beyond_the_arena_or_too_many_distinct_ones_are_refused() {
+    let p = problem(&GOOD.replace(
+        "    label: toxic spill\n",
+        "    label: toxic spill\n    keepout_m: 2.0\n",
+    ));
+    assert!(matches!(p.kind, ProblemKind::BeyondArena { .. }), "{p:?}");
+    assert_eq!(p.key, "obstacles[0].keepout_m");
+    // Nine obstacles, each with its own keepout: one more distinct value than the limit.
+    let many: String = (0..9)
+        .map(|i| {
+            format!("  - {{id: k{i}, circle: {{center: [0.5, 0.5], radius_m: 0.01}}, keepout_m: 0.0{i}}}\n")
+        })
+        .collect();
+    let p = problem(&GOOD.replace("obstacles:\n", &format!("obstacles:\n{many}")));
+    assert_eq!(
+        p.kind,
+        ProblemKind::TooMany {
+            what: "distinct keepout_m values",
+            found: 9,
+            limit: 8,
+            limit_name: "max_keepouts"
+        }
+    );
+    // Eight distinct values (and repeats of them) are fine.
+    let eight: String = (0..12)
+        .map(|i| {
+            format!(
+                "  - {{id: k{i}, circle: {{center: [0.5, 0.5], radius_m: 0.01}}, keepout_m: 0.0{}}}\n",
+                i % 8
+            )
+        })
+        .collect();
+    parse_str(&GOOD.replace("obstacles:\n", &format!("obstacles:\n{eight}"))).unwrap();
+}

@@ -157,7 +157,19 @@ pub(super) fn validate(f: &ScenarioFile, options: &ParseOptions, index: &LineInd
             c.report(at.clone(), ProblemKind::ShapeCount(kinds));
         }
         if let Some(k) = o.keepout_m {
-            c.non_negative(&format!("{at}.keepout_m"), k);
+            let key = format!("{at}.keepout_m");
+            c.non_negative(&key, k);
+            // A keepout the arena cannot hold shuts every path; its cells would not fit a grid.
+            let diagonal_m = arena.size_m[0].hypot(arena.size_m[1]);
+            if k.is_finite() && diagonal_m.is_finite() && k > diagonal_m {
+                c.report(
+                    key,
+                    ProblemKind::BeyondArena {
+                        found_m: k,
+                        diagonal_m,
+                    },
+                );
+            }
         }
         if let Some(r) = &o.rect {
             c.finite(&format!("{at}.rect.center"), &r.center);
@@ -179,6 +191,18 @@ pub(super) fn validate(f: &ScenarioFile, options: &ParseOptions, index: &LineInd
             c.finite(&key, &flat);
         }
     }
+
+    let mut keepouts: Vec<f64> = f.obstacles.iter().filter_map(|o| o.keepout_m).collect();
+    keepouts.sort_by(f64::total_cmp);
+    keepouts.dedup();
+    let limit = options.max_keepouts;
+    c.at_most(
+        "obstacles",
+        "distinct keepout_m values",
+        keepouts.len(),
+        limit,
+        "max_keepouts",
+    );
 
     c.unique_ids("goals", f.goals.iter().map(|g| g.id.as_str()));
     for (i, g) in f.goals.iter().enumerate() {
