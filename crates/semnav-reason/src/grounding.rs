@@ -2,9 +2,9 @@
 //! picks out one obstacle by the words a person uses for its outline, its size or where it is, and
 //! says what it is, names it: "The round obstacle is a hornet nest.", "the long thin one at the top
 //! left is a power cable", "There is a puddle by the square obstacle.", "The hornet nest is in the
-//! lower right." A goal is named the same way,
-//! through the obstacle next to it, its id or where it is: "The goal next to the square obstacle is
-//! the laundry room.", "goal A is the kitchen", "the upper goal is the pantry".
+//! lower right." A goal is named the same way, through the obstacle next to it, its id or where it
+//! is: "The goal next to the square obstacle is the laundry room.", "goal A is the kitchen", "the
+//! upper goal is the pantry".
 //!
 //! The reasoners then ask about a named thing as about a labelled one. A small model links a thing's
 //! name to a mission far better than it links an outline to a name given in another sentence (the
@@ -106,8 +106,8 @@ fn sentences(context: &str) -> Vec<&str> {
     out
 }
 
-/// A sentence's words, lower case, up to its first comma, colon or dash (what follows is another
-/// clause: "..., so keep clear"), punctuation at their ends removed.
+/// A sentence's words, lower case, up to its first comma, colon, parenthesis or dash (what follows is
+/// another clause: "..., so keep clear"), punctuation at their ends removed.
 fn words(sentence: &str) -> Vec<String> {
     let clause = sentence.split([',', ':', '(']).next().unwrap_or_default();
     let clause = clause.split(" - ").next().unwrap_or_default();

@@ -14,6 +14,9 @@
 //!   to no single thing);
 //! - of the mission alone: does it tell the robot to stay away from something?
 //!
+//! A thing the context names by its outline or place ("The round obstacle is a hornet nest.") is
+//! first given that name, read without a model ([`crate::grounding`]), and asked about by it.
+//!
 //! Then the best goal is the most relevant one when the mission sends the robot somewhere, the least
 //! relevant one when it says to keep away. The decision is the best goal's tightest candidate, widened
 //! when the buffer question ([`crate::yesno`]'s) says the mission asks for distance; its confidence is
