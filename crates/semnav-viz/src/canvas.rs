@@ -306,25 +306,27 @@ impl Canvas {
         }
     }
 
-    /// Shade the zone within `distance_m` of `shape` (the shape grown by a disc of that radius: its
-    /// fill and a round-joined stroke twice as wide) in `color`, at `opacity`, evenly where fill and
-    /// stroke overlap.
-    pub fn draw_zone(&mut self, shape: &Shape, distance_m: f64, color: Color, opacity: f32) {
-        let (Some(path), Some(mut layer)) = (
-            self.shape_path(shape),
-            Pixmap::new(self.pixmap.width(), self.pixmap.height()),
-        ) else {
+    /// Shade the zones within their distance of each shape (a shape grown by a disc of that radius:
+    /// its fill and a round-joined stroke twice as wide) in `color`, at `opacity`: drawn on one layer,
+    /// so overlaps (of a fill and its stroke, of two zones) blend once.
+    pub fn draw_zones(&mut self, zones: &[(&Shape, f64)], color: Color, opacity: f32) {
+        let Some(mut layer) = Pixmap::new(self.pixmap.width(), self.pixmap.height()) else {
             return;
         };
         let opaque = paint(with_alpha(color, 1.0));
-        layer.fill_path(&path, &opaque, FillRule::EvenOdd, Transform::identity(), None);
-        let stroke = Stroke {
-            width: 2.0 * self.len_px(distance_m),
-            line_cap: LineCap::Round,
-            line_join: LineJoin::Round,
-            ..Stroke::default()
-        };
-        layer.stroke_path(&path, &opaque, &stroke, Transform::identity(), None);
+        for &(shape, distance_m) in zones {
+            let Some(path) = self.shape_path(shape) else {
+                continue;
+            };
+            layer.fill_path(&path, &opaque, FillRule::EvenOdd, Transform::identity(), None);
+            let stroke = Stroke {
+                width: 2.0 * self.len_px(distance_m),
+                line_cap: LineCap::Round,
+                line_join: LineJoin::Round,
+                ..Stroke::default()
+            };
+            layer.stroke_path(&path, &opaque, &stroke, Transform::identity(), None);
+        }
         let over = PixmapPaint {
             opacity,
             ..PixmapPaint::default()

@@ -2,7 +2,7 @@
 //! composed from the [`Canvas`] pieces, with a legend naming every candidate.
 
 use semnav_core::candidates::CandidateSet;
-use semnav_core::geometry::{Aabb, Point2};
+use semnav_core::geometry::{Aabb, Point2, Shape};
 use semnav_core::inflation::threshold_cells;
 use semnav_core::planner::Planner;
 use semnav_core::scene::{Arena, Scene};
@@ -107,10 +107,15 @@ pub fn scene_canvas(
         style,
     )?;
     draw_planner_grid(&mut canvas, planner, largest_buffer_cells);
+    // The kept-out obstacles take the keepout colours in turn: one layer per colour.
     let r = planner.footprint_radius_m();
-    for (k, (o, keepout_m)) in kept_out(scene).enumerate() {
-        let color = style.keepout[k % style.keepout.len()];
-        canvas.draw_zone(&o.shape, r + keepout_m, color, style.keepout_opacity);
+    let zones: Vec<(&Shape, f64)> = kept_out(scene).map(|(o, k)| (&o.shape, r + k)).collect();
+    let colours = style.keepout.len();
+    for (c, &color) in style.keepout.iter().enumerate() {
+        let mine: Vec<(&Shape, f64)> = zones.iter().skip(c).step_by(colours).copied().collect();
+        if !mine.is_empty() {
+            canvas.draw_zones(&mine, color, style.keepout_opacity);
+        }
     }
     canvas.stroke_frame(style.frame, 1.5);
     for o in &scene.obstacles {
