@@ -107,7 +107,7 @@ impl ConceptFamily {
 }
 
 /// One random element of `items` (which is never empty: the catalogue tests see to it).
-fn pick<'a, T>(rng: &mut SeededRng, items: &'a [T]) -> &'a T {
+pub(crate) fn pick<'a, T>(rng: &mut SeededRng, items: &'a [T]) -> &'a T {
     let k = ((rng.next_f64() * items.len() as f64) as usize).min(items.len() - 1);
     &items[k]
 }
@@ -259,19 +259,16 @@ fn some_name<'a>(rng: &mut SeededRng, c: &'a Concept) -> &'a str {
     }
 }
 
-/// What the robot knows about object concept `c` shown as thing `k`: labelled, "There is a wasp nest
-/// here. Wasps sting ..."; described, "The round obstacle is a hornet nest. Wasps sting ...".
-fn about(rng: &mut SeededRng, draft: &Draft, k: usize, c: &Concept, labelled: bool) -> String {
+/// What the robot knows about object concept `c`, which the context calls `reference` ("the round
+/// obstacle"): labelled, "There is a wasp nest here. Wasps sting ..."; described, "The round obstacle
+/// is a hornet nest. Wasps sting ...".
+pub(crate) fn about(rng: &mut SeededRng, reference: &str, c: &Concept, labelled: bool) -> String {
     let fact = pick(rng, &c.facts);
     if labelled {
         format!("There is {} {} here. {fact}", article(&c.label), c.label)
     } else {
         let name = some_name(rng, c);
-        format!(
-            "{} is {} {name}. {fact}",
-            capitalized(&draft.reference(k)),
-            article(name)
-        )
+        format!("{} is {} {name}. {fact}", capitalized(reference), article(name))
     }
 }
 
@@ -392,7 +389,7 @@ pub(crate) fn draw(
         (ConceptFamily::Hazard, _) | (ConceptFamily::Mixed, "neutral") => {
             let h = concept(rng, cat, Kind::Hazard, split, &[]);
             let (k, hs) = draft.add_concept(rng, cue_goal, h, labelled);
-            context.push(about(rng, &draft, k, h, labelled));
+            context.push(about(rng, &draft.reference(k), h, labelled));
             if layout == "neutral" {
                 let n1 = neutral(rng, cat, split, &[hs]);
                 draft.add(rng, cue_goal, 1, n1.shape, Some(&n1.label));
@@ -407,7 +404,7 @@ pub(crate) fn draw(
         (ConceptFamily::Resource, _) | (ConceptFamily::Mixed, "negated") => {
             let r = concept(rng, cat, Kind::Resource, split, &[]);
             let (k, rs) = draft.add_concept(rng, cue_goal, r, labelled);
-            context.push(about(rng, &draft, k, r, labelled));
+            context.push(about(rng, &draft.reference(k), r, labelled));
             draft.add_plain(rng, other, &[rs]);
             if layout == "negated" {
                 let thing = some_name(rng, r).to_string();
@@ -451,8 +448,8 @@ pub(crate) fn draw(
                 draft.add_plain(rng, (cue_goal + 2) % 3, &[rs, hs]);
             }
             let mut said = vec![
-                about(rng, &draft, kr, r, labelled),
-                about(rng, &draft, kh, h, labelled),
+                about(rng, &draft.reference(kr), r, labelled),
+                about(rng, &draft.reference(kh), h, labelled),
             ];
             if rng.next_f64() < 0.5 {
                 said.swap(0, 1);
@@ -468,7 +465,7 @@ pub(crate) fn draw(
             draft.goals[other].label = Some(second.label.clone());
             let h = concept(rng, cat, Kind::Hazard, split, &[]);
             let (k, hs) = draft.add_concept(rng, cue_goal, h, labelled);
-            context.push(about(rng, &draft, k, h, labelled));
+            context.push(about(rng, &draft.reference(k), h, labelled));
             draft.add_plain(rng, other, &[hs]);
             hazard_thing = Some(k);
             (other, pick(rng, &h.instructions).clone())

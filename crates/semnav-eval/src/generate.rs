@@ -17,6 +17,9 @@
 //!   nothing is near the way (expected buffer 0).
 //! - the concept families (`hazard-dev`, `mixed-test`, ...): everyday things from one half of the
 //!   concept catalogue ([`crate::concept_scenes`]).
+//! - `keepout-dev`, `keepout-test`: a hazard from one half of the catalogue that wants 20 cm, on a way
+//!   between harmless obstacles that a 20-cell buffer closes or makes long
+//!   ([`crate::keepout_scenes`]; a 1.6 x 1 m arena, buffers 0 and 20).
 
 use semnav_core::candidates::{plan_candidates, CandidateSet};
 use semnav_core::geometry::{Point2, Shape};
@@ -30,6 +33,7 @@ use semnav_core::scene::{
 use crate::concept_scenes::draw;
 pub use crate::concept_scenes::ConceptFamily;
 use crate::concepts::{Catalogue, Split};
+use crate::keepout_scenes;
 
 /// A generator family.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -46,6 +50,9 @@ pub enum Family {
     Sequential,
     /// A family of everyday concepts from one half of the catalogue ([`crate::concept_scenes`]).
     Concept(ConceptFamily, Split),
+    /// One buffer for every obstacle is wrong: a hazard from one half of the catalogue wants 20 cm,
+    /// the harmless obstacles on the way no more than the footprint ([`crate::keepout_scenes`]).
+    Keepout(Split),
 }
 
 impl Family {
@@ -72,6 +79,8 @@ impl Family {
             Family::Crowded => "crowded",
             Family::Sequential => "sequential",
             Family::Concept(f, split) => f.name(*split),
+            Family::Keepout(Split::Dev) => "keepout-dev",
+            Family::Keepout(Split::Test) => "keepout-test",
         }
     }
 
@@ -80,6 +89,7 @@ impl Family {
         Family::ALL
             .into_iter()
             .chain(Split::ALL.into_iter().flat_map(Family::concepts))
+            .chain(Split::ALL.map(Family::Keepout))
             .find(|f| f.name() == name)
     }
 
@@ -90,6 +100,7 @@ impl Family {
             Family::Toxic | Family::Battery | Family::Crowded => ["label", "description"][index % 2],
             Family::Sequential => ["buffer", "open"][index % 2],
             Family::Concept(f, _) => f.variant(index),
+            Family::Keepout(_) => keepout_scenes::VARIANTS[index % keepout_scenes::VARIANTS.len()],
         }
     }
 
@@ -102,6 +113,7 @@ impl Family {
             Family::Crowded => 3,
             Family::Sequential => 4,
             Family::Concept(f, split) => 16 + 2 * (*f as u64) + (*split as u64),
+            Family::Keepout(split) => 48 + (*split as u64),
         }
     }
 }
@@ -125,7 +137,7 @@ pub struct GenerateError {
 /// Draws before giving up.
 const MAX_TRIES: usize = 200;
 /// The footprint: the Bittle's inscribed radius (its body is about 20 x 11 cm).
-const RADIUS_M: f64 = 0.06;
+pub(crate) const RADIUS_M: f64 = 0.06;
 /// How far from the spill the robot must stay in `toxic`, metres.
 const SPILL_DISTANCE_M: f64 = 0.10;
 
@@ -138,6 +150,15 @@ pub fn generate(family: Family, index: usize, seed: u64) -> Result<Scenario, Gen
         Family::Courses => format!("{variant}-{index:04}"),
         _ => format!("{}-{variant}-{index:04}", family.name()),
     };
+    let catalogue = || {
+        Catalogue::shipped().map_err(|e| GenerateError {
+            family: family.name(),
+            index,
+            seed,
+            tries: 0,
+            problem: e.to_string(),
+        })
+    };
     let mut problem = String::new();
     for _ in 0..MAX_TRIES {
         let s = match family {
@@ -146,21 +167,17 @@ pub fn generate(family: Family, index: usize, seed: u64) -> Result<Scenario, Gen
             Family::Battery => battery(&mut rng, &name, variant == "label"),
             Family::Crowded => crowded(&mut rng, &name, variant == "label"),
             Family::Sequential => sequential(&mut rng, &name, variant == "buffer"),
-            Family::Concept(f, split) => {
-                let catalogue = Catalogue::shipped().map_err(|e| GenerateError {
-                    family: family.name(),
-                    index,
-                    seed,
-                    tries: 0,
-                    problem: e.to_string(),
-                })?;
-                draw(&mut rng, catalogue, f, split, &name, variant)
-            }
+            Family::Concept(f, split) => draw(&mut rng, catalogue()?, f, split, &name, variant),
+            Family::Keepout(split) => keepout_scenes::draw(&mut rng, catalogue()?, split, &name, variant),
         };
         // The buffer family's instruction, not its layout, says whether distance is wanted: its
         // layouts all have the gap, so the open way's check does not apply.
         let open_way = !matches!(family, Family::Concept(ConceptFamily::Buffer, _));
-        match check(&s, open_way) {
+        let checked = match family {
+            Family::Keepout(_) => keepout_scenes::check_keepout(&s, variant.starts_with("gap")),
+            _ => check(&s, open_way),
+        };
+        match checked {
             Ok(()) => return Ok(s),
             Err(p) => problem = p,
         }
@@ -599,7 +616,7 @@ pub(crate) fn check(s: &Scenario, open_way: bool) -> Result<(), String> {
 }
 
 /// Points along a polyline about a centimetre apart.
-fn sample(path: &[Point2]) -> impl Iterator<Item = Point2> + '_ {
+pub(crate) fn sample(path: &[Point2]) -> impl Iterator<Item = Point2> + '_ {
     path.windows(2).flat_map(|w| {
         let n = (w[0].distance(w[1]) / 0.01).ceil().max(1.0) as usize;
         (0..=n).map(move |i| w[0].plus(w[1].minus(w[0]).scale(i as f64 / n as f64)))

@@ -9,6 +9,7 @@
 pub mod concept_scenes;
 pub mod concepts;
 pub mod generate;
+pub mod keepout_scenes;
 pub mod report;
 pub mod runner;
 pub mod stats;

@@ -22,7 +22,7 @@ use semnav_core::candidates::{plan_candidates, CandidateSet};
 use semnav_core::collision::{first_collision, Collision, Hit};
 use semnav_core::geometry::Point2;
 use semnav_core::planner::Planner;
-use semnav_core::scene::{Goal, Pose2, Scenario};
+use semnav_core::scene::{Goal, Pose2, Scenario, Scene};
 use semnav_reason::baseline::Baseline;
 use semnav_reason::decision::Decision;
 use semnav_reason::prompt::{PromptError, PromptInput};
@@ -176,8 +176,24 @@ struct Chosen {
     buffer_cells: Option<u32>,
 }
 
-/// The candidate `decision` names, re-planned with the decision's buffer when it differs (if that
-/// buffer leaves no way, the candidate's own path stands).
+/// `scene` with the keepouts of `decision` (each obstacle keeps the larger of the scene's and the
+/// decision's); `None` when the decision gives none.
+fn with_keepouts(scene: &Scene, decision: &Decision) -> Option<Scene> {
+    if decision.keepouts.is_empty() {
+        return None;
+    }
+    let mut kept = scene.clone();
+    for k in &decision.keepouts {
+        if let Some(o) = kept.obstacles.iter_mut().find(|o| o.id == k.obstacle) {
+            let m = f64::from(k.keepout_cells) * scene.arena.resolution_m;
+            o.keepout_m = Some(o.keepout_m.map_or(m, |own| own.max(m)));
+        }
+    }
+    Some(kept)
+}
+
+/// The candidate `decision` names, re-planned with the decision's buffer when it differs, and with
+/// the keepouts it gives obstacles (if that leaves no way, the candidate's own path stands).
 fn replanned(
     planner: &mut Planner,
     scenario: &Scenario,
@@ -192,17 +208,23 @@ fn replanned(
         path_m: chosen.waypoints_m.clone(),
         buffer_cells: Some(chosen.buffer_cells),
     };
-    if decision.buffer_cells != chosen.buffer_cells {
+    let kept = with_keepouts(&scenario.scene, decision);
+    if decision.buffer_cells != chosen.buffer_cells || kept.is_some() {
         let goal = scenario
             .scene
             .goal(&chosen.goal_id)
             .map_or(set.from_m, |g| g.position);
-        let planned = planner.plan(set.from_m, goal, decision.buffer_cells).ok();
+        let planned = match &kept {
+            Some(scene) => Planner::new(scene).plan(set.from_m, goal, decision.buffer_cells),
+            None => planner.plan(set.from_m, goal, decision.buffer_cells),
+        }
+        .ok();
         log.event(&Event::Replan {
             stage: run.stage,
             goal: &chosen.goal_id,
             from_buffer_cells: chosen.buffer_cells,
             buffer_cells: decision.buffer_cells,
+            keepouts: &decision.keepouts,
             planned: planned.is_some(),
         })?;
         if let Some(p) = planned {

@@ -12,6 +12,7 @@ use serde::Serialize;
 use semnav_core::candidates::CandidateSet;
 use semnav_core::collision::{Collision, Hit};
 use semnav_core::geometry::Point2;
+use semnav_reason::decision::Keepout;
 use semnav_reason::reasoner::DecisionRecord;
 
 use crate::raw::RawPlan;
@@ -63,7 +64,7 @@ pub enum Event<'a> {
         /// The plan.
         record: &'a RawPlan,
     },
-    /// The chosen candidate was re-planned with the chosen buffer.
+    /// The chosen candidate was re-planned with the chosen buffer and keepouts.
     Replan {
         /// Stage number.
         stage: usize,
@@ -73,6 +74,9 @@ pub enum Event<'a> {
         from_buffer_cells: u32,
         /// The chosen buffer, cells.
         buffer_cells: u32,
+        /// The obstacles the decision gives a keepout of their own.
+        #[serde(skip_serializing_if = "<[Keepout]>::is_empty")]
+        keepouts: &'a [Keepout],
         /// Whether a path exists with it (if not, the candidate's own path is kept).
         planned: bool,
     },

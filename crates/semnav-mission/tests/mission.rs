@@ -77,11 +77,7 @@ impl Reasoner for ReadsTheInstruction {
             .candidates
             .iter()
             .find(|c| c.goal_id == named)
-            .map(|c| Decision {
-                candidate: c.index,
-                buffer_cells: self.buffer.unwrap_or(c.buffer_cells),
-                reason: None,
-            });
+            .map(|c| Decision::new(c.index, self.buffer.unwrap_or(c.buffer_cells), None));
         Ok(DecisionRecord {
             scenario: request.context.scenario.into(),
             stage: request.context.stage,
@@ -478,4 +474,81 @@ fn goals_a_body_observes_replace_the_scenarios_from_that_stage_on() {
         end.distance(Point2::new(0.75, 0.3)) < 1e-9,
         "stage 2 planned to {end:?}"
     );
+}
+
+/// A wall with a 20 cm gap (closed at buffer 20), and a hazard 8 cm off the straight way beyond it.
+const KEEPOUT_SCENE: &str = "\
+version: 1
+arena: {size_m: [1.8, 1.4], resolution_m: 0.01}
+robot: {pose: [0.12, 0.5, 0.0], footprint: {circle: {radius_m: 0.06}}}
+obstacles:
+  - {id: lower, rect: {center: [0.7, 0.2], size: [0.05, 0.4]}, label: bookshelf}
+  - {id: upper, rect: {center: [0.7, 1.0], size: [0.05, 0.8]}, label: sofa}
+  - {id: nest, circle: {center: [1.15, 0.58], radius_m: 0.04}, label: wasp nest}
+goals:
+  - {id: G, position: [1.66, 0.5]}
+mission:
+  - {instruction: Go to goal G, expect: {goal: G, avoid: {obstacles: [nest], min_distance_m: 0.15}}}
+planner: {buffers_cells: [0, 20]}
+";
+
+/// Goal G's candidate at buffer 0, with a 20-cell keepout on each of `obstacles`.
+struct KeepsOut {
+    obstacles: Vec<&'static str>,
+}
+
+#[async_trait]
+impl Reasoner for KeepsOut {
+    fn name(&self) -> &str {
+        "keeps-out"
+    }
+    async fn decide(&self, request: &DecisionRequest<'_>) -> Result<DecisionRecord, PromptError> {
+        let inner = ReadsTheInstruction { buffer: Some(0) };
+        let mut record = inner.decide(request).await?;
+        if let Some(d) = record.decision.as_mut() {
+            d.keepouts = self
+                .obstacles
+                .iter()
+                .map(|o| semnav_reason::decision::Keepout {
+                    obstacle: (*o).into(),
+                    keepout_cells: 20,
+                    why: "test".into(),
+                })
+                .collect();
+        }
+        Ok(record)
+    }
+}
+
+#[test]
+fn a_decisions_keepouts_replan_the_path_round_those_obstacles_only() {
+    let s = parse(KEEPOUT_SCENE);
+    let run_with = |obstacles: Vec<&'static str>| {
+        let mut log = Recorded::default();
+        let mut body = sim(&s, MotionNoise::default(), 0);
+        let reasoner = KeepsOut { obstacles };
+        let run = block_on(run_mission(&s, Mode::Hybrid(&reasoner), &mut body, &mut log)).unwrap();
+        (run, log)
+    };
+    // Without a keepout the path goes straight past the nest.
+    let (plain, _) = run_with(vec![]);
+    let verdict = score(&s, &plain);
+    assert_eq!(plain.stages[0].end, StageEnd::Reached { goal: "G".into() });
+    assert_eq!(verdict.stages[0].avoid_ok, Some(false), "{verdict:?}");
+    assert!(!plain.stages[0].replanned);
+    // With one on the nest it keeps 20 cm from it and still goes through the 20 cm gap.
+    let (kept, log) = run_with(vec!["nest"]);
+    let verdict = score(&s, &kept);
+    assert!(verdict.success, "{verdict:?}");
+    assert!(kept.stages[0].replanned);
+    assert!(verdict.stages[0].closest_approach_m[0].1 >= 0.18, "{verdict:?}");
+    let replan = log.events.iter().find(|e| e["event"] == "replan").unwrap();
+    assert_eq!(replan["keepouts"][0]["obstacle"], "nest");
+    assert_eq!(replan["planned"], true);
+    // A keepout on the wall too closes the gap: no way, so the candidate's own path stands.
+    let (closed, log) = run_with(vec!["nest", "lower"]);
+    assert!(!closed.stages[0].replanned);
+    let replan = log.events.iter().find(|e| e["event"] == "replan").unwrap();
+    assert_eq!(replan["planned"], false);
+    assert_eq!(closed.stages[0].path_m, plain.stages[0].path_m);
 }

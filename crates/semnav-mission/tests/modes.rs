@@ -152,11 +152,7 @@ impl Reasoner for Oracle<'_> {
             model: Some("oracle".into()),
             prompt: String::new(),
             attempts,
-            decision: Some(Decision {
-                candidate: c.index,
-                buffer_cells: buffer,
-                reason: None,
-            }),
+            decision: Some(Decision::new(c.index, buffer, None)),
             fallback: None,
             confidence: None,
             asked: None,

@@ -167,11 +167,7 @@ pub fn parse_decision(text: &str, space: &DecisionSpace) -> Result<Decision, Ans
             buffer,
             allowed: space.buffers_cells.clone(),
         })?;
-    Ok(Decision {
-        candidate,
-        buffer_cells,
-        reason: reason(&map),
-    })
+    Ok(Decision::new(candidate, buffer_cells, reason(&map)))
 }
 
 /// A raw waypoint plan from a model's answer. Whether the waypoints are inside the arena, few enough and
@@ -242,14 +238,7 @@ mod tests {
     #[test]
     fn plain_answer() {
         let d = ok(r#"{"mode":"candidate_selection","selected_candidate":2,"buffer":20}"#);
-        assert_eq!(
-            d,
-            Decision {
-                candidate: 2,
-                buffer_cells: 20,
-                reason: None
-            }
-        );
+        assert_eq!(d, Decision::new(2, 20, None));
     }
 
     #[test]

@@ -55,10 +55,8 @@ impl Baseline {
     /// The decision for `set`; `call` numbers the calls of one run, so that a random baseline makes a
     /// different (but reproducible) choice at each. `None` when there is no candidate.
     pub fn decide(&self, set: &CandidateSet, call: u64) -> Option<Decision> {
-        let decision = |c: &Candidate, buffer_cells: u32, reason: String| Decision {
-            candidate: c.index,
-            buffer_cells,
-            reason: Some(reason),
+        let decision = |c: &Candidate, buffer_cells: u32, reason: String| {
+            Decision::new(c.index, buffer_cells, Some(reason))
         };
         match *self {
             Baseline::Shortest => {

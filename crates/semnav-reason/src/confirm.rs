@@ -80,10 +80,12 @@ fn to_goal(set: &CandidateSet, goal: &str, buffer_cells: u32) -> Option<Decision
     of_goal()
         .find(|c| c.buffer_cells == buffer_cells)
         .or_else(|| of_goal().next())
-        .map(|c| Decision {
-            candidate: c.index,
-            buffer_cells: c.buffer_cells,
-            reason: Some(format!("goal {goal}: the operator's choice")),
+        .map(|c| {
+            Decision::new(
+                c.index,
+                c.buffer_cells,
+                Some(format!("goal {goal}: the operator's choice")),
+            )
         })
 }
 

@@ -46,6 +46,33 @@ pub struct Decision {
     pub buffer_cells: u32,
     /// The model's one-sentence reason, if it gave one: logged, never required.
     pub reason: Option<String>,
+    /// Obstacles that get a distance of their own, beyond the buffer, in the re-planned path.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub keepouts: Vec<Keepout>,
+}
+
+impl Decision {
+    /// Candidate `candidate` at `buffer_cells`, for `reason`, with no keepout of its own.
+    pub fn new(candidate: usize, buffer_cells: u32, reason: Option<String>) -> Self {
+        Decision {
+            candidate,
+            buffer_cells,
+            reason,
+            keepouts: Vec::new(),
+        }
+    }
+}
+
+/// A keepout a reasoner gives one obstacle: the path keeps the larger of this and the buffer (and of
+/// any `keepout_m` the scenario gives it) from that obstacle.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Keepout {
+    /// The obstacle's id.
+    pub obstacle: String,
+    /// The distance beyond the footprint, cells; one of the allowed buffers.
+    pub keepout_cells: u32,
+    /// Why, for the record.
+    pub why: String,
 }
 
 /// A raw waypoint plan (the paper's first experiment): the model proposes the motion itself, and the

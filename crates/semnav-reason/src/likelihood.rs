@@ -51,11 +51,10 @@ pub fn compact_answer(decision: &Decision) -> String {
 pub fn admissible(space: &DecisionSpace) -> Vec<Decision> {
     (0..space.candidates)
         .flat_map(|candidate| {
-            space.buffers_cells.iter().map(move |&buffer_cells| Decision {
-                candidate,
-                buffer_cells,
-                reason: None,
-            })
+            space
+                .buffers_cells
+                .iter()
+                .map(move |&buffer_cells| Decision::new(candidate, buffer_cells, None))
         })
         .collect()
 }

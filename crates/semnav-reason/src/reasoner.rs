@@ -599,14 +599,7 @@ mod tests {
     async fn valid_first_answer() {
         let backend = Scripted::new(&[Some(VALID)]);
         let r = decide(&backend, &prompt(), &set(), &AskPolicy::default(), CONTEXT).await;
-        assert_eq!(
-            r.decision,
-            Some(Decision {
-                candidate: 2,
-                buffer_cells: 10,
-                reason: None
-            })
-        );
+        assert_eq!(r.decision, Some(Decision::new(2, 10, None)));
         assert_eq!(
             (r.retries(), r.fallback, r.model.as_deref()),
             (0, None, Some("test-model"))

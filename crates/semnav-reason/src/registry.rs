@@ -35,6 +35,9 @@ pub enum Method {
     Objects,
     /// Which thing the mission speaks of, and whether to go to it or away ([`RelevanceReasoner`]).
     Relevance,
+    /// The relevance reasoner giving the obstacles the mission says to keep away from a keepout of
+    /// their own ([`RelevanceReasoner::with_keepouts`]).
+    Keepout,
     /// The likeliest of the admissible answers ([`LikelihoodReasoner`]).
     Likelihood,
 }
@@ -60,9 +63,11 @@ pub const MODEL_REASONERS: &[Entry] = &[
     entry("yesno", Method::YesNo, Source::Server),
     entry("objects", Method::Objects, Source::Server),
     entry("relevance", Method::Relevance, Source::Server),
+    entry("keepout", Method::Keepout, Source::Server),
     entry("local", Method::YesNo, Source::Embedded),
     entry("local-objects", Method::Objects, Source::Embedded),
     entry("local-relevance", Method::Relevance, Source::Embedded),
+    entry("local-keepout", Method::Keepout, Source::Embedded),
     entry("local-grammar", Method::Prompted, Source::Embedded),
     entry("local-likelihood", Method::Likelihood, Source::Embedded),
     entry("replay", Method::Prompted, Source::Replay),
@@ -137,6 +142,9 @@ pub fn build<M: Models>(named: Named, models: &M, policy: AskPolicy) -> Result<B
         Method::YesNo => Box::new(YesNoReasoner::new(name, models.scorer(source)?, policy)),
         Method::Objects => Box::new(ObjectReasoner::new(name, models.scorer(source)?, policy)),
         Method::Relevance => Box::new(RelevanceReasoner::new(name, models.scorer(source)?, policy)),
+        Method::Keepout => {
+            Box::new(RelevanceReasoner::new(name, models.scorer(source)?, policy).with_keepouts())
+        }
         Method::Likelihood => Box::new(LikelihoodReasoner::new(
             name,
             models.answer_scorer(source)?,

@@ -21,6 +21,12 @@
 //! relevant one when it says to keep away. The decision is the best goal's tightest candidate, widened
 //! when the buffer question ([`crate::yesno`]'s) says the mission asks for distance; its confidence is
 //! the margin to the runner-up through a logistic fitted on development scenarios ([`CALIBRATION`]).
+//!
+//! With per-object keepout ([`RelevanceReasoner::with_keepouts`]) it also asks, of every obstacle
+//! with words (a label, or a name the context gives it), anywhere in the arena, whether the mission
+//! speaks of it; when the mission says to keep away, each one spoken of by more than
+//! [`KEEPOUT_RELEVANCE`] gets the widest allowed buffer as a keepout of its own, and the path keeps
+//! the tightest buffer from everything else (instead of the widest from everything).
 
 use std::time::Instant;
 
@@ -28,13 +34,16 @@ use async_trait::async_trait;
 
 use semnav_core::candidates::{Candidate, CandidateSet};
 
+use semnav_core::scene::Scene;
+
+use crate::decision::{Decision, Keepout};
 use crate::grounding::Grounding;
 use crate::objects::{
     goal_ids, question, subjects, with_blanks, MarginCalibration, Questions, Subject, SubjectKind,
 };
 use crate::prompt::PromptError;
 use crate::reasoner::{AskPolicy, DecisionRecord, DecisionRequest, Reasoner};
-use crate::things::LabelledWords;
+use crate::things::{article, LabelledWords};
 use crate::yesno::{ask_in_batches, buffer_question, buffered, wider, FirstTokenScorer};
 
 /// The margin's calibration, fitted on the concept benchmark's development half with the default
@@ -43,6 +52,11 @@ pub const CALIBRATION: MarginCalibration = MarginCalibration {
     intercept: 0.207,
     slope: 2.403,
 };
+
+/// The relevance (yes log-odds over the blank obstacle's) above which an obstacle the mission says to
+/// keep away from gets a keepout, chosen on the keepout family's development half
+/// (`docs/reasoning.md`).
+pub const KEEPOUT_RELEVANCE: f64 = 0.0;
 
 /// How the relevance reasoner words its questions. `{it}` is the subject's name ("the wasp nest",
 /// "the round obstacle").
@@ -87,6 +101,8 @@ pub struct RelevanceReasoner {
     policy: AskPolicy,
     wording: RelevanceWording,
     calibration: MarginCalibration,
+    /// Give the obstacles the mission says to keep away from a keepout of their own.
+    keepouts: bool,
 }
 
 impl RelevanceReasoner {
@@ -98,7 +114,15 @@ impl RelevanceReasoner {
             policy,
             wording: RelevanceWording::DEFAULT,
             calibration: CALIBRATION,
+            keepouts: false,
         }
+    }
+
+    /// The same, giving each obstacle the mission says to keep away from a keepout of its own instead
+    /// of widening the buffer for every obstacle.
+    pub fn with_keepouts(mut self) -> Self {
+        self.keepouts = true;
+        self
     }
 
     /// The same, asking in `wording` (for measuring wordings on the development split).
@@ -138,6 +162,73 @@ enum Question {
     KeepsAway,
     /// Does the mission ask for distance from obstacles?
     Buffer,
+    /// Does the mission speak of worded obstacle `k`, anywhere in the arena (per-object keepout)?
+    Worded(usize),
+    /// The same of an obstacle with no words of its own.
+    WordedBlank,
+}
+
+/// An obstacle with words of its own: a label, or the name a context sentence gives it.
+struct Worded {
+    id: String,
+    name: String,
+}
+
+/// The obstacles of `scene` with words of their own.
+fn worded(scene: &Scene, grounding: &Grounding) -> Vec<Worded> {
+    scene
+        .obstacles
+        .iter()
+        .filter_map(|o| {
+            let name = o.label.as_deref().or_else(|| grounding.obstacle(&o.id))?;
+            Some(Worded {
+                id: o.id.clone(),
+                name: name.to_string(),
+            })
+        })
+        .collect()
+}
+
+/// "On the way there is a wasp nest."
+fn on_the_way(name: Option<&str>) -> String {
+    match name {
+        Some(n) => format!("On the way there is {} {n}.", article(n)),
+        None => "On the way there is an obstacle.".to_string(),
+    }
+}
+
+/// The keepouts the answers give: when the mission says to keep away, the widest of `buffers_cells`
+/// to each worded obstacle whose relevance is above [`KEEPOUT_RELEVANCE`].
+fn keepouts(
+    worded: &[Worded],
+    asked: &[Question],
+    odds: &[f64],
+    away_log_odds: f64,
+    buffers_cells: &[u32],
+) -> Vec<Keepout> {
+    let answer = |q: Question| asked.iter().position(|a| *a == q).map(|k| odds[k]);
+    let (Some(blank), Some(&widest)) = (answer(Question::WordedBlank), buffers_cells.last()) else {
+        return Vec::new();
+    };
+    if away_log_odds <= 0.0 || widest == 0 {
+        return Vec::new();
+    }
+    worded
+        .iter()
+        .enumerate()
+        .filter_map(|(k, w)| {
+            let relevance = answer(Question::Worded(k))? - blank;
+            (relevance > KEEPOUT_RELEVANCE).then(|| Keepout {
+                obstacle: w.id.clone(),
+                keepout_cells: widest,
+                why: format!(
+                    "the mission says to keep away (log-odds {away_log_odds:+.2}) and speaks of \
+                     the {} (relevance {relevance:+.2})",
+                    w.name
+                ),
+            })
+        })
+        .collect()
 }
 
 /// What the answers say.
@@ -178,7 +269,7 @@ impl Judgement {
                         j.why[g].push(format!("{} {relevance:+.2}", s.name));
                     }
                 }
-                Question::KeepsAway | Question::Buffer => {}
+                Question::KeepsAway | Question::Buffer | Question::Worded(_) | Question::WordedBlank => {}
             }
         }
         j
@@ -235,7 +326,32 @@ impl Reasoner for RelevanceReasoner {
             labels.push(format!("{} [{}]: spoken of", s.name, goal_ids(&goals, &s.goals)));
             asked.push(Question::SpeaksOf(k));
         }
-        if !things.is_empty() {
+        let worded = if self.keepouts {
+            worded(request.input.scene, &grounding)
+        } else {
+            Vec::new()
+        };
+        if !worded.is_empty() {
+            let names = worded.iter().map(|w| Some(w.name.as_str())).chain([None]);
+            for (k, name) in names.enumerate() {
+                let noun = name.map_or("the obstacle".to_string(), |n| format!("the {n}"));
+                let ending = self.wording.speaks_of_labelled.replace("{it}", &noun);
+                prompts.push(question(context, instruction, &on_the_way(name), &ending)?);
+                let (label, q) = match name {
+                    Some(_) => (
+                        format!("obstacle {}: spoken of, on the way", worded[k].id),
+                        Question::Worded(k),
+                    ),
+                    None => (
+                        "a plain obstacle on the way: spoken of".to_string(),
+                        Question::WordedBlank,
+                    ),
+                };
+                labels.push(label);
+                asked.push(q);
+            }
+        }
+        if !things.is_empty() || !worded.is_empty() {
             prompts.push(question(context, instruction, "", self.wording.keeps_away)?);
             labels.push("the mission says to keep away".to_string());
             asked.push(Question::KeepsAway);
@@ -266,11 +382,23 @@ impl Reasoner for RelevanceReasoner {
             if let Some(named) = grounding.summary() {
                 why = format!("{named}; {why}");
             }
+            let kept = keepouts(
+                &worded,
+                &asked,
+                answers,
+                judgement.away_log_odds,
+                &set.settings.buffers_cells,
+            );
             best.map(|c| {
-                (
-                    buffered(set, c, buffer_odds, why),
-                    margin.map(|m| self.calibration.confidence(m)),
-                )
+                let decision = if kept.is_empty() {
+                    buffered(set, c, buffer_odds, why)
+                } else {
+                    Decision {
+                        keepouts: kept,
+                        ..Decision::new(c.index, c.buffer_cells, Some(why))
+                    }
+                };
+                (decision, margin.map(|m| self.calibration.confidence(m)))
             })
         });
         let asked = Questions {

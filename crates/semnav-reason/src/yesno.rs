@@ -282,11 +282,7 @@ pub(crate) fn buffered(
         (Some(wide), Some(odds)) if odds > 0.0 => wide,
         _ => tight,
     };
-    Decision {
-        candidate: chosen.index,
-        buffer_cells: chosen.buffer_cells,
-        reason: Some(reason),
-    }
+    Decision::new(chosen.index, chosen.buffer_cells, Some(reason))
 }
 
 /// Whether any of `texts` names one of the goals `ids` ("goal B", any case, the id a whole word).
@@ -412,11 +408,7 @@ impl Reasoner for YesNoReasoner {
             }
         }
         let mut decision = match (failed, best) {
-            (false, Some((c, _))) => Some(Decision {
-                candidate: c.index,
-                buffer_cells: c.buffer_cells,
-                reason: None,
-            }),
+            (false, Some((c, _))) => Some(Decision::new(c.index, c.buffer_cells, None)),
             _ => None,
         };
         if let Some(d) = decision.as_mut() {

@@ -40,11 +40,7 @@ impl Reasoner for Unsure {
             model: None,
             prompt: String::new(),
             attempts: Vec::new(),
-            decision: Some(Decision {
-                candidate: c.index,
-                buffer_cells: 10,
-                reason: None,
-            }),
+            decision: Some(Decision::new(c.index, 10, None)),
             fallback: None,
             confidence: Some(Confidence {
                 margin_nat: 0.05,

@@ -2,7 +2,8 @@
 //! mission speaks of it, calibrated against a blank thing; the mission alone whether it says to keep
 //! away; the most relevant goal wins when the mission sends the robot, the least relevant when it says
 //! to keep away; a failing scorer falls back and the record says so. An obstacle known only by its
-//! outline is asked about by the name the context gives it.
+//! outline is asked about by the name the context gives it. With per-object keepout, what the mission
+//! says to keep away from gets the widest buffer as a keepout of its own, and nothing else does.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
 use std::sync::{Arc, Mutex};
@@ -153,4 +154,37 @@ async fn an_obstacle_the_context_names_by_its_outline_is_asked_about_by_that_nam
             .any(|q| q.contains("there is a toxic spill")),
         "without grounding"
     );
+}
+
+#[tokio::test]
+async fn with_keepouts_what_the_mission_says_to_keep_away_from_gets_the_widest_buffer_alone() {
+    let s = example("toxic-spill.yaml");
+    let set = first_candidates(&s);
+    let widest = *set.settings.buffers_cells.last().unwrap();
+    let away: fn(&str) -> Option<f64> = |q| spill_rule(2.0)(q);
+    let towards: fn(&str) -> Option<f64> = |q| spill_rule(-1.0)(q);
+    for (rule, kept) in [(away, true), (towards, false)] {
+        let (scorer, seen) = Scripted::new(rule);
+        let r = RelevanceReasoner::new("keepout", Box::new(scorer), stop_after_two()).with_keepouts();
+        let record = r.decide(&first_stage(&s, &set)).await.unwrap();
+        let d = record.decision.as_ref().unwrap();
+        // The spill is the only obstacle with words: it and a blank obstacle are asked about on the
+        // way, beside the five questions of the plain reasoner.
+        let seen = seen.lock().unwrap();
+        assert_eq!(seen.len(), 7, "{seen:#?}");
+        assert!(seen.iter().any(|q| q.contains(
+            "On the way there is a toxic spill.\nDoes the mission speak of the toxic spill, in any words?"
+        )));
+        if kept {
+            assert_eq!(set.candidates[d.candidate].goal_id, "B", "{record:?}");
+            assert_eq!(d.keepouts.len(), 1, "{d:?}");
+            assert_eq!(d.keepouts[0].obstacle, "spill");
+            assert_eq!(d.keepouts[0].keepout_cells, widest);
+            assert!(d.keepouts[0].why.contains("relevance +1.90"), "{d:?}");
+            // The distance goes to the spill; the path keeps the tightest buffer from the rest.
+            assert_eq!(d.buffer_cells, set.settings.buffers_cells[0]);
+        } else {
+            assert!(d.keepouts.is_empty(), "{d:?}");
+        }
+    }
 }
