@@ -91,6 +91,30 @@ fn keepout_fields(scene: &Scene, like: &OccupancyGrid) -> Vec<(u32, DistanceFiel
         .collect()
 }
 
+/// The keepout layer of `scene`: a grid like its occupancy grid where a cell is occupied when it lies
+/// within an obstacle's own keepout (`keepout_m`) of that obstacle, the zone the robot's footprint
+/// must stay out of; free elsewhere (all free when no obstacle has a keepout). In the convention of a
+/// Nav2 keepout filter mask once published (occupied 100, free 0).
+pub fn keepout_mask(scene: &Scene) -> OccupancyGrid {
+    let like = rasterize(scene);
+    let mut mask = OccupancyGrid::new(
+        like.width(),
+        like.height(),
+        like.resolution_m(),
+        like.origin_m(),
+        CellState::Free,
+    );
+    for (cells, field) in keepout_fields(scene, &like) {
+        let within = cells.saturating_mul(cells);
+        for (k, &d) in field.as_slice().iter().enumerate() {
+            if d <= within {
+                mask.set(k, CellState::Occupied);
+            }
+        }
+    }
+    mask
+}
+
 impl Planner {
     /// Rasterize `scene` and compute its distance field (the arena's walls are obstacles).
     pub fn new(scene: &Scene) -> Self {
@@ -388,5 +412,39 @@ mod tests {
             plan(&obstacles, 15).is_err(),
             "the door is closed to a 15 cm buffer"
         );
+    }
+
+    #[test]
+    fn the_keepout_mask_covers_each_kept_out_obstacle_and_its_distance_only() {
+        let hazard = Obstacle {
+            keepout_m: Some(0.10),
+            ..square("hazard", 0.30, 0.30, 0.04, None)
+        };
+        let plain = square("box", 0.75, 0.30, 0.04, None);
+        let s = scene(vec![hazard.clone(), plain.clone()], [1.0, 0.6]);
+        let mask = keepout_mask(&s);
+        let grid = rasterize(&s);
+        assert_eq!((mask.width(), mask.height()), (grid.width(), grid.height()));
+        for k in 0..mask.cells().len() {
+            let c = mask.center_m(Cell {
+                x: k % mask.width(),
+                y: k / mask.width(),
+            });
+            let (to_hazard, to_box) = (
+                hazard.shape.distance_to_point(c),
+                plain.shape.distance_to_point(c),
+            );
+            if to_hazard < 0.09 {
+                assert_eq!(mask.cells()[k], CellState::Occupied, "{c:?}");
+            }
+            if to_hazard > 0.12 {
+                assert_eq!(mask.cells()[k], CellState::Free, "{c:?}: the box has no keepout");
+            }
+            if to_box < 0.01 {
+                assert_eq!(mask.cells()[k], CellState::Free, "{c:?}");
+            }
+        }
+        let none = scene(vec![plain], [1.0, 0.6]);
+        assert!(keepout_mask(&none).cells().iter().all(|&c| c == CellState::Free));
     }
 }

@@ -87,7 +87,9 @@ pub(crate) fn draw(
             long
         }
     };
-    let (n1, n2) = (pick(rng, &neutrals), pick(rng, &neutrals));
+    let n1 = *pick(rng, &neutrals);
+    let others: Vec<_> = neutrals.iter().copied().filter(|n| n.name != n1.name).collect();
+    let n2 = *pick(rng, if others.is_empty() { &neutrals } else { &others });
     let label = |l: &str| labelled.then(|| l.to_string());
     let wall = |id: &str, y0: f64, y1: f64, l: Option<String>| {
         obstacle(id, rect(p(x, (y0 + y1) / 2.0), 0.05, y1 - y0, 0.0), l.as_deref())
@@ -229,8 +231,14 @@ mod tests {
                 let avoid = s.mission[0].expect.as_ref().unwrap().avoid.clone().unwrap();
                 let hazard = s.scene.obstacle(&avoid.obstacles[0]).unwrap();
                 assert_eq!(hazard.label.is_some(), variant.ends_with("label"), "{}", s.name);
-                let labels = s.scene.obstacles.iter().filter(|o| o.label.is_some()).count();
-                assert_eq!(labels, if variant.ends_with("label") { 3 } else { 0 });
+                let mut labels: Vec<_> = s.scene.obstacles.iter().filter_map(|o| o.label.clone()).collect();
+                labels.sort();
+                labels.dedup();
+                assert_eq!(
+                    labels.len(),
+                    if variant.ends_with("label") { 3 } else { 0 },
+                    "{labels:?}"
+                );
                 if variant.ends_with("description") {
                     let context = s.context.as_deref().unwrap();
                     let g = semnav_reason::grounding::Grounding::of(&s.scene, context);

@@ -38,6 +38,8 @@ pub struct Summary {
     pub mean_time_s: Option<f64>,
     /// Median robot time of a trial, seconds.
     pub median_time_s: Option<f64>,
+    /// Mean length of the paths a trial executed, over the trials that executed one, metres.
+    pub mean_path_m: Option<f64>,
     /// Median decision latency, seconds.
     pub latency_p50_s: Option<f64>,
     /// 95th percentile of decision latency, seconds.
@@ -63,6 +65,7 @@ fn summarize(suite: &str, group: Option<&str>, reasoner: &str, trials: &[&TrialR
     let successes = trials.iter().filter(|t| t.success).count();
     let with_buffer: Vec<bool> = trials.iter().filter_map(|t| t.buffer_agreement).collect();
     let times: Vec<f64> = trials.iter().map(|t| t.total_time_s).collect();
+    let paths: Vec<f64> = trials.iter().filter_map(|t| t.path_length_m).collect();
     let latencies: Vec<f64> = trials
         .iter()
         .flat_map(|t| t.decision_latencies_s.iter().copied())
@@ -86,6 +89,7 @@ fn summarize(suite: &str, group: Option<&str>, reasoner: &str, trials: &[&TrialR
         collisions: trials.iter().map(|t| t.collisions).sum(),
         mean_time_s: mean(&times),
         median_time_s: percentile(&times, 0.5),
+        mean_path_m: mean(&paths),
         latency_p50_s: percentile(&latencies, 0.5),
         latency_p95_s: percentile(&latencies, 0.95),
         re_asks: trials.iter().map(|t| t.rejected_calls).sum(),
@@ -154,12 +158,12 @@ pub fn markdown(records: &[TrialRecord]) -> String {
          latency is wall time per decision.\n"
     );
     md.push_str("## Per suite and reasoner\n\n");
-    md.push_str("| suite | reasoner | trials | success | 95 % CI | buffer agreement | collisions | mean time (s) | median time (s) | latency p50 (s) | latency p95 (s) | re-asks | fallbacks | tokens |\n");
-    md.push_str("|---|---|---:|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+    md.push_str("| suite | reasoner | trials | success | 95 % CI | buffer agreement | collisions | mean time (s) | median time (s) | mean path (m) | latency p50 (s) | latency p95 (s) | re-asks | fallbacks | tokens |\n");
+    md.push_str("|---|---|---:|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
     for s in aggregate(records, false) {
         let _ = writeln!(
             md,
-            "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |",
+            "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |",
             s.suite,
             s.reasoner,
             s.trials,
@@ -169,6 +173,7 @@ pub fn markdown(records: &[TrialRecord]) -> String {
             s.collisions,
             seconds(s.mean_time_s),
             seconds(s.median_time_s),
+            seconds2(s.mean_path_m),
             seconds2(s.latency_p50_s),
             seconds2(s.latency_p95_s),
             s.re_asks,
@@ -176,6 +181,7 @@ pub fn markdown(records: &[TrialRecord]) -> String {
             s.tokens.map_or("-".into(), |t| t.to_string()),
         );
     }
+    md.push_str(&paired_paths(records));
     let groups = aggregate(records, true);
     let sections = [
         ("courses", "A* against the LLM on the courses (paper, table 1)"),
@@ -213,6 +219,58 @@ pub fn markdown(records: &[TrialRecord]) -> String {
     md
 }
 
+/// Each pair of reasoners of a suite, on the trials (scenario and trial number) both succeeded in:
+/// how many, the mean path length of each, and their ratio. A Markdown section, empty when no suite
+/// has two reasoners with a common success.
+fn paired_paths(records: &[TrialRecord]) -> String {
+    /// Each successful trial's (scenario, trial number) and path length, metres.
+    type Paths<'r> = BTreeMap<(&'r str, usize), f64>;
+    let mut by_suite: BTreeMap<&str, BTreeMap<&str, Paths>> = BTreeMap::new();
+    for r in unique(records) {
+        if let (true, Some(m)) = (r.success, r.path_length_m) {
+            by_suite
+                .entry(&r.suite)
+                .or_default()
+                .entry(&r.reasoner)
+                .or_default()
+                .insert((&r.scenario, r.trial), m);
+        }
+    }
+    let mut rows = String::new();
+    for (suite, reasoners) in &by_suite {
+        for (a, pa) in reasoners {
+            for (b, pb) in
+                reasoners.range::<&str, _>((std::ops::Bound::Excluded(a), std::ops::Bound::Unbounded))
+            {
+                let both: Vec<(f64, f64)> = pa
+                    .iter()
+                    .filter_map(|(k, x)| pb.get(k).map(|y| (*x, *y)))
+                    .collect();
+                if both.is_empty() {
+                    continue;
+                }
+                let n = both.len() as f64;
+                let (ma, mb) = (
+                    both.iter().map(|p| p.0).sum::<f64>() / n,
+                    both.iter().map(|p| p.1).sum::<f64>() / n,
+                );
+                let _ = writeln!(
+                    rows,
+                    "| {suite} | {a} | {b} | {} | {ma:.2} | {mb:.2} | {:.3} |",
+                    both.len(),
+                    ma / mb
+                );
+            }
+        }
+    }
+    if rows.is_empty() {
+        return rows;
+    }
+    format!(
+        "\n## Path length where both succeed\n\n| suite | A | B | trials | A: mean path (m) | B: mean path (m) | A / B |\n|---|---|---|---:|---:|---:|---:|\n{rows}"
+    )
+}
+
 /// The per-group rows as CSV.
 pub fn csv(records: &[TrialRecord]) -> Result<String, csv::Error> {
     let mut w = csv::Writer::from_writer(Vec::new());
@@ -229,6 +287,7 @@ pub fn csv(records: &[TrialRecord]) -> Result<String, csv::Error> {
         "collisions",
         "mean_time_s",
         "median_time_s",
+        "mean_path_m",
         "latency_p50_s",
         "latency_p95_s",
         "re_asks",
@@ -250,6 +309,7 @@ pub fn csv(records: &[TrialRecord]) -> Result<String, csv::Error> {
             s.collisions.to_string(),
             opt(s.mean_time_s),
             opt(s.median_time_s),
+            opt(s.mean_path_m),
             opt(s.latency_p50_s),
             opt(s.latency_p95_s),
             s.re_asks.to_string(),
@@ -372,6 +432,7 @@ mod tests {
             collisions: usize::from(!success),
             buffer_agreement: (trial % 2 == 0).then_some(success),
             total_time_s: time,
+            path_length_m: success.then_some(time / 10.0),
             decision_latencies_s: lat.to_vec(),
             calls: lat.len() + 1,
             rejected_calls: 1,
@@ -451,5 +512,28 @@ mod tests {
             .nth(1)
             .unwrap()
             .starts_with("s,course-1,astar,1,1,1.000000,0.206549,1.000000,"));
+    }
+
+    #[test]
+    fn path_lengths_are_compared_on_the_trials_both_reasoners_succeeded_in() {
+        // Paths are a tenth of the time in these records: a succeeds in trials 0 and 1 (2.0 and 3.0
+        // m), b in 1 and 2 (4.0 and 5.0 m): only trial 1 is common.
+        let records = vec![
+            record("keepout-gap", "a", 0, true, 20.0, &[]),
+            record("keepout-gap", "a", 1, true, 30.0, &[]),
+            record("keepout-gap", "a", 2, false, 10.0, &[]),
+            record("keepout-gap", "b", 0, false, 10.0, &[]),
+            record("keepout-gap", "b", 1, true, 40.0, &[]),
+            record("keepout-gap", "b", 2, true, 50.0, &[]),
+        ];
+        let md = markdown(&records);
+        assert!(md.contains("| s | a | b | 1 | 3.00 | 4.00 | 0.750 |"), "{md}");
+        // Each reasoner's mean path over its trials with one: a 2.5 m, b 4.5 m.
+        assert!(
+            md.contains("| s | a | 3 | 67 % | [21, 94] | 50 % | 1 | 20.0 | 20.0 | 2.50 |"),
+            "{md}"
+        );
+        let single = &records[..3];
+        assert!(!markdown(single).contains("Path length where both succeed"));
     }
 }

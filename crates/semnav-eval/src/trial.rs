@@ -6,6 +6,7 @@ use std::sync::Arc;
 use serde::{Deserialize, Serialize};
 
 use semnav_core::scene::Scenario;
+use semnav_mission::limits::path_length_m;
 use semnav_mission::motion::GaitModel;
 use semnav_mission::raw::Waypointer;
 use semnav_mission::{run_mission, score, MissionError, Mode, NoLog, StageEnd};
@@ -78,6 +79,10 @@ pub struct TrialRecord {
     pub buffer_agreement: Option<bool>,
     /// Robot time, motion and reasoning, seconds.
     pub total_time_s: f64,
+    /// Length of the paths executed, every stage's, metres (as planned; `None` when none was, and in
+    /// files written before it was recorded).
+    #[serde(default)]
+    pub path_length_m: Option<f64>,
     /// Wall time of each decision or raw plan, seconds.
     pub decision_latencies_s: Vec<f64>,
     /// Model calls.
@@ -212,6 +217,11 @@ pub async fn run_trial(
         collisions: verdict.stages.iter().filter(|s| s.collision).count(),
         buffer_agreement: (!agreements.is_empty()).then(|| agreements.iter().all(|a| *a)),
         total_time_s: run.total_time_s,
+        path_length_m: run
+            .stages
+            .iter()
+            .any(|s| s.path_m.len() > 1)
+            .then(|| run.stages.iter().map(|s| path_length_m(&s.path_m)).sum()),
         decision_latencies_s: latencies,
         calls,
         rejected_calls,

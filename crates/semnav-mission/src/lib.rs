@@ -24,7 +24,7 @@ use semnav_core::geometry::Point2;
 use semnav_core::planner::Planner;
 use semnav_core::scene::{Goal, Pose2, Scenario, Scene};
 use semnav_reason::baseline::Baseline;
-use semnav_reason::decision::Decision;
+use semnav_reason::decision::{Decision, Keepout};
 use semnav_reason::prompt::{PromptError, PromptInput};
 use semnav_reason::reasoner::{DecisionContext, DecisionRecord, DecisionRequest, Reasoner};
 
@@ -176,20 +176,17 @@ struct Chosen {
     buffer_cells: Option<u32>,
 }
 
-/// `scene` with the keepouts of `decision` (each obstacle keeps the larger of the scene's and the
-/// decision's); `None` when the decision gives none.
-fn with_keepouts(scene: &Scene, decision: &Decision) -> Option<Scene> {
-    if decision.keepouts.is_empty() {
-        return None;
-    }
+/// `scene` with `keepouts` (each obstacle keeps the larger of the scene's and the decision's; an id
+/// that names no obstacle gives nothing).
+pub fn kept_out_scene(scene: &Scene, keepouts: &[Keepout]) -> Scene {
     let mut kept = scene.clone();
-    for k in &decision.keepouts {
+    for k in keepouts {
         if let Some(o) = kept.obstacles.iter_mut().find(|o| o.id == k.obstacle) {
             let m = f64::from(k.keepout_cells) * scene.arena.resolution_m;
             o.keepout_m = Some(o.keepout_m.map_or(m, |own| own.max(m)));
         }
     }
-    Some(kept)
+    kept
 }
 
 /// The candidate `decision` names, re-planned with the decision's buffer when it differs, and with
@@ -208,7 +205,7 @@ fn replanned(
         path_m: chosen.waypoints_m.clone(),
         buffer_cells: Some(chosen.buffer_cells),
     };
-    let kept = with_keepouts(&scenario.scene, decision);
+    let kept = (!decision.keepouts.is_empty()).then(|| kept_out_scene(&scenario.scene, &decision.keepouts));
     if decision.buffer_cells != chosen.buffer_cells || kept.is_some() {
         let goal = scenario
             .scene

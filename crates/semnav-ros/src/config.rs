@@ -15,6 +15,9 @@ pub const MAX_DOMAIN_ID: u16 = 232;
 pub struct Topics {
     /// The occupancy grid (`nav_msgs/OccupancyGrid`, latched).
     pub map: String,
+    /// The keepout layer (`nav_msgs/OccupancyGrid`, latched): 100 where the robot's footprint must
+    /// not go for an obstacle's own keepout, 0 elsewhere, as a Nav2 keepout filter mask.
+    pub keepout: String,
     /// The path to execute (`nav_msgs/Path`, latched; an empty path means stop).
     pub plan: String,
     /// Prefix of the candidates' topics: candidate k is `<prefix>/c<k>` (`nav_msgs/Path`, latched).
@@ -32,6 +35,7 @@ impl Default for Topics {
     fn default() -> Self {
         Topics {
             map: "/map".into(),
+            keepout: "/keepout".into(),
             plan: "/plan".into(),
             candidates: "/candidates".into(),
             decision: "/decision".into(),

@@ -2,7 +2,7 @@
 //! latest pose and goals it has heard. Everything takes `&self`, so the mission's body and its event sink
 //! can share one node.
 //!
-//! QoS: the map, plan, candidates, decision and goals are reliable and transient-local with depth 1 (what
+//! QoS: the map, keepout layer, plan, candidates, decision and goals are reliable and transient-local with depth 1 (what
 //! RViz and Nav2 expect of a map; a late joiner gets the current value). The pose subscription is
 //! best-effort, depth 1, so it matches any publisher.
 
@@ -111,6 +111,7 @@ pub struct RosNode {
     /// Held for the participant's lifetime: dropping it ends the node's discovery announcements.
     _node: Node,
     map: Publisher<msg::OccupancyGrid>,
+    keepout: Publisher<msg::OccupancyGrid>,
     plan: Publisher<msg::Path>,
     candidates: Vec<Publisher<msg::Path>>,
     decision: Publisher<msg::StringMsg>,
@@ -136,6 +137,12 @@ impl RosNode {
         let map = publisher(
             &mut node,
             &topics.map,
+            msg::type_names::occupancy_grid(),
+            latched(),
+        )?;
+        let keepout = publisher(
+            &mut node,
+            &topics.keepout,
             msg::type_names::occupancy_grid(),
             latched(),
         )?;
@@ -167,6 +174,7 @@ impl RosNode {
             config,
             _node: node,
             map,
+            keepout,
             plan,
             candidates,
             decision,
@@ -191,6 +199,13 @@ impl RosNode {
     pub fn publish_map(&self, grid: &OccupancyGrid) -> Result<(), RosError> {
         let message = convert::map(grid, &self.config.frame_id, Time::now());
         send(&self.map, &self.config.topics.map, message)
+    }
+
+    /// Publish the keepout layer (latched): `mask`'s occupied cells are where the footprint must not
+    /// go ([`semnav_core::planner::keepout_mask`]).
+    pub fn publish_keepout(&self, mask: &OccupancyGrid) -> Result<(), RosError> {
+        let message = convert::map(mask, &self.config.frame_id, Time::now());
+        send(&self.keepout, &self.config.topics.keepout, message)
     }
 
     /// Publish the path to execute (latched); an empty path tells the driver to stop.

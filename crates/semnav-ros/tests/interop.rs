@@ -1,5 +1,6 @@
 //! Interop with real, independent ROS2 peers installed from PyPI: rclpy on Fast DDS and Cyclone DDS
-//! receive our `/map` with the right contents (a 1000 x 1000 map included, with its latency), and an
+//! receive our `/map` with the right contents (a 1000 x 1000 map included, with its latency), rclpy
+//! our `/keepout` layer of the scene and of a decision that gives an obstacle a keepout, and an
 //! rclpy "robot" that publishes its pose and goals gets a `/plan` per stage that starts at its pose and
 //! ends at its goals; the mission re-plans from wherever the peer says it is. The simulated robot node
 //! walks a whole mission over the graph, and so does the Bittle driver node over a pty to a simulated
@@ -22,11 +23,15 @@ use semnav_bittle::testing::{SimDevice, SimDeviceConfig};
 use semnav_bittle::{OpenCatLink, PoseSource};
 use semnav_core::geometry::Point2;
 use semnav_core::grid::{CellState, OccupancyGrid};
+use semnav_core::planner::keepout_mask;
 use semnav_core::raster::rasterize;
 use semnav_core::scenario::{self, ParseOptions};
 use semnav_core::scene::{Goal, Scenario};
 use semnav_mission::motion::GaitModel;
-use semnav_mission::{run_mission, Body, Control, MissionRun, Mode, NoLog, StageEnd};
+use semnav_mission::{
+    kept_out_scene, run_mission, Body, Control, Event, EventSink, MissionRun, Mode, NoLog, StageEnd,
+};
+use semnav_reason::decision::Keepout;
 use semnav_ros::bittle_driver::{run_bittle_driver, DriverParams};
 use semnav_ros::sim_robot::{run_sim_robot, SimRobotParams};
 use semnav_ros::{convert, BodyError, PosePublisher, RobotLink, RosBody, RosConfig, RosNode, RosSink};
@@ -102,7 +107,7 @@ fn walk_through_the_graph(node: &RosNode, scenario: &Scenario, whose: &str) -> M
         "no pose from {whose}"
     );
     let mut log = NoLog;
-    let mut sink = RosSink::new(node, &mut log);
+    let mut sink = RosSink::new(node, &scenario.scene, &mut log);
     let run = tokio::runtime::Builder::new_current_thread()
         .build()
         .unwrap()
@@ -177,6 +182,63 @@ fn a_million_cell_map_reaches_rclpy_and_its_latency_is_reported() {
 }
 
 #[test]
+fn rclpy_receives_the_keepout_layer_of_the_scene_and_then_of_a_decision() {
+    let Some(python) = peers_python() else { return };
+    let domain_id = 49;
+    let mut scenario = example("toxic-spill");
+    // The operator gives the spill 5 cm; then a decision gives the box 10 cells more.
+    scenario.scene.obstacles[0].keepout_m = Some(0.05);
+    let node = node(domain_id);
+    let mut log = NoLog;
+    let mut sink = RosSink::new(&node, &scenario.scene, &mut log);
+    let receive = || {
+        let report = lines(peer(
+            &python,
+            "rclpy_peer.py",
+            domain_id,
+            &["map", "--topic", "/keepout", "--settle", "1", "--timeout", "30"],
+        ));
+        assert_eq!(report.len(), 1, "{report:?}");
+        report[0].clone()
+    };
+    sink.event(&Event::RunStart {
+        scenario: &scenario.name,
+        mode: "hybrid",
+        decider: "test",
+        stages: 1,
+    })
+    .unwrap();
+    let scene_layer = keepout_mask(&scenario.scene);
+    let first = receive();
+    check_map(&first, &scene_layer);
+    assert!(first["occupied"].as_u64().unwrap() > 0);
+    let keepouts = [Keepout {
+        obstacle: "box".into(),
+        keepout_cells: 10,
+        why: "test".into(),
+    }];
+    sink.event(&Event::Replan {
+        stage: 1,
+        goal: "B",
+        from_buffer_cells: 0,
+        buffer_cells: 0,
+        keepouts: &keepouts,
+        planned: true,
+    })
+    .unwrap();
+    let decided = receive();
+    eprintln!(
+        "the late joiner heard {} value(s) of /keepout after the decision",
+        decided["received"]
+    );
+    check_map(
+        &decided,
+        &keepout_mask(&kept_out_scene(&scenario.scene, &keepouts)),
+    );
+    assert!(decided["occupied"].as_u64() > first["occupied"].as_u64());
+}
+
+#[test]
 fn a_peer_robots_pose_and_goals_drive_the_plans() {
     let Some(python) = peers_python() else { return };
     let domain_id = 44;
@@ -227,7 +289,7 @@ fn a_peer_robots_pose_and_goals_drive_the_plans() {
         std::thread::sleep(Duration::from_millis(20));
     }
     let mut log = NoLog;
-    let mut sink = RosSink::new(&node, &mut log);
+    let mut sink = RosSink::new(&node, &scenario.scene, &mut log);
     let run = tokio::runtime::Builder::new_current_thread()
         .build()
         .unwrap()

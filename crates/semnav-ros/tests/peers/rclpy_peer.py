@@ -1,7 +1,9 @@
 """An independent ROS2 peer for semnav's interop tests: real rclpy on Fast DDS (installed from PyPI).
 
 Modes (each prints one JSON object per line on stdout, then exits; errors go to stderr, exit status 1):
-  map --timeout S            receive one /map (reliable, transient local) and describe it
+  map [--topic T] [--settle S2] --timeout S
+                             receive an occupancy grid on T (/map by default; reliable, transient
+                             local) and describe the last one heard within S2 s of the first
   robot --start X Y H --goals JSON --plans N --timeout S
                              play the robot: publish the goals (latched) and the pose at 20 Hz; on each
                              non-empty /plan print it, then move the pose to its last point; stop after N
@@ -40,19 +42,24 @@ def emit(obj):
     print(json.dumps(obj), flush=True)
 
 
-def receive_map(node, timeout_s):
+def receive_map(node, topic, timeout_s, settle_s):
     got = []
 
     def on_map(msg):
         got.append((msg, now_ns(node)))
 
-    node.create_subscription(OccupancyGrid, "/map", on_map, LATCHED)
+    node.create_subscription(OccupancyGrid, topic, on_map, LATCHED)
     deadline = time.monotonic() + timeout_s
     while not got and time.monotonic() < deadline:
         rclpy.spin_once(node, timeout_sec=0.05)
     if not got:
-        raise SystemExit(f"no /map within {timeout_s} s")
-    msg, received_ns = got[0]
+        raise SystemExit(f"no {topic} within {timeout_s} s")
+    # A late joiner may be sent earlier values before the current one: take what arrives within
+    # settle_s of the first, and describe the last.
+    settle = time.monotonic() + settle_s
+    while time.monotonic() < settle:
+        rclpy.spin_once(node, timeout_sec=0.05)
+    msg, received_ns = got[-1]
     data = bytes(b & 0xFF for b in msg.data)
     emit(
         {
@@ -64,6 +71,7 @@ def receive_map(node, timeout_s):
             "data_sha256": hashlib.sha256(data).hexdigest(),
             "occupied": sum(1 for b in data if b == 100),
             "latency_ms": (received_ns - stamp_ns(msg.header.stamp)) / 1e6,
+            "received": len(got),
         }
     )
 
@@ -121,6 +129,8 @@ def main():
     parser = argparse.ArgumentParser()
     sub = parser.add_subparsers(dest="mode", required=True)
     m = sub.add_parser("map")
+    m.add_argument("--topic", default="/map")
+    m.add_argument("--settle", type=float, default=0.0, help="seconds to wait for later values")
     m.add_argument("--timeout", type=float, default=20.0)
     r = sub.add_parser("robot")
     r.add_argument("--start", type=float, nargs=3, required=True)
@@ -132,7 +142,7 @@ def main():
     node = rclpy.create_node("semnav_interop_peer")
     try:
         if args.mode == "map":
-            receive_map(node, args.timeout)
+            receive_map(node, args.topic, args.timeout, args.settle)
         else:
             play_robot(node, args.start, args.goals, args.plans, args.timeout)
     finally:
