@@ -12,11 +12,14 @@ use semnav_core::candidates::CandidateSet;
 use semnav_core::descriptor::format_length;
 use semnav_core::planner::Planner;
 use semnav_core::scenario::{self, ParseOptions};
-use semnav_core::scene::Scenario;
+use semnav_core::scene::{Scenario, Scene};
 use semnav_mission::log::{Event, EventSink};
 use semnav_mission::motion::GaitModel;
 use semnav_mission::raw::Waypointer;
-use semnav_mission::{run_mission, score, Body, JsonLines, MissionRun, Mode, RunSummary, StageEnd};
+use semnav_mission::{
+    kept_out_scene, run_mission, score, Body, JsonLines, MissionRun, Mode, RunSummary, StageEnd,
+};
+use semnav_reason::decision::{Decision, Keepout};
 use semnav_reason::reasoner::Reasoner;
 use semnav_sim::{FollowParams, MotionNoise, SimBittle, SimBody};
 use semnav_viz::{render_run, save_png, RenderOptions, StageTrace};
@@ -246,6 +249,33 @@ fn describe_end(end: &StageEnd) -> String {
     }
 }
 
+/// " with keepout 0.20 m on o2" for a decision that gives obstacles a keepout of their own.
+fn kept_out(d: &Decision, scene: &Scene) -> String {
+    if d.keepouts.is_empty() {
+        return String::new();
+    }
+    let each: Vec<String> = d
+        .keepouts
+        .iter()
+        .map(|k| {
+            let m = f64::from(k.keepout_cells) * scene.arena.resolution_m;
+            format!("{} on {}", format_length(m), shown_line(&k.obstacle))
+        })
+        .collect();
+    format!(" with keepout {}", each.join(", "))
+}
+
+/// The keepouts of the decisions whose re-planned paths were executed.
+fn executed_keepouts(mission: &MissionRun) -> Vec<Keepout> {
+    mission
+        .stages
+        .iter()
+        .filter(|st| st.replanned)
+        .filter_map(|st| st.record.as_ref()?.decision.as_ref())
+        .flat_map(|d| d.keepouts.iter().cloned())
+        .collect()
+}
+
 fn print(s: &Scenario, mission: &MissionRun, summary: &RunSummary, args: &MissionArgs, on: &str) {
     println!(
         "{} in {} mode with {} on {on}",
@@ -257,9 +287,10 @@ fn print(s: &Scenario, mission: &MissionRun, summary: &RunSummary, args: &Missio
         let decided = match (&stage.record, &stage.raw) {
             (Some(r), _) => match &r.decision {
                 Some(d) => format!(
-                    "chose candidate {} at buffer {} in {:.2} s{}{}",
+                    "chose candidate {} at buffer {}{} in {:.2} s{}{}",
                     d.candidate,
                     d.buffer_cells,
+                    kept_out(d, &s.scene),
                     r.latency_s,
                     r.model
                         .as_ref()
@@ -325,7 +356,9 @@ fn picture(
     summary: &RunSummary,
     path: &std::path::Path,
 ) -> anyhow::Result<()> {
-    let planner = Planner::new(&s.scene);
+    // The picture shows the keepouts the executed paths kept, the scenario's and the decisions'.
+    let scene = kept_out_scene(&s.scene, &executed_keepouts(mission));
+    let planner = Planner::new(&scene);
     let stages: Vec<StageTrace<'_>> = mission
         .stages
         .iter()
@@ -354,7 +387,7 @@ fn picture(
         if summary.success { "success" } else { "failure" },
         mission.total_time_s
     );
-    let pixmap = render_run(&s.scene, &planner, &stages, &verdict, &options)?;
+    let pixmap = render_run(&scene, &planner, &stages, &verdict, &options)?;
     save_png(&pixmap, path)?;
     Ok(())
 }
