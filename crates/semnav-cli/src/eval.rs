@@ -38,7 +38,8 @@ pub struct EvalArgs {
     /// all, paper (the paper's protocol: 5 trials per course, 10 per semantic family, 10 sequential);
     /// the concept benchmark's families of one half of its catalogue, hazard-dev, resource-dev,
     /// place-dev, mixed-dev, buffer-dev (and -test), concepts-dev and concepts-test (the first four of
-    /// each half); or directories of scenario files whose stages all have `expect`.
+    /// each half); keepout-dev and keepout-test (a hazard that wants 20 cm on a way a 20-cell buffer
+    /// closes or lengthens); or directories of scenario files whose stages all have `expect`.
     suites: Vec<String>,
     /// Who is evaluated (repeat for several): `astar` (the planner alone), or any of `semnav run`'s
     /// reasoners but `replay`. Default: `semnav run`'s; `paper` adds `astar` for the courses.

@@ -19,7 +19,7 @@
 //!   concept catalogue ([`crate::concept_scenes`]).
 //! - `keepout-dev`, `keepout-test`: a hazard from one half of the catalogue that wants 20 cm, on a way
 //!   between harmless obstacles that a 20-cell buffer closes or makes long
-//!   ([`crate::keepout_scenes`]; a 1.6 x 1 m arena, buffers 0 and 20).
+//!   ([`crate::keepout_scenes`]; a 1.8 m x 1.4 m arena and buffers 0 and 20, not the above).
 
 use semnav_core::candidates::{plan_candidates, CandidateSet};
 use semnav_core::geometry::{Point2, Shape};

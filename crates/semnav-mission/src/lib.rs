@@ -1,8 +1,8 @@
 //! semnav-mission: one generic loop for every mission, no state machine.
 //!
 //! For each stage: take the robot's pose, plan the candidates to the goals not reached yet, get a path
-//! by the run's [`Mode`] (the planner alone, a reasoner's choice re-planned with its buffer, or a
-//! model's own waypoints), check it with the footprint against the real shapes, execute it on the
+//! by the run's [`Mode`] (the planner alone, a reasoner's choice re-planned with its buffer and the
+//! keepouts it gives obstacles, or a model's own waypoints), check it with the footprint against the real shapes, execute it on the
 //! [`Body`], and go on from where the robot actually stopped. A stage that cannot be completed ends the
 //! mission with a typed [`StageEnd`]. Every step is an [`Event`] for the run log. Scoring against a
 //! scenario's `expect` is separate ([`score`]) and never visible to the reasoner. Each stage's path

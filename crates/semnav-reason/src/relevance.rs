@@ -33,7 +33,6 @@ use std::time::Instant;
 use async_trait::async_trait;
 
 use semnav_core::candidates::{Candidate, CandidateSet};
-
 use semnav_core::scene::Scene;
 
 use crate::decision::{Decision, Keepout};
