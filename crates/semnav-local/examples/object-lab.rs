@@ -62,6 +62,13 @@ fn relevance_wordings() -> Vec<(&'static str, RelevanceWording)> {
         ),
         ("relevance-split", split),
         ("relevance-grounded", chosen),
+        (
+            "relevance-restated",
+            RelevanceWording {
+                restates_context: true,
+                ..chosen
+            },
+        ),
     ]
 }
 

@@ -11,11 +11,17 @@
 //! measurements are in `docs/reasoning.md`). A sentence counts only when its reference picks out
 //! exactly one thing of the scene and that thing has no label of its own; every other sentence is
 //! left to the model, in the context as it was.
+//!
+//! The context can also be restated as if the things had carried their labels ([`Grounding::restated`]):
+//! each sentence read whole (one clause) that names an obstacle becomes "There is a hornet nest
+//! here.", as a labelled scene's context says, and one that names a goal is left out (a labelled
+//! goal's name is in its own question). Then no question leans on which place the context named
+//! first.
 
 use semnav_core::geometry::Point2;
 use semnav_core::scene::{Obstacle, Scene};
 
-use crate::things::{outline_words, row_and_column};
+use crate::things::{article, outline_words, row_and_column};
 
 /// The names the context gives to the scene's unlabelled obstacles and goals.
 #[derive(Debug, Clone, Default, PartialEq, Eq)]
@@ -24,34 +30,65 @@ pub struct Grounding {
     pub obstacles: Vec<(String, String)>,
     /// (goal id, name) for each unlabelled goal a sentence names.
     pub goals: Vec<(String, String)>,
+    /// The context's sentences, each one read whole restated (empty: none was).
+    restated: Vec<String>,
 }
 
 impl Grounding {
     /// What `context` names in `scene`.
     pub fn of(scene: &Scene, context: &str) -> Grounding {
         let mut out = Grounding::default();
-        for sentence in sentences(context) {
+        let mut pieces = Vec::new();
+        let mut restated_any = false;
+        for (sentence, whole) in sentences(context) {
             let words = words(sentence);
-            let Some((target, name)) = read(scene, &words) else {
-                continue;
-            };
-            match target {
-                Target::Obstacle(o) if scene.obstacles[o].label.is_none() => {
-                    let id = &scene.obstacles[o].id;
-                    if out.obstacle(id).is_none() {
-                        out.obstacles.push((id.clone(), name));
-                    }
+            let named = read(scene, &words).and_then(|(target, name)| out.name(scene, target, name));
+            // A sentence of more than one clause says more than the name: it stays as it was.
+            let one_clause = !sentence.contains([',', ':', '(']) && !sentence.contains(" - ");
+            match named {
+                Some(restatement) if one_clause => {
+                    restated_any = true;
+                    pieces.extend(restatement);
                 }
-                Target::Goal(g) if scene.goals[g].label.is_none() => {
-                    let id = &scene.goals[g].id;
-                    if out.goal(id).is_none() {
-                        out.goals.push((id.clone(), name));
-                    }
-                }
-                Target::Obstacle(_) | Target::Goal(_) => {}
+                _ => pieces.push(whole.to_string()),
             }
         }
+        if restated_any {
+            out.restated = pieces;
+        }
         out
+    }
+
+    /// Record `name` for `target` if it has no label and no name yet: how the sentence that named it
+    /// is restated (`Some(None)`: left out).
+    fn name(&mut self, scene: &Scene, target: Target, name: String) -> Option<Option<String>> {
+        match target {
+            Target::Obstacle(o) if scene.obstacles[o].label.is_none() => {
+                let id = &scene.obstacles[o].id;
+                if self.obstacle(id).is_some() {
+                    return None;
+                }
+                let restated = format!("There is {} {name} here.", article(&name));
+                self.obstacles.push((id.clone(), name));
+                Some(Some(restated))
+            }
+            Target::Goal(g) if scene.goals[g].label.is_none() => {
+                let id = &scene.goals[g].id;
+                if self.goal(id).is_some() {
+                    return None;
+                }
+                self.goals.push((id.clone(), name));
+                Some(None)
+            }
+            Target::Obstacle(_) | Target::Goal(_) => None,
+        }
+    }
+
+    /// The context as it would read had the named things carried their names as labels: each
+    /// one-clause sentence that named an obstacle restated, "There is a hornet nest here.", each that
+    /// named a goal left out, the rest as it was. `None` when no sentence was restated.
+    pub fn restated(&self) -> Option<String> {
+        (!self.restated.is_empty()).then(|| self.restated.join(" "))
     }
 
     /// The name the context gives obstacle `id`.
@@ -88,8 +125,8 @@ enum Target {
 }
 
 /// The context's sentences (split after `.`, `!`, `?` or `;` followed by a space or the end, so
-/// "0.5 m" stays whole).
-fn sentences(context: &str) -> Vec<&str> {
+/// "0.5 m" stays whole): each without its end mark, and whole.
+fn sentences(context: &str) -> Vec<(&str, &str)> {
     let mut out = Vec::new();
     let mut start = 0;
     let bytes = context.as_bytes();
@@ -97,12 +134,12 @@ fn sentences(context: &str) -> Vec<&str> {
         let ends =
             matches!(b, b'.' | b'!' | b'?' | b';') && bytes.get(i + 1).is_none_or(u8::is_ascii_whitespace);
         if ends {
-            out.push(context[start..i].trim());
+            out.push((context[start..i].trim(), context[start..=i].trim()));
             start = i + 1;
         }
     }
-    out.push(context[start..].trim());
-    out.retain(|s| !s.is_empty());
+    out.push((context[start..].trim(), context[start..].trim()));
+    out.retain(|(s, _)| !s.is_empty());
     out
 }
 
@@ -543,15 +580,32 @@ mission:
 
     #[test]
     fn sentences_split_at_their_ends_not_inside_numbers() {
+        let split = sentences("Keep 0.5 m away. Go! Why? Now; then");
         assert_eq!(
-            sentences("Keep 0.5 m away. Go! Why? Now; then"),
+            split.iter().map(|s| s.0).collect::<Vec<_>>(),
             ["Keep 0.5 m away", "Go", "Why", "Now", "then"]
         );
+        assert_eq!(split[1].1, "Go!");
         let g = Grounding::of(&scene(), "The round obstacle is a candle. Goal B is the kitchen.");
         assert_eq!(
             g.summary().unwrap(),
             "the context names obstacle o1 the candle, goal B the kitchen"
         );
         assert_eq!(Grounding::default().summary(), None);
+    }
+
+    #[test]
+    fn the_context_is_restated_as_if_the_named_things_were_labelled() {
+        let g = Grounding::of(
+            &scene(),
+            "The round obstacle is a candle. Candles are hot! Goal B is the kitchen. The square \
+             obstacle is a box, probably empty.",
+        );
+        // The candle's sentence restated, the kitchen's left out, the two-clause one kept.
+        assert_eq!(
+            g.restated().unwrap(),
+            "There is a candle here. Candles are hot! The square obstacle is a box, probably empty."
+        );
+        assert_eq!(Grounding::of(&scene(), "Candles are hot.").restated(), None);
     }
 }

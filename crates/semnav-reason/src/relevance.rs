@@ -18,7 +18,8 @@
 //! first given that name, read without a model ([`crate::grounding`]), and asked about by it.
 //!
 //! Then the best goal is the most relevant one when the mission sends the robot somewhere, the least
-//! relevant one when it says to keep away. The decision is the best goal's tightest candidate, widened
+//! relevant one when it says to keep away (the keep-away question's yes log-odds above
+//! [`RelevanceWording::keeps_away_above`]: a place's mission often leans a little to yes). The decision is the best goal's tightest candidate, widened
 //! when the buffer question ([`crate::yesno`]'s) says the mission asks for distance; its confidence is
 //! the margin to the runner-up through a logistic fitted on development scenarios ([`CALIBRATION`]).
 //!
@@ -46,10 +47,10 @@ use crate::things::{article, LabelledWords};
 use crate::yesno::{ask_in_batches, buffer_question, buffered, wider, FirstTokenScorer};
 
 /// The margin's calibration, fitted on the concept benchmark's development half with the default
-/// model and wording (`scripts/concept-lab --margins`, `docs/reasoning.md`).
+/// model and wording (`scripts/concept-lab --relevance DIR --fit`, `docs/reasoning.md`).
 pub const CALIBRATION: MarginCalibration = MarginCalibration {
-    intercept: 0.207,
-    slope: 2.403,
+    intercept: -0.132,
+    slope: 4.202,
 };
 
 /// The relevance (yes log-odds over the blank obstacle's) above which an obstacle the mission says to
@@ -72,9 +73,15 @@ pub struct RelevanceWording {
     pub speaks_of_goal: &'static str,
     /// The question on the mission alone, whose yes means it says to keep away from something.
     pub keeps_away: &'static str,
+    /// The yes log-odds of `keeps_away` above which the least spoken-of goal wins (at or below it,
+    /// the most spoken-of one).
+    pub keeps_away_above: f64,
     /// Name the unlabelled obstacles and goals a context sentence picks out by outline or place
     /// ([`crate::grounding`]), and ask about them under that name.
     pub grounds_context: bool,
+    /// With `grounds_context`, ask with the context restated as if those things were labelled
+    /// ([`Grounding::restated`]).
+    pub restates_context: bool,
 }
 
 impl RelevanceWording {
@@ -89,7 +96,9 @@ impl RelevanceWording {
         speaks_of_labelled: "Does the mission speak of {it}, in any words?",
         speaks_of_goal: "Does the mission speak of {it}, in any words?",
         keeps_away: "Does the mission tell the robot to stay away from something?",
+        keeps_away_above: 0.15,
         grounds_context: true,
+        restates_context: false,
     };
 }
 
@@ -239,11 +248,14 @@ struct Judgement {
     why: Vec<Vec<String>>,
     /// The log-odds that the mission says to keep away.
     away_log_odds: f64,
+    /// Above which they say it does.
+    away_above: f64,
 }
 
 impl Judgement {
-    /// From each question's yes log-odds (`odds[k]` for `asked[k]`).
-    fn of(subjects: &[Subject], asked: &[Question], odds: &[f64], goals: usize) -> Self {
+    /// From each question's yes log-odds (`odds[k]` for `asked[k]`); the mission says to keep away
+    /// when its log-odds are above `away_above`.
+    fn of(subjects: &[Subject], asked: &[Question], odds: &[f64], goals: usize, away_above: f64) -> Self {
         let answer = |q: Question| asked.iter().position(|a| *a == q).map(|k| odds[k]);
         // The calibration of each kind of subject: the blank subject's log-odds.
         let blank = |kind| {
@@ -257,6 +269,7 @@ impl Judgement {
             relevance: vec![0.0; goals],
             why: vec![Vec::new(); goals],
             away_log_odds: answer(Question::KeepsAway).unwrap_or(0.0),
+            away_above,
         };
         for (q, o) in asked.iter().zip(odds) {
             match *q {
@@ -276,7 +289,7 @@ impl Judgement {
 
     /// Whether the mission says to keep away from something.
     fn away(&self) -> bool {
-        self.away_log_odds > 0.0
+        self.away_log_odds > self.away_above
     }
 
     /// Each goal's score: minus its relevance when the mission says to keep away, else its
@@ -303,6 +316,12 @@ impl Reasoner for RelevanceReasoner {
             Some(knows) if self.wording.grounds_context => Grounding::of(request.input.scene, knows),
             _ => Grounding::default(),
         };
+        let restated = if self.wording.restates_context {
+            grounding.restated()
+        } else {
+            None
+        };
+        let context = restated.as_deref().or(context);
         let things = if goals.len() > 1 {
             let mut things = subjects(request.input.scene, &goals, self.wording.labelled, &grounding);
             things.extend(groups(&things, &goals));
@@ -376,7 +395,7 @@ impl Reasoner for RelevanceReasoner {
                 .iter()
                 .position(|q| *q == Question::Buffer)
                 .map(|k| answers[k]);
-            let judgement = Judgement::of(&all, &asked, answers, goals.len());
+            let judgement = Judgement::of(&all, &asked, answers, goals.len(), self.wording.keeps_away_above);
             let (best, margin, mut why) = choose(&goals, &judgement);
             if let Some(named) = grounding.summary() {
                 why = format!("{named}; {why}");
@@ -483,7 +502,7 @@ mod tests {
         for away in [false, true] {
             let sign = if away { 1.0 } else { -1.0 };
             let answers = [2.0, 0.2, 0.3, sign * 0.4];
-            let j = Judgement::of(&subjects, &asked, &answers, 2);
+            let j = Judgement::of(&subjects, &asked, &answers, 2, 0.15);
             assert!(
                 (j.relevance[0] - 1.7).abs() < 1e-9 && (j.relevance[1] + 0.1).abs() < 1e-9,
                 "{j:?}"
