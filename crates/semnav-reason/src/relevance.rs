@@ -511,5 +511,9 @@ mod tests {
             let s = j.scores();
             assert_eq!(s[0] > s[1], !away, "{j:?}");
         }
+        // A keep-away answer that leans only a little to yes (0.1, at most the threshold) still
+        // sends the robot to what the mission speaks of.
+        let j = Judgement::of(&subjects, &asked, &[2.0, 0.2, 0.3, 0.1], 2, 0.15);
+        assert!(!j.away() && j.scores()[0] > j.scores()[1], "{j:?}");
     }
 }
