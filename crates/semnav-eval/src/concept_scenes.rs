@@ -128,7 +128,7 @@ fn capitalized(text: &str) -> String {
 }
 
 /// An object of `outline` centred at `at`: a disc, a square or a long thin strip standing upright.
-fn object_shape(rng: &mut SeededRng, outline: Outline, at: Point2) -> Shape {
+pub(crate) fn object_shape(rng: &mut SeededRng, outline: Outline, at: Point2) -> Shape {
     match outline {
         Outline::Round => disc(at, uniform(rng, 0.035, 0.045)),
         Outline::Compact => {

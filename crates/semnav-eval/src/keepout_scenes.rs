@@ -25,11 +25,9 @@ use semnav_core::planner::Planner;
 use semnav_core::rng::SeededRng;
 use semnav_core::scene::{Avoid, Expect, Scenario, Scene};
 
-use crate::concept_scenes::{about, pick};
+use crate::concept_scenes::{about, object_shape, pick};
 use crate::concepts::{Catalogue, Kind, Outline, Split};
-use crate::generate::{
-    check, disc, expect, goal, obstacle, p, rect, sample, scenario, stage, uniform, RADIUS_M,
-};
+use crate::generate::{check, expect, goal, obstacle, p, rect, sample, scenario, stage, uniform, RADIUS_M};
 
 /// The arena, metres.
 const SIZE_M: [f64; 2] = [1.8, 1.4];
@@ -44,17 +42,6 @@ const NOISE_ROOM_M: f64 = 0.03;
 
 /// The keepout family's variants, in turn.
 pub const VARIANTS: [&str; 4] = ["gap-label", "gap-description", "open-label", "open-description"];
-
-/// The hazard: round or square (the harmless obstacles are long, so "the round obstacle" names it).
-fn hazard_shape(rng: &mut SeededRng, outline: Outline, at: Point2) -> Shape {
-    match outline {
-        Outline::Round => disc(at, uniform(rng, 0.035, 0.045)),
-        _ => {
-            let side = uniform(rng, 0.07, 0.09);
-            rect(at, side, side, uniform(rng, -0.3, 0.3))
-        }
-    }
-}
 
 /// A scene of the keepout family, `variant` one of [`VARIANTS`], from `split`.
 pub(crate) fn draw(
@@ -100,6 +87,7 @@ pub(crate) fn draw(
         .filter(|c| c.shape != Some(Outline::Long))
         .collect();
     let h = *pick(rng, &hazards);
+    // Round or square: the harmless obstacles are long, so "the round obstacle" names the hazard.
     let outline = h.shape.unwrap_or(Outline::Compact);
     // The hazard beside the way from the crossing to the goal, 6-11 cm off its line.
     let along = uniform(rng, 0.45, 0.55);
@@ -117,7 +105,7 @@ pub(crate) fn draw(
     }
     let hazard = obstacle(
         ids[0],
-        hazard_shape(rng, outline, hazard_at),
+        object_shape(rng, outline, hazard_at),
         labelled.then_some(h.label.as_str()),
     );
     let mut obstacles = vec![
