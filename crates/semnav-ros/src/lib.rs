@@ -1,7 +1,8 @@
 //! semnav-ros: semnav as a ROS2 (Humble) graph on `ros2-client`, with no ROS installation.
 //!
-//! The semnav node publishes the occupancy grid on `/map`, the candidates as `nav_msgs/Path` topics, the
-//! chosen `/plan` and each decision as JSON; it listens to the robot's pose (`geometry_msgs/PoseStamped`)
+//! The semnav node publishes the occupancy grid on `/map`, the obstacles' keepout zones on `/keepout`
+//! (a Nav2 keepout filter mask), the candidates as `nav_msgs/Path` topics, the chosen `/plan` and each
+//! decision as JSON; it listens to the robot's pose (`geometry_msgs/PoseStamped`)
 //! and to goals, so an external perception or localisation stack can replace ours. [`RosBody`] makes the
 //! graph a body of the mission loop: executing a path publishes it and follows the robot through the pose
 //! topic until it arrives. Message types are declared by hand in [`msg`]; parameters come from the

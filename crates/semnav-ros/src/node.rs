@@ -2,9 +2,10 @@
 //! latest pose and goals it has heard. Everything takes `&self`, so the mission's body and its event sink
 //! can share one node.
 //!
-//! QoS: the map, keepout layer, plan, candidates, decision and goals are reliable and transient-local with depth 1 (what
-//! RViz and Nav2 expect of a map; a late joiner gets the current value). The pose subscription is
-//! best-effort, depth 1, so it matches any publisher.
+//! QoS: the map, keepout layer, plan, candidates, decision and goals are reliable and transient-local
+//! with depth 1 (what RViz and Nav2 expect of a map; a late joiner gets the current value, after an
+//! earlier one the writer may still send). The pose subscription is best-effort, depth 1, so it
+//! matches any publisher.
 
 use std::sync::Mutex;
 use std::time::Instant;
