@@ -24,7 +24,7 @@ use semnav_core::collision::{footprint_hit, Hit};
 use semnav_core::geometry::Point2;
 use semnav_core::metrics::length_m;
 use semnav_core::scene::{Pose2, Scene};
-use semnav_mission::motion::{track_point, Command, GaitModel, SteerParams};
+use semnav_mission::motion::{track_point, CollisionMonitor, Command, GaitModel, SteerParams};
 use semnav_mission::{Body, Control, Execution, TrackPoint};
 
 use crate::driver::{DriveStep, PathDriver};
@@ -51,7 +51,13 @@ pub struct BittleConfig {
     pub timeout_s: f64,
     /// Keep a track point every this many seconds of measurements.
     pub sample_every_s: f64,
+    /// Check each command before it is sent with the collision monitor, over a control period plus
+    /// the age of the pose it steers by, and stop short of a touch.
+    pub monitor: bool,
 }
+
+/// The monitor's prediction covers the gait's speed this many times over.
+const MONITOR_SPEED_MARGIN: f64 = 1.5;
 
 impl Default for BittleConfig {
     fn default() -> Self {
@@ -62,6 +68,7 @@ impl Default for BittleConfig {
             pose_stale_after_s: 0.5,
             timeout_s: 120.0,
             sample_every_s: 0.2,
+            monitor: true,
         }
     }
 }
@@ -85,6 +92,8 @@ enum End {
     Reached,
     Stopped(StopReason),
     Collision(Hit),
+    /// The collision monitor stopped the robot short of this.
+    Blocked(Hit),
     Timeout,
 }
 
@@ -295,10 +304,32 @@ impl<S: PoseSource> BittleBody<S> {
                 self.link.command(Command::Stop)?;
                 return Ok(End::Timeout);
             }
+            if let Some(hit) = self.monitor_blocks(scene, latest, command, now) {
+                warn!(port = %self.link.port_name(), %hit, "the next command would touch: stopping the robot");
+                self.link.command(Command::Stop)?;
+                return Ok(End::Blocked(hit));
+            }
             self.link.command(command)?;
             self.link.poll()?;
             std::thread::sleep(period.saturating_sub(now.elapsed()));
         }
+    }
+
+    /// What `command` would touch, by the collision monitor, from the pose `latest` measured (over a
+    /// control period plus that pose's age at `now`); `None` with the monitor off or no pose yet.
+    fn monitor_blocks(
+        &self,
+        scene: &Scene,
+        latest: Option<StampedPose>,
+        command: Command,
+        now: Instant,
+    ) -> Option<Hit> {
+        let p = latest.filter(|_| self.config.monitor)?;
+        let monitor = CollisionMonitor {
+            horizon_s: self.config.control_period_s + now.saturating_duration_since(p.measured_at).as_secs_f64(),
+            speed_margin: MONITOR_SPEED_MARGIN,
+        };
+        monitor.blocks(scene, &self.config.gait, p.pose, command)
     }
 
     /// Body time of `at`, seconds.
@@ -324,8 +355,12 @@ impl Run {
         Execution {
             reached: matches!(end, End::Reached),
             stopped: matches!(end, End::Stopped(_)),
-            collision: match end {
-                End::Collision(hit) => Some(hit),
+            collision: match &end {
+                End::Collision(hit) => Some(hit.clone()),
+                _ => None,
+            },
+            blocked: match end {
+                End::Blocked(hit) => Some(hit),
                 _ => None,
             },
             track: self.track,

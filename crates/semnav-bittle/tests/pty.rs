@@ -64,6 +64,7 @@ fn config() -> BittleConfig {
         pose_stale_after_s: STALE_AFTER_S,
         timeout_s: 10.0,
         sample_every_s: 0.05,
+        monitor: false,
     }
 }
 
@@ -73,6 +74,16 @@ fn setup(
     clock: DeviceClock,
     vanish_after_tokens: Option<usize>,
 ) -> Result<(SimDevice, BittleBody<DevicePoses>), BittleError> {
+    setup_with(start, clock, vanish_after_tokens, config())
+}
+
+/// The same with the body's `config`.
+fn setup_with(
+    start: Pose2,
+    clock: DeviceClock,
+    vanish_after_tokens: Option<usize>,
+    config: BittleConfig,
+) -> Result<(SimDevice, BittleBody<DevicePoses>), BittleError> {
     let (device, port) = SimDevice::start(SimDeviceConfig {
         start,
         gait: gait(),
@@ -81,7 +92,7 @@ fn setup(
         vanish_after_tokens,
     })?;
     let link = OpenCatLink::new(Box::new(port), ACK_TIMEOUT_S);
-    let body = BittleBody::new(link, device.poses(), config());
+    let body = BittleBody::new(link, device.poses(), config);
     Ok((device, body))
 }
 
@@ -297,7 +308,8 @@ fn the_watcher_and_a_touch_stop_the_robot() -> TestResult {
     assert_eq!(strs(&device.tokens()), ["kwkF", "kbalance"]);
     assert!(device.pose().position.x < 1.0, "{:?}", device.pose());
 
-    // A block across the way: the measured footprint touches it, and the robot is stopped there.
+    // A block across the way: without the collision monitor, the measured footprint touches it, and
+    // the robot is stopped there.
     let mut blocked = scene();
     blocked.obstacles.push(Obstacle {
         id: "block".into(),
@@ -319,5 +331,23 @@ fn the_watcher_and_a_touch_stop_the_robot() -> TestResult {
     // The block's near edge is at x = 0.55; a 3 cm disc touches it at 0.52, seen within a 5 mm step.
     let x = device.pose().position.x;
     assert!((0.52..0.53).contains(&x), "stopped at x = {x}");
+
+    // With the monitor (over a 20 ms control period, the device's step per pose), the robot is
+    // stopped short of the block, untouched.
+    let monitored = BittleConfig {
+        monitor: true,
+        control_period_s: 0.02,
+        ..config()
+    };
+    let (device, mut body) = setup_with(pose(0.1, 0.5, 0.0), PER_POSE, None, monitored)?;
+    let execution = body.follow(&blocked, &[Point2::new(1.0, 0.5)], 0.05, &mut |_| {
+        Control::Continue
+    })?;
+    assert_eq!(execution.blocked, Some(Hit::Obstacle { id: "block".into() }));
+    assert_eq!(execution.collision, None);
+    assert!(!execution.reached && !execution.stopped);
+    assert_eq!(strs(&device.tokens()), ["kwkF", "kbalance"]);
+    let x = device.pose().position.x;
+    assert!((0.50..0.52).contains(&x), "stopped at x = {x}");
     Ok(())
 }

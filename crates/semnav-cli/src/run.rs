@@ -241,6 +241,9 @@ fn describe_end(end: &StageEnd) -> String {
             collision.hit, collision.segment
         ),
         StageEnd::Collided { hit } => format!("collided with {hit:?}"),
+        StageEnd::Blocked { hit } => format!(
+            "stopped by the collision monitor short of {hit:?}, with no way on from there"
+        ),
         StageEnd::TooLong { length_m, limit_m } => format!(
             "not executed: the path is {length_m:.1} m long, beyond the stage path limit of {limit_m:.1} m (10 x the arena's width plus height)"
         ),

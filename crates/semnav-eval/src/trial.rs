@@ -6,10 +6,9 @@ use std::sync::Arc;
 use serde::{Deserialize, Serialize};
 
 use semnav_core::scene::Scenario;
-use semnav_mission::limits::path_length_m;
 use semnav_mission::motion::GaitModel;
 use semnav_mission::raw::Waypointer;
-use semnav_mission::{run_mission, score, MissionError, Mode, NoLog, StageEnd};
+use semnav_mission::{run_mission, score, MissionError, Mode, NoLog, StageEnd, StageRun};
 use semnav_reason::reasoner::{DecisionRecord, Reasoner};
 use semnav_sim::{FollowParams, MotionNoise, SimBittle, SimBody};
 
@@ -220,8 +219,8 @@ pub async fn run_trial(
         path_length_m: run
             .stages
             .iter()
-            .any(|s| s.path_m.len() > 1)
-            .then(|| run.stages.iter().map(|s| path_length_m(&s.path_m)).sum()),
+            .filter_map(StageRun::path_length_m)
+            .reduce(|a, b| a + b),
         decision_latencies_s: latencies,
         calls,
         rejected_calls,

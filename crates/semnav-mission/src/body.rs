@@ -44,6 +44,10 @@ pub struct Execution {
     pub reached: bool,
     /// What the footprint touched, if anything (execution stops there).
     pub collision: Option<Hit>,
+    /// What the collision monitor saw the next command would touch, if it stopped the robot short of
+    /// it ([`crate::motion::CollisionMonitor`]; the mission re-plans from there).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub blocked: Option<Hit>,
     /// Whether the watcher stopped it.
     pub stopped: bool,
     /// Poses along the way, sampled.

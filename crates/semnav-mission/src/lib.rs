@@ -113,6 +113,12 @@ pub enum StageEnd {
         /// The limit, metres.
         limit_m: f64,
     },
+    /// The body's collision monitor stopped the robot short of a touch, and re-planning from where it
+    /// stood gave no way on (or the re-plans allowed, [`limits::MAX_MONITOR_REPLANS`], were used up).
+    Blocked {
+        /// What the next command would have touched.
+        hit: Hit,
+    },
     /// The body did not get there in time.
     Timeout,
     /// Stopped on request (the run's observer asked, see [`EventSink::stop_requested`]).
@@ -137,10 +143,27 @@ pub struct StageRun {
     pub replanned: bool,
     /// The path executed (start included), if one was.
     pub path_m: Vec<Point2>,
+    /// The paths re-planned from where the collision monitor stopped the robot, each executed after
+    /// the one before (start included).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub monitor_paths_m: Vec<Vec<Point2>>,
     /// What the body did.
     pub execution: Option<Execution>,
     /// How the stage ended.
     pub end: StageEnd,
+}
+
+impl StageRun {
+    /// The length of the paths executed, the first and each one re-planned after the collision
+    /// monitor stopped the robot, metres (`None` when none was).
+    pub fn path_length_m(&self) -> Option<f64> {
+        (self.path_m.len() > 1).then(|| {
+            std::iter::once(&self.path_m)
+                .chain(&self.monitor_paths_m)
+                .map(|p| limits::path_length_m(p))
+                .sum()
+        })
+    }
 }
 
 /// A whole run of a mission.
@@ -379,6 +402,7 @@ pub async fn run_mission(
             buffer_cells: None,
             replanned: false,
             path_m: Vec::new(),
+            monitor_paths_m: Vec::new(),
             execution: None,
             end: StageEnd::NoCandidate,
         };
@@ -400,7 +424,8 @@ pub async fn run_mission(
                 run.goal = Some(chosen.goal.clone());
                 run.buffer_cells = chosen.buffer_cells;
                 run.path_m = chosen.path_m;
-                execute(scenario, body, &mut run, &chosen.goal, log)?
+                let mut replan = monitor_replanner(&mut planner, scenario, &run, &chosen.goal);
+                execute(scenario, body, &mut run, &chosen.goal, log, &mut replan)?
             }
         };
         log.event(&Event::StageEnd {
@@ -426,13 +451,56 @@ pub async fn run_mission(
     })
 }
 
-/// Check `run.path_m` and execute it: how the stage ends.
+/// How the stage re-plans after the collision monitor stopped the robot: the chosen goal from where it
+/// stands, with the stage's buffer (the smallest for a raw plan) and the keepouts of a decision whose
+/// re-planned path was executed.
+fn monitor_replanner<'p>(
+    planner: &'p mut Planner,
+    scenario: &Scenario,
+    run: &StageRun,
+    goal: &str,
+) -> impl FnMut(Point2) -> Option<Vec<Point2>> + 'p {
+    let to = scenario.scene.goal(goal).map(|g| g.position);
+    let buffer = run
+        .buffer_cells
+        .or_else(|| scenario.planner.buffers_cells.first().copied())
+        .unwrap_or(0);
+    let keepouts = run
+        .record
+        .as_ref()
+        .and_then(|r| r.decision.as_ref())
+        .filter(|_| run.replanned)
+        .map(|d| d.keepouts.clone())
+        .unwrap_or_default();
+    let mut kept = (!keepouts.is_empty()).then(|| Planner::new(&kept_out_scene(&scenario.scene, &keepouts)));
+    move |from| {
+        let to = to?;
+        let p = kept.as_mut().unwrap_or(planner);
+        p.plan(from, to, buffer).ok().map(|path| path.waypoints_m)
+    }
+}
+
+/// `next`'s track, distance and time after `total`'s, its outcome in place of `total`'s.
+fn extend(total: &mut Execution, next: Execution) {
+    let skip = usize::from(total.track.last() == next.track.first());
+    total.track.extend(next.track.into_iter().skip(skip));
+    total.distance_m += next.distance_m;
+    total.time_s += next.time_s;
+    total.reached = next.reached;
+    total.collision = next.collision;
+    total.blocked = next.blocked;
+    total.stopped = next.stopped;
+}
+
+/// Check `run.path_m` and execute it, and each path `replan` gives from where the collision monitor
+/// stops the robot: how the stage ends.
 fn execute(
     scenario: &Scenario,
     body: &mut dyn Body,
     run: &mut StageRun,
     goal: &str,
     log: &mut dyn EventSink,
+    replan: &mut dyn FnMut(Point2) -> Option<Vec<Point2>>,
 ) -> std::io::Result<StageEnd> {
     let scene = &scenario.scene;
     let (length_m, limit_m) = (
@@ -443,19 +511,62 @@ fn execute(
     if length_m > limit_m {
         return Ok(StageEnd::TooLong { length_m, limit_m });
     }
-    let from = run.path_m[0];
-    let path = &run.path_m[1..];
-    if let Some(collision) = first_collision(scene, from, path, scene.arena.resolution_m) {
-        log.event(&Event::Unsafe {
+    let mut path_m = run.path_m.clone();
+    let mut total: Option<Execution> = None;
+    let end = loop {
+        let from = path_m[0];
+        if let Some(collision) = first_collision(scene, from, &path_m[1..], scene.arena.resolution_m) {
+            log.event(&Event::Unsafe {
+                stage: run.stage,
+                collision: &collision,
+            })?;
+            break StageEnd::Unsafe { collision };
+        }
+        let execution = follow(scenario, body, run.stage, &path_m[1..], log)?;
+        let blocked = execution.blocked.clone();
+        match total.as_mut() {
+            Some(t) => extend(t, execution),
+            None => total = Some(execution),
+        }
+        let Some(t) = total.as_ref() else { unreachable!("set above") };
+        let Some(hit) = blocked.filter(|_| t.collision.is_none()) else {
+            break ended(t, goal, from, body, run.stage, log)?;
+        };
+        let at = body.pose().position;
+        let next = if run.monitor_paths_m.len() < limits::MAX_MONITOR_REPLANS {
+            replan(at)
+        } else {
+            None
+        };
+        log.event(&Event::Blocked {
             stage: run.stage,
-            collision: &collision,
+            hit: &hit,
+            at_m: at,
+            replanned: next.is_some(),
         })?;
-        return Ok(StageEnd::Unsafe { collision });
-    }
-    // Pose samples go to the log as they are taken; a log error or a stop request stops the robot.
+        match next {
+            Some(p) => {
+                run.monitor_paths_m.push(p.clone());
+                path_m = p;
+            }
+            None => break StageEnd::Blocked { hit },
+        }
+    };
+    run.execution = total;
+    Ok(end)
+}
+
+/// Execute `path` on `body`, its pose samples going to the log as they are taken; a log error or a stop
+/// request stops the robot.
+fn follow(
+    scenario: &Scenario,
+    body: &mut dyn Body,
+    stage: usize,
+    path: &[Point2],
+    log: &mut dyn EventSink,
+) -> std::io::Result<Execution> {
     let mut failed: Option<std::io::Error> = None;
-    let stage = run.stage;
-    let execution = body.execute(scene, path, scenario.planner.goal_tolerance_m, &mut |pose| {
+    let execution = body.execute(&scenario.scene, path, scenario.planner.goal_tolerance_m, &mut |pose| {
         if failed.is_none() {
             failed = log.event(&Event::Pose { stage, pose: *pose }).err();
         }
@@ -465,14 +576,26 @@ fn execute(
             Control::Continue
         }
     });
-    if let Some(e) = failed {
-        return Err(e);
+    match failed {
+        Some(e) => Err(e),
+        None => Ok(execution),
     }
-    let end = match (&execution.collision, execution.reached) {
+}
+
+/// How a stage whose execution `e` (from `from`) was not stopped by the monitor ends.
+fn ended(
+    e: &Execution,
+    goal: &str,
+    from: Point2,
+    body: &dyn Body,
+    stage: usize,
+    log: &mut dyn EventSink,
+) -> std::io::Result<StageEnd> {
+    Ok(match (&e.collision, e.reached) {
         (Some(hit), _) => {
-            let at = execution.track.last().copied();
+            let at = e.track.last().copied();
             log.event(&Event::Collision {
-                stage: run.stage,
+                stage,
                 t_s: at.map_or(body.time_s(), |p| p.t_s),
                 hit,
                 at_m: at.map_or(from, |p| p.position()),
@@ -482,9 +605,7 @@ fn execute(
         (None, true) => StageEnd::Reached {
             goal: goal.to_string(),
         },
-        (None, false) if execution.stopped => StageEnd::Halted,
+        (None, false) if e.stopped => StageEnd::Halted,
         (None, false) => StageEnd::Timeout,
-    };
-    run.execution = Some(execution);
-    Ok(end)
+    })
 }

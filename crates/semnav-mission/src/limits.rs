@@ -15,6 +15,8 @@ pub const WALK_TIME_ALLOWANCE: f64 = 3.0;
 
 /// A stage's path may be at most this many times the arena's width plus height.
 pub const MAX_PATH_ARENA_SPANS: f64 = 10.0;
+/// How many times a stage re-plans from where the collision monitor stopped the robot.
+pub const MAX_MONITOR_REPLANS: usize = 5;
 
 /// The longest path a stage in `arena` may execute, metres.
 pub fn max_path_m(arena: &Arena) -> f64 {

@@ -87,6 +87,17 @@ pub enum Event<'a> {
         /// What the check found.
         collision: &'a Collision,
     },
+    /// The body's collision monitor stopped the robot short of a touch.
+    Blocked {
+        /// Stage number.
+        stage: usize,
+        /// What the next command would have touched.
+        hit: &'a Hit,
+        /// Where the robot stood.
+        at_m: Point2,
+        /// Whether a path on from there was planned (it is executed next).
+        replanned: bool,
+    },
     /// A pose sample of the executing robot.
     Pose {
         /// Stage number.

@@ -1,5 +1,6 @@
 //! The motion vocabulary shared by the simulated and the real Bittle: the commands a Bittle has, how
-//! fast its gaits move it, and the path controller that picks a command for a pose.
+//! fast its gaits move it, the path controller that picks a command for a pose, and the collision
+//! monitor that checks a command before it is given.
 //!
 //! Both bodies steer with the same [`PathController`], so a path the simulator walks is walked the same
 //! way by the robot. Default speeds are calibrated to the paper, not measured on a robot here: its A*
@@ -7,8 +8,10 @@
 //! step-turn reproduce (about 14 s walking plus 2-4 s turning).
 
 pub mod controller;
+pub mod monitor;
 
 pub use controller::{track_point, PathController, Steer, SteerParams};
+pub use monitor::CollisionMonitor;
 
 use serde::{Deserialize, Serialize};
 

@@ -16,7 +16,7 @@ pub struct StageSummary {
     pub score: StageScore,
     /// How it ended (`None`: it never ran, an earlier stage ended the mission).
     pub end: Option<StageEnd>,
-    /// Length of the path executed, metres.
+    /// Length of the paths executed, metres (the re-planned ones after a monitor stop included).
     pub path_length_m: Option<f64>,
     /// Distance the robot walked, metres.
     pub walked_m: Option<f64>,
@@ -61,9 +61,7 @@ impl RunSummary {
                 StageSummary {
                     score: s.clone(),
                     end: ran.map(|r| r.end.clone()),
-                    path_length_m: ran
-                        .filter(|r| r.path_m.len() > 1)
-                        .map(|r| r.path_m.windows(2).map(|w| w[0].distance(w[1])).sum()),
+                    path_length_m: ran.and_then(crate::StageRun::path_length_m),
                     walked_m: execution.map(|e| e.distance_m),
                     motion_time_s: execution.map_or(0.0, |e| e.time_s),
                     reasoning_s: record.map_or(0.0, |r| r.latency_s) + raw.map_or(0.0, |r| r.latency_s),
@@ -108,9 +106,11 @@ mod tests {
                     Point2::new(3.0, 0.0),
                     Point2::new(3.0, 4.0),
                 ],
+                monitor_paths_m: Vec::new(),
                 execution: Some(Execution {
                     reached: true,
                     collision: None,
+                    blocked: None,
                     stopped: false,
                     track: Vec::new(),
                     distance_m: 7.25,

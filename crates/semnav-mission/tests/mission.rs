@@ -200,6 +200,7 @@ impl Body for Bumps {
             reached: false,
             stopped: false,
             collision: Some(Hit::Obstacle { id: "block".into() }),
+            blocked: None,
             track: vec![at],
             distance_m: 0.1,
             time_s: 1.0,
@@ -223,6 +224,85 @@ fn a_collision_ends_the_mission_and_fails_the_stage() {
     );
     let verdict = score(&s, &run);
     assert!(verdict.stages[0].collision && !verdict.success);
+}
+
+/// A simulated Bittle whose collision monitor "sees" a touch ahead at the first `blocks` executions:
+/// each of those walks it to the middle of its path's first leg and stops it there, blocked.
+struct MonitorStops {
+    sim: SimBody,
+    blocks: usize,
+}
+
+impl Body for MonitorStops {
+    fn pose(&self) -> Pose2 {
+        self.sim.pose()
+    }
+    fn time_s(&self) -> f64 {
+        self.sim.time_s()
+    }
+    fn wait(&mut self, seconds: f64) {
+        self.sim.wait(seconds);
+    }
+    fn execute(
+        &mut self,
+        scene: &Scene,
+        waypoints: &[Point2],
+        tolerance: f64,
+        watch: &mut dyn FnMut(&TrackPoint) -> Control,
+    ) -> Execution {
+        if self.blocks == 0 {
+            return self.sim.execute(scene, waypoints, tolerance, watch);
+        }
+        self.blocks -= 1;
+        let from = self.sim.pose().position;
+        let middle = from.plus(waypoints[0].minus(from).scale(0.5));
+        let mut e = self.sim.execute(scene, &[middle], tolerance, watch);
+        e.reached = false;
+        e.blocked = Some(Hit::Obstacle { id: "block".into() });
+        e
+    }
+}
+
+#[test]
+fn a_monitor_stop_replans_from_where_the_robot_stands_until_the_replans_run_out() {
+    let s = example("course-1");
+    let run_with = |blocks| {
+        let mut body = MonitorStops {
+            sim: sim(&s, MotionNoise::default(), 0),
+            blocks,
+        };
+        let mut log = Recorded::default();
+        let run = block_on(run_mission(&s, Mode::Astar, &mut body, &mut log)).unwrap();
+        (run, log)
+    };
+    // Stopped once: the stage goes on from the stop on a path planned from there, and succeeds.
+    let (run, log) = run_with(1);
+    let stage = &run.stages[0];
+    assert!(score(&s, &run).success, "{:?}", stage.end);
+    assert_eq!(stage.monitor_paths_m.len(), 1);
+    let stop = stage.execution.as_ref().unwrap().track.iter().find(|p| {
+        p.position().distance(stage.monitor_paths_m[0][0]) < 1e-9
+    });
+    assert!(stop.is_some(), "the re-planned path starts where the robot stopped");
+    let blocked: Vec<_> = log.events.iter().filter(|e| e["event"] == "blocked").collect();
+    assert_eq!(blocked.len(), 1);
+    assert_eq!(blocked[0]["replanned"], true);
+    // The track goes on: one execution's samples after the other's, the distance summed.
+    let e = stage.execution.as_ref().unwrap();
+    assert!(e.reached && e.blocked.is_none() && e.distance_m > 0.5, "{e:?}");
+    // Stopped every time: after the re-plans allowed, the stage ends blocked, untouched.
+    let (run, log) = run_with(usize::MAX);
+    let stage = &run.stages[0];
+    assert_eq!(
+        stage.end,
+        StageEnd::Blocked {
+            hit: Hit::Obstacle { id: "block".into() }
+        }
+    );
+    assert_eq!(stage.monitor_paths_m.len(), semnav_mission::limits::MAX_MONITOR_REPLANS);
+    let last = log.events.iter().filter(|e| e["event"] == "blocked").last().unwrap();
+    assert_eq!(last["replanned"], false);
+    assert!(!score(&s, &run).success);
 }
 
 const FOUR_STAGES: &str = "\

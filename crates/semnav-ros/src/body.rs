@@ -128,6 +128,7 @@ impl Body for RosBody<'_> {
         let mut execution = Execution {
             reached: false,
             collision: None,
+            blocked: None,
             stopped: false,
             track: Vec::new(),
             distance_m: 0.0,

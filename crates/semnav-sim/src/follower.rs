@@ -1,7 +1,8 @@
 //! The waypoint follower: drives the simulated robot in fixed steps with the [`PathController`] (turn in
 //! place toward the next waypoint, walk, re-aim when the heading error grows, take the next waypoint when
-//! within reach). Every step checks the footprint against the scene's real shapes; a collision ends the
-//! run.
+//! within reach). Before each step the collision monitor checks where the command would take the
+//! footprint ([`CollisionMonitor`], on by default), and stops the robot short of a touch; after each
+//! step the footprint is checked against the scene's real shapes, and a collision ends the run.
 
 use serde::{Deserialize, Serialize};
 
@@ -9,7 +10,7 @@ use semnav_core::collision::{footprint_hit, Hit};
 use semnav_core::geometry::Point2;
 use semnav_core::scene::Scene;
 
-use semnav_mission::motion::{track_point, Command, PathController, Steer, SteerParams};
+use semnav_mission::motion::{track_point, CollisionMonitor, Command, PathController, Steer, SteerParams};
 use semnav_mission::{Control, TrackPoint};
 
 use crate::bittle::SimBittle;
@@ -31,7 +32,15 @@ pub struct FollowParams {
     /// The robot aims at the point this far ahead of its projection on the current leg, metres, so that
     /// drift across a long leg is corrected, not just the bearing to its end.
     pub lookahead_m: f64,
+    /// Check each step before it is taken with the collision monitor (over one step, at 1.5 times the
+    /// gait's speed) and stop short of a touch.
+    #[serde(default)]
+    pub monitor: bool,
 }
+
+/// The monitor's prediction covers the gait's speed this many times over (the simulated noise is
+/// 10 % of it, one sigma).
+const MONITOR_SPEED_MARGIN: f64 = 1.5;
 
 impl Default for FollowParams {
     /// The controller's default steering, a 20 ms step, 2 minutes, a track point every 0.2 s.
@@ -44,6 +53,7 @@ impl Default for FollowParams {
             timeout_s: 120.0,
             sample_every_s: 0.2,
             lookahead_m: steer.lookahead_m,
+            monitor: true,
         }
     }
 }
@@ -70,6 +80,13 @@ pub enum FollowOutcome {
         /// What.
         hit: Hit,
         /// Where the robot was.
+        at: TrackPoint,
+    },
+    /// The collision monitor stopped the robot: its next command would have touched something.
+    Blocked {
+        /// What.
+        hit: Hit,
+        /// Where the robot stopped.
         at: TrackPoint,
     },
     /// Out of time.
@@ -113,6 +130,10 @@ pub fn follow(
     let sample_steps = ((params.sample_every_s / params.dt_s).round() as usize).max(1);
     let mut steps = 0usize;
     let mut controller = PathController::new(robot.pose().position, waypoints.to_vec(), params.steering());
+    let monitor = params.monitor.then_some(CollisionMonitor {
+        horizon_s: params.dt_s,
+        speed_margin: MONITOR_SPEED_MARGIN,
+    });
     let outcome = loop {
         let pose = robot.pose();
         let Steer::Drive(command) = controller.steer(pose) else {
@@ -123,6 +144,12 @@ pub fn follow(
         }
         if steps as f64 * params.dt_s >= params.timeout_s {
             break FollowOutcome::Timeout;
+        }
+        if let Some(hit) = monitor.and_then(|m| m.blocks(scene, &robot.gait(), pose, command)) {
+            break FollowOutcome::Blocked {
+                hit,
+                at: track_point(robot.time_s(), pose),
+            };
         }
         if commands.last() != Some(&command) {
             commands.push(command);
@@ -231,24 +258,31 @@ mod tests {
         );
     }
 
-    #[test]
-    fn driving_into_an_obstacle_is_a_collision() {
+    /// Straight through the block in the middle of course 1, with the monitor on or off.
+    fn into_the_block(monitor: bool) -> FollowResult {
         let s = example("course-1.yaml");
-        // Straight through the block in the middle.
         let mut robot = SimBittle::new(
             s.scene.robot.pose,
             GaitModel::default(),
             MotionNoise::default(),
             0,
         );
-        let result = follow(
+        let params = FollowParams {
+            monitor,
+            ..FollowParams::default()
+        };
+        follow(
             &mut robot,
             &s.scene,
             &[Point2::new(0.9, 0.5)],
-            &FollowParams::default(),
+            &params,
             &mut |_| Control::Continue,
-        );
-        match result.outcome {
+        )
+    }
+
+    #[test]
+    fn driving_into_an_obstacle_without_the_monitor_is_a_collision() {
+        match into_the_block(false).outcome {
             FollowOutcome::Collision { hit, at } => {
                 assert_eq!(hit, Hit::Obstacle { id: "block".into() });
                 // The block's left edge is at x = 0.40; a 6 cm disc touches it when its centre is at 0.34.
@@ -256,6 +290,26 @@ mod tests {
             }
             other => panic!("expected a collision, got {other:?}"),
         }
+    }
+
+    #[test]
+    fn the_monitor_stops_the_robot_one_step_short_of_the_obstacle() {
+        let result = into_the_block(true);
+        match result.outcome {
+            FollowOutcome::Blocked { hit, at } => {
+                assert_eq!(hit, Hit::Obstacle { id: "block".into() });
+                // One step (1.4 mm at the gait's speed) before the touch, and untouched.
+                assert!((0.335..0.34).contains(&at.x_m), "{at:?}");
+                let s = example("course-1.yaml");
+                let pose = semnav_core::scene::Pose2 {
+                    position: at.position(),
+                    heading_rad: at.heading_rad,
+                };
+                assert_eq!(footprint_hit(&s.scene, pose), None);
+            }
+            other => panic!("expected the monitor to stop it, got {other:?}"),
+        }
+        assert_eq!(result.commands.last(), Some(&Command::Stop));
     }
 
     #[test]

@@ -63,8 +63,12 @@ impl Body for SimBody {
         Execution {
             reached: result.outcome == FollowOutcome::Reached,
             stopped: result.outcome == FollowOutcome::Stopped,
-            collision: match result.outcome {
-                FollowOutcome::Collision { hit, .. } => Some(hit),
+            collision: match &result.outcome {
+                FollowOutcome::Collision { hit, .. } => Some(hit.clone()),
+                _ => None,
+            },
+            blocked: match result.outcome {
+                FollowOutcome::Blocked { hit, .. } => Some(hit),
                 _ => None,
             },
             track: result.track,
