@@ -300,7 +300,7 @@ fn a_monitor_stop_replans_from_where_the_robot_stands_until_the_replans_run_out(
         }
     );
     assert_eq!(stage.monitor_paths_m.len(), semnav_mission::limits::MAX_MONITOR_REPLANS);
-    let last = log.events.iter().filter(|e| e["event"] == "blocked").last().unwrap();
+    let last = log.events.iter().rfind(|e| e["event"] == "blocked").unwrap();
     assert_eq!(last["replanned"], false);
     assert!(!score(&s, &run).success);
 }
