@@ -326,7 +326,8 @@ impl<S: PoseSource> BittleBody<S> {
     ) -> Option<Hit> {
         let p = latest.filter(|_| self.config.monitor)?;
         let monitor = CollisionMonitor {
-            horizon_s: self.config.control_period_s + now.saturating_duration_since(p.measured_at).as_secs_f64(),
+            horizon_s: self.config.control_period_s
+                + now.saturating_duration_since(p.measured_at).as_secs_f64(),
             speed_margin: MONITOR_SPEED_MARGIN,
         };
         monitor.blocks(scene, &self.config.gait, p.pose, command)

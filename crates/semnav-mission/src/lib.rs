@@ -528,7 +528,9 @@ fn execute(
             Some(t) => extend(t, execution),
             None => total = Some(execution),
         }
-        let Some(t) = total.as_ref() else { unreachable!("set above") };
+        let Some(t) = total.as_ref() else {
+            unreachable!("set above")
+        };
         let Some(hit) = blocked.filter(|_| t.collision.is_none()) else {
             break ended(t, goal, from, body, run.stage, log)?;
         };
@@ -566,16 +568,21 @@ fn follow(
     log: &mut dyn EventSink,
 ) -> std::io::Result<Execution> {
     let mut failed: Option<std::io::Error> = None;
-    let execution = body.execute(&scenario.scene, path, scenario.planner.goal_tolerance_m, &mut |pose| {
-        if failed.is_none() {
-            failed = log.event(&Event::Pose { stage, pose: *pose }).err();
-        }
-        if failed.is_some() || log.stop_requested() {
-            Control::Stop
-        } else {
-            Control::Continue
-        }
-    });
+    let execution = body.execute(
+        &scenario.scene,
+        path,
+        scenario.planner.goal_tolerance_m,
+        &mut |pose| {
+            if failed.is_none() {
+                failed = log.event(&Event::Pose { stage, pose: *pose }).err();
+            }
+            if failed.is_some() || log.stop_requested() {
+                Control::Stop
+            } else {
+                Control::Continue
+            }
+        },
+    );
     match failed {
         Some(e) => Err(e),
         None => Ok(execution),

@@ -280,10 +280,17 @@ fn a_monitor_stop_replans_from_where_the_robot_stands_until_the_replans_run_out(
     let stage = &run.stages[0];
     assert!(score(&s, &run).success, "{:?}", stage.end);
     assert_eq!(stage.monitor_paths_m.len(), 1);
-    let stop = stage.execution.as_ref().unwrap().track.iter().find(|p| {
-        p.position().distance(stage.monitor_paths_m[0][0]) < 1e-9
-    });
-    assert!(stop.is_some(), "the re-planned path starts where the robot stopped");
+    let stop = stage
+        .execution
+        .as_ref()
+        .unwrap()
+        .track
+        .iter()
+        .find(|p| p.position().distance(stage.monitor_paths_m[0][0]) < 1e-9);
+    assert!(
+        stop.is_some(),
+        "the re-planned path starts where the robot stopped"
+    );
     let blocked: Vec<_> = log.events.iter().filter(|e| e["event"] == "blocked").collect();
     assert_eq!(blocked.len(), 1);
     assert_eq!(blocked[0]["replanned"], true);
@@ -299,7 +306,10 @@ fn a_monitor_stop_replans_from_where_the_robot_stands_until_the_replans_run_out(
             hit: Hit::Obstacle { id: "block".into() }
         }
     );
-    assert_eq!(stage.monitor_paths_m.len(), semnav_mission::limits::MAX_MONITOR_REPLANS);
+    assert_eq!(
+        stage.monitor_paths_m.len(),
+        semnav_mission::limits::MAX_MONITOR_REPLANS
+    );
     let last = log.events.iter().rfind(|e| e["event"] == "blocked").unwrap();
     assert_eq!(last["replanned"], false);
     assert!(!score(&s, &run).success);
