@@ -511,9 +511,9 @@ fn eval_runs_a_directory_of_scenarios_and_the_papers_protocol() {
     assert!(o.status.success(), "{}", stderr(&o));
     let md = stdout(&o);
     // Every example, twice, with each reasoner: the classical baseline fails the two semantic traps.
-    assert!(md.contains("| examples | shortest | 16 | 75 % |"), "{md}");
-    assert!(md.contains("| crowded-goal | shortest | 2 | 0 % |"), "{md}");
-    assert!(md.contains("| crowded-goal | safest | 2 | 100 % |"), "{md}");
+    assert!(md.contains("| examples | shortest | 16 | 75 % (12/16) |"), "{md}");
+    assert!(md.contains("| crowded-goal | shortest | 2 | 0 % (0/2) |"), "{md}");
+    assert!(md.contains("| crowded-goal | safest | 2 | 100 % (2/2) |"), "{md}");
 
     let out = dir.path().join("paper");
     let o = semnav(&[

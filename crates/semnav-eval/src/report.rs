@@ -116,6 +116,11 @@ pub fn aggregate(records: &[TrialRecord], by_group: bool) -> Vec<Summary> {
         .collect()
 }
 
+/// "67 % (2/3)": the rate and its counts, so that 9,998 of 10,000 does not read as all.
+fn success(s: &Summary) -> String {
+    format!("{} ({}/{})", percent(s.success_rate), s.successes, s.trials)
+}
+
 fn percent(x: f64) -> String {
     format!("{:.0} %", 100.0 * x)
 }
@@ -167,7 +172,7 @@ pub fn markdown(records: &[TrialRecord]) -> String {
             s.suite,
             s.reasoner,
             s.trials,
-            percent(s.success_rate),
+            success(&s),
             interval(s.ci95),
             s.buffer_agreement.map_or("-".into(), percent),
             s.collisions,
@@ -207,7 +212,7 @@ pub fn markdown(records: &[TrialRecord]) -> String {
                 s.group.as_deref().unwrap_or(""),
                 s.reasoner,
                 s.trials,
-                percent(s.success_rate),
+                success(s),
                 interval(s.ci95),
                 seconds(s.mean_time_s),
                 s.buffer_agreement.map_or("-".into(), percent),
@@ -374,7 +379,7 @@ pub fn paper_comparison(records: &[TrialRecord]) -> String {
                 md,
                 "| {course} | {reasoner} | {} | {} {} | {} | {} ({time}) | {:.1} |",
                 s.trials,
-                percent(s.success_rate),
+                success(s),
                 interval(s.ci95),
                 seconds(s.mean_time_s),
                 percent(rate.0),
@@ -396,7 +401,7 @@ pub fn paper_comparison(records: &[TrialRecord]) -> String {
                 md,
                 "| {family} | {reasoner} | {} | {} {} | {} | {} (GPT-4 hybrid) | - |",
                 s.trials,
-                percent(s.success_rate),
+                success(&s),
                 interval(s.ci95),
                 seconds(s.mean_time_s),
                 percent(published)
@@ -493,16 +498,16 @@ mod tests {
         assert_eq!(csv(&forward).unwrap(), csv(&backward).unwrap());
         let md = markdown(&forward);
         assert!(
-            md.contains("| course-1 | astar | 1 | 100 % | [21, 100] | 15.0 |"),
+            md.contains("| course-1 | astar | 1 | 100 % (1/1) | [21, 100] | 15.0 |"),
             "{md}"
         );
         let cmp = paper_comparison(&forward);
         assert!(
-            cmp.contains("| course-1 | astar | 1 | 100 % [21, 100] | 15.0 | 100 % (A*) | 16.4 |"),
+            cmp.contains("| course-1 | astar | 1 | 100 % (1/1) [21, 100] | 15.0 | 100 % (A*) | 16.4 |"),
             "{cmp}"
         );
         assert!(
-            cmp.contains("| course-1 | m | 1 | 0 % [0, 79] | 40.0 | 60 % (GPT-4 raw) | 42.2 |"),
+            cmp.contains("| course-1 | m | 1 | 0 % (0/1) [0, 79] | 40.0 | 60 % (GPT-4 raw) | 42.2 |"),
             "{cmp}"
         );
         let csv = csv(&forward).unwrap();
@@ -530,7 +535,7 @@ mod tests {
         assert!(md.contains("| s | a | b | 1 | 3.00 | 4.00 | 0.750 |"), "{md}");
         // Each reasoner's mean path over its trials with one: a 2.5 m, b 4.5 m.
         assert!(
-            md.contains("| s | a | 3 | 67 % | [21, 94] | 50 % | 1 | 20.0 | 20.0 | 2.50 |"),
+            md.contains("| s | a | 3 | 67 % (2/3) | [21, 94] | 50 % | 1 | 20.0 | 20.0 | 2.50 |"),
             "{md}"
         );
         let single = &records[..3];
