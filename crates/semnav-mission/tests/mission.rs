@@ -226,6 +226,21 @@ fn a_collision_ends_the_mission_and_fails_the_stage() {
     assert!(verdict.stages[0].collision && !verdict.success);
 }
 
+/// A body's pose, clock and waiting, from the simulator it wraps in `self.sim`.
+macro_rules! sim_clock {
+    () => {
+        fn pose(&self) -> Pose2 {
+            self.sim.pose()
+        }
+        fn time_s(&self) -> f64 {
+            self.sim.time_s()
+        }
+        fn wait(&mut self, seconds: f64) {
+            self.sim.wait(seconds);
+        }
+    };
+}
+
 /// A simulated Bittle whose collision monitor "sees" a touch ahead at the first `blocks` executions:
 /// each of those walks it to the middle of its path's first leg and stops it there, blocked.
 struct MonitorStops {
@@ -234,15 +249,7 @@ struct MonitorStops {
 }
 
 impl Body for MonitorStops {
-    fn pose(&self) -> Pose2 {
-        self.sim.pose()
-    }
-    fn time_s(&self) -> f64 {
-        self.sim.time_s()
-    }
-    fn wait(&mut self, seconds: f64) {
-        self.sim.wait(seconds);
-    }
+    sim_clock!();
     fn execute(
         &mut self,
         scene: &Scene,
@@ -523,15 +530,7 @@ struct SeesGoals {
 }
 
 impl Body for SeesGoals {
-    fn pose(&self) -> Pose2 {
-        self.sim.pose()
-    }
-    fn time_s(&self) -> f64 {
-        self.sim.time_s()
-    }
-    fn wait(&mut self, seconds: f64) {
-        self.sim.wait(seconds);
-    }
+    sim_clock!();
     fn observed_goals(&mut self) -> Option<Vec<semnav_core::scene::Goal>> {
         (!self.seen.is_empty()).then(|| self.seen.remove(0))
     }

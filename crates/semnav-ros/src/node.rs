@@ -135,18 +135,9 @@ impl RosNode {
     pub fn new(config: RosConfig) -> Result<RosNode, RosError> {
         let mut node = join(&config, &config.node_name)?;
         let topics = &config.topics;
-        let map = publisher(
-            &mut node,
-            &topics.map,
-            msg::type_names::occupancy_grid(),
-            latched(),
-        )?;
-        let keepout = publisher(
-            &mut node,
-            &topics.keepout,
-            msg::type_names::occupancy_grid(),
-            latched(),
-        )?;
+        let [map, keepout] = [&topics.map, &topics.keepout]
+            .map(|topic| publisher(&mut node, topic, msg::type_names::occupancy_grid(), latched()));
+        let (map, keepout) = (map?, keepout?);
         let plan = publisher(&mut node, &topics.plan, msg::type_names::path(), latched())?;
         let decision = publisher(&mut node, &topics.decision, msg::type_names::string(), latched())?;
         let candidates = (0..config.max_candidate_topics)

@@ -52,34 +52,22 @@ impl CollisionMonitor {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use semnav_core::geometry::{Point2, Shape};
-    use semnav_core::scene::{Arena, Footprint, Obstacle, Robot};
+    use semnav_core::geometry::Point2;
+    use semnav_core::scenario::{parse, ParseOptions};
 
+    /// A 2 cm wall across x = 0.5 and a 5 cm disc robot.
     fn scene() -> Scene {
-        Scene {
-            arena: Arena {
-                size_m: [1.0, 1.0],
-                resolution_m: 0.01,
-            },
-            robot: Robot {
-                pose: Pose2 {
-                    position: Point2::new(0.1, 0.5),
-                    heading_rad: 0.0,
-                },
-                footprint: Footprint::Circle { radius_m: 0.05 },
-            },
-            obstacles: vec![Obstacle {
-                id: "wall".into(),
-                shape: Shape::Rect {
-                    center: Point2::new(0.5, 0.5),
-                    size: [0.02, 0.4],
-                    angle_rad: 0.0,
-                },
-                label: None,
-                keepout_m: None,
-            }],
-            goals: Vec::new(),
-        }
+        let text = "version: 1
+arena: {size_m: [1.0, 1.0], resolution_m: 0.01}
+robot: {pose: [0.1, 0.5, 0.0], footprint: {circle: {radius_m: 0.05}}}
+obstacles:
+  - {id: wall, rect: {center: [0.5, 0.5], size: [0.02, 0.4]}}
+goals:
+  - {id: G, position: [0.9, 0.5]}
+";
+        parse(text, "monitor.yaml", "monitor", &ParseOptions::default())
+            .unwrap()
+            .scene
     }
 
     #[test]
