@@ -524,13 +524,14 @@ fn execute(
         }
         let execution = follow(scenario, body, run.stage, &path_m[1..], log)?;
         let blocked = execution.blocked.clone();
-        match total.as_mut() {
-            Some(t) => extend(t, execution),
-            None => total = Some(execution),
-        }
-        let Some(t) = total.as_ref() else {
-            unreachable!("set above")
+        let t = match total.take() {
+            Some(mut t) => {
+                extend(&mut t, execution);
+                t
+            }
+            None => execution,
         };
+        let t = total.insert(t);
         let Some(hit) = blocked.filter(|_| t.collision.is_none()) else {
             break ended(t, goal, from, body, run.stage, log)?;
         };
