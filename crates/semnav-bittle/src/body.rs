@@ -56,9 +56,6 @@ pub struct BittleConfig {
     pub monitor: bool,
 }
 
-/// The monitor's prediction covers the gait's speed this many times over.
-const MONITOR_SPEED_MARGIN: f64 = 1.5;
-
 impl Default for BittleConfig {
     fn default() -> Self {
         BittleConfig {
@@ -325,12 +322,13 @@ impl<S: PoseSource> BittleBody<S> {
         now: Instant,
     ) -> Option<Hit> {
         let p = latest.filter(|_| self.config.monitor)?;
-        let monitor = CollisionMonitor {
-            horizon_s: self.config.control_period_s
-                + now.saturating_duration_since(p.measured_at).as_secs_f64(),
-            speed_margin: MONITOR_SPEED_MARGIN,
-        };
-        monitor.blocks(scene, &self.config.gait, p.pose, command)
+        let age_s = now.saturating_duration_since(p.measured_at).as_secs_f64();
+        CollisionMonitor::over(self.config.control_period_s + age_s).blocks(
+            scene,
+            &self.config.gait,
+            p.pose,
+            command,
+        )
     }
 
     /// Body time of `at`, seconds.

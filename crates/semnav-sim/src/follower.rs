@@ -32,15 +32,15 @@ pub struct FollowParams {
     /// The robot aims at the point this far ahead of its projection on the current leg, metres, so that
     /// drift across a long leg is corrected, not just the bearing to its end.
     pub lookahead_m: f64,
-    /// Check each step before it is taken with the collision monitor (over one step, at 1.5 times the
-    /// gait's speed) and stop short of a touch.
-    #[serde(default)]
+    /// Check each step before it is taken with the collision monitor (over one step, at
+    /// [`CollisionMonitor::SPEED_MARGIN`] times the gait's speed) and stop short of a touch.
+    #[serde(default = "monitor_on")]
     pub monitor: bool,
 }
 
-/// The monitor's prediction covers the gait's speed this many times over (the simulated noise is
-/// 10 % of it, one sigma).
-const MONITOR_SPEED_MARGIN: f64 = 1.5;
+fn monitor_on() -> bool {
+    true
+}
 
 impl Default for FollowParams {
     /// The controller's default steering, a 20 ms step, 2 minutes, a track point every 0.2 s.
@@ -53,7 +53,7 @@ impl Default for FollowParams {
             timeout_s: 120.0,
             sample_every_s: 0.2,
             lookahead_m: steer.lookahead_m,
-            monitor: true,
+            monitor: monitor_on(),
         }
     }
 }
@@ -130,10 +130,7 @@ pub fn follow(
     let sample_steps = ((params.sample_every_s / params.dt_s).round() as usize).max(1);
     let mut steps = 0usize;
     let mut controller = PathController::new(robot.pose().position, waypoints.to_vec(), params.steering());
-    let monitor = params.monitor.then_some(CollisionMonitor {
-        horizon_s: params.dt_s,
-        speed_margin: MONITOR_SPEED_MARGIN,
-    });
+    let monitor = params.monitor.then(|| CollisionMonitor::over(params.dt_s));
     let outcome = loop {
         let pose = robot.pose();
         let Steer::Drive(command) = controller.steer(pose) else {

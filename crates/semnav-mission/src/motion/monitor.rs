@@ -31,6 +31,17 @@ pub struct CollisionMonitor {
 }
 
 impl CollisionMonitor {
+    /// The speed margin the bodies use: the simulated speed noise is 10 % of the gait's, one sigma.
+    pub const SPEED_MARGIN: f64 = 1.5;
+
+    /// A monitor over `horizon_s` at [`Self::SPEED_MARGIN`].
+    pub fn over(horizon_s: f64) -> Self {
+        CollisionMonitor {
+            horizon_s,
+            speed_margin: Self::SPEED_MARGIN,
+        }
+    }
+
     /// What the footprint would touch if `command` were carried out from `pose` for the horizon, if
     /// anything.
     pub fn blocks(&self, scene: &Scene, gait: &GaitModel, pose: Pose2, command: Command) -> Option<Hit> {
