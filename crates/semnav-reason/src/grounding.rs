@@ -15,8 +15,8 @@
 //! The context can also be restated as if the things had carried their labels ([`Grounding::restated`]):
 //! each sentence read whole (one clause) that names an obstacle becomes "There is a hornet nest
 //! here.", as a labelled scene's context says, and one that names a goal is left out (a labelled
-//! goal's name is in its own question). Then no question leans on which place the context named
-//! first.
+//! goal's name is in its own question), so that no question can lean on which place the context named
+//! first. The relevance reasoner asks with it only in a lab wording (it gained nothing on dev).
 
 use semnav_core::geometry::Point2;
 use semnav_core::scene::{Obstacle, Scene};
