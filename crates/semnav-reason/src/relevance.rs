@@ -54,8 +54,8 @@ pub const CALIBRATION: MarginCalibration = MarginCalibration {
 };
 
 /// The relevance (yes log-odds over the blank obstacle's) above which an obstacle the mission says to
-/// keep away from gets a keepout, chosen on the keepout family's development half
-/// (`docs/reasoning.md`).
+/// keep away from gets a keepout: more spoken of than a plain obstacle. Not tuned; measured on the
+/// keepout family's halves (`docs/keepout.md`).
 pub const KEEPOUT_RELEVANCE: f64 = 0.0;
 
 /// How the relevance reasoner words its questions. `{it}` is the subject's name ("the wasp nest",
