@@ -1,7 +1,8 @@
 //! The collision monitor on the generated course where the noisy walk used to touch a wall: course 3
 //! number 74 of seed 3, with the trial's noise seed, drifted into `wall-2` in
 //! `semnav eval semantic sequential courses --trials 10000 --reasoner random --reasoner shortest
-//! --seed 3` although its checked path is clear. With the monitor the robot is stopped short, untouched.
+//! --seed 3` although its checked path is clear. With the monitor the robot is stopped short, untouched,
+//! steps away from the wall and goes on to the goal.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
 use semnav_core::collision::Hit;
@@ -36,11 +37,11 @@ fn end_with(monitor: bool) -> StageEnd {
 }
 
 #[test]
-fn the_walk_that_drifted_into_a_wall_is_stopped_short_by_the_monitor() {
+fn the_walk_that_drifted_into_a_wall_is_stopped_short_by_the_monitor_and_goes_on() {
     let wall = Hit::Obstacle { id: "wall-2".into() };
-    assert_eq!(end_with(false), StageEnd::Collided { hit: wall.clone() });
-    // Stopped short; from there the re-planned path is stopped again at once (the robot stands a
-    // fraction of a millimetre from the wall, and the walk's heading tolerance points it in), so the
-    // stage ends blocked: a failure, not a touch.
-    assert_eq!(end_with(true), StageEnd::Blocked { hit: wall });
+    assert_eq!(end_with(false), StageEnd::Collided { hit: wall });
+    // Stopped a fraction of a millimetre from the wall; the re-planned path first steps 5 cm away
+    // from it (without that step, the walk's heading tolerance pointed the robot back in and every
+    // re-plan was stopped at once), then reaches the goal.
+    assert_eq!(end_with(true), StageEnd::Reached { goal: "G".into() });
 }

@@ -451,9 +451,49 @@ pub async fn run_mission(
     })
 }
 
+/// Within this clearance of an obstacle or wall, metres, a re-plan after a monitor stop first steps
+/// away from it.
+const ESCAPE_WITHIN_M: f64 = 0.01;
+/// How far that step goes, metres: beyond the follower's reach of a waypoint (2 cm), so that it is
+/// walked, not counted reached where the robot stands.
+const ESCAPE_STEP_M: f64 = 0.05;
+/// Directions tried for it.
+const ESCAPE_DIRECTIONS: usize = 16;
+
+/// The footprint's clearance at `p` from the obstacles' real shapes and the arena's walls, metres.
+fn clearance_m(scene: &Scene, p: Point2) -> f64 {
+    let [w, h] = scene.arena.size_m;
+    let walls = p.x.min(p.y).min(w - p.x).min(h - p.y);
+    scene
+        .obstacles
+        .iter()
+        .map(|o| o.shape.distance_to_point(p))
+        .fold(walls, f64::min)
+        - scene.robot.footprint.inscribed_radius_m()
+}
+
+/// Where a robot stopped at `from` within [`ESCAPE_WITHIN_M`] of something steps to first: of
+/// [`ESCAPE_DIRECTIONS`] points [`ESCAPE_STEP_M`] away, the one with the most clearance, if that is
+/// more than `from`'s (`None` when `from` has room, or no step gains any).
+fn escape(scene: &Scene, from: Point2) -> Option<Point2> {
+    let own = clearance_m(scene, from);
+    if own > ESCAPE_WITHIN_M {
+        return None;
+    }
+    (0..ESCAPE_DIRECTIONS)
+        .map(|k| {
+            let a = std::f64::consts::TAU * k as f64 / ESCAPE_DIRECTIONS as f64;
+            from.plus(Point2::new(a.cos(), a.sin()).scale(ESCAPE_STEP_M))
+        })
+        .map(|p| (clearance_m(scene, p), p))
+        .filter(|(c, _)| *c > own)
+        .max_by(|a, b| a.0.total_cmp(&b.0))
+        .map(|(_, p)| p)
+}
+
 /// How the stage re-plans after the collision monitor stopped the robot: the chosen goal from where it
-/// stands, with the stage's buffer (the smallest for a raw plan) and the keepouts of a decision whose
-/// re-planned path was executed.
+/// stands (after a short step away from what it nearly touched), with the stage's buffer (the smallest
+/// for a raw plan) and the keepouts of a decision whose re-planned path was executed.
 fn monitor_replanner<'p>(
     planner: &'p mut Planner,
     scenario: &Scenario,
@@ -473,10 +513,18 @@ fn monitor_replanner<'p>(
         .map(|d| d.keepouts.clone())
         .unwrap_or_default();
     let mut kept = (!keepouts.is_empty()).then(|| Planner::new(&kept_out_scene(&scenario.scene, &keepouts)));
+    let scene = scenario.scene.clone();
     move |from| {
         let to = to?;
         let p = kept.as_mut().unwrap_or(planner);
-        p.plan(from, to, buffer).ok().map(|path| path.waypoints_m)
+        let step = escape(&scene, from);
+        let planned = p.plan(step.unwrap_or(from), to, buffer).ok()?.waypoints_m;
+        Some(
+            std::iter::once(from)
+                .chain(step)
+                .chain(planned.into_iter().skip(1))
+                .collect(),
+        )
     }
 }
 
