@@ -268,17 +268,6 @@ fn kept_out(d: &Decision, scene: &Scene) -> String {
     format!(" with keepout {}", each.join(", "))
 }
 
-/// The keepouts of the decisions whose re-planned paths were executed.
-fn executed_keepouts(mission: &MissionRun) -> Vec<Keepout> {
-    mission
-        .stages
-        .iter()
-        .filter(|st| st.replanned)
-        .filter_map(|st| st.record.as_ref()?.decision.as_ref())
-        .flat_map(|d| d.keepouts.iter().cloned())
-        .collect()
-}
-
 fn print(s: &Scenario, mission: &MissionRun, summary: &RunSummary, args: &MissionArgs, on: &str) {
     println!(
         "{} in {} mode with {} on {on}",
@@ -360,7 +349,12 @@ fn picture(
     path: &std::path::Path,
 ) -> anyhow::Result<()> {
     // The picture shows the keepouts the executed paths kept, the scenario's and the decisions'.
-    let scene = kept_out_scene(&s.scene, &executed_keepouts(mission));
+    let keepouts: Vec<Keepout> = mission
+        .stages
+        .iter()
+        .flat_map(|st| st.executed_keepouts().iter().cloned())
+        .collect();
+    let scene = kept_out_scene(&s.scene, &keepouts);
     let planner = Planner::new(&scene);
     let stages: Vec<StageTrace<'_>> = mission
         .stages

@@ -154,6 +154,14 @@ pub struct StageRun {
 }
 
 impl StageRun {
+    /// The keepouts the decision gave obstacles, where its re-planned path is the one executed.
+    pub fn executed_keepouts(&self) -> &[Keepout] {
+        match (&self.record, self.replanned) {
+            (Some(r), true) => r.decision.as_ref().map_or(&[], |d| &d.keepouts[..]),
+            _ => &[],
+        }
+    }
+
     /// The length of the paths executed, the first and each one re-planned after the collision
     /// monitor stopped the robot, metres (`None` when none was).
     pub fn path_length_m(&self) -> Option<f64> {
@@ -505,14 +513,8 @@ fn monitor_replanner<'p>(
         .buffer_cells
         .or_else(|| scenario.planner.buffers_cells.first().copied())
         .unwrap_or(0);
-    let keepouts = run
-        .record
-        .as_ref()
-        .and_then(|r| r.decision.as_ref())
-        .filter(|_| run.replanned)
-        .map(|d| d.keepouts.clone())
-        .unwrap_or_default();
-    let mut kept = (!keepouts.is_empty()).then(|| Planner::new(&kept_out_scene(&scenario.scene, &keepouts)));
+    let keepouts = run.executed_keepouts();
+    let mut kept = (!keepouts.is_empty()).then(|| Planner::new(&kept_out_scene(&scenario.scene, keepouts)));
     let scene = scenario.scene.clone();
     move |from| {
         let to = to?;
