@@ -5,7 +5,9 @@
 //! inscribed radius and lets a goal lie in the inflated zone; the robot turns in its circumscribed disc),
 //! so the menu holds only paths the mission will execute.
 
-use serde::Serialize;
+use std::borrow::Cow;
+
+use serde::{Deserialize, Serialize};
 
 use crate::collision::first_collision;
 use crate::descriptor::{describe_goal, wall_distance_m};
@@ -15,7 +17,7 @@ use crate::planner::{PlanError, PlannedPath, Planner};
 use crate::scene::{Goal, PlannerConfig, Scenario, Scene};
 
 /// A path's measurements.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct PathMetrics {
     /// Length of the smoothed path, metres.
     pub length_m: f64,
@@ -31,7 +33,7 @@ pub struct PathMetrics {
     /// Obstacles within `near_goal_m` of the goal point, nearest first.
     pub obstacles_near_goal: Vec<NearbyObstacle>,
     /// Each obstacle with a keepout of its own, and the path's clearance from it.
-    #[serde(skip_serializing_if = "Vec::is_empty")]
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub kept_out: Vec<KeptOut>,
     /// The narrowest gap the path goes through.
     pub narrowest_passage: Option<Passage>,
@@ -46,7 +48,7 @@ pub struct PathMetrics {
 }
 
 /// One admissible choice for a reasoner.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Candidate {
     /// Position in the candidate list, from 0: what a decision names.
     pub index: usize,
@@ -67,7 +69,7 @@ pub struct Candidate {
 }
 
 /// A goal and buffer that could not be planned.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Unplanned {
     /// The goal.
     pub goal_id: String,
@@ -75,13 +77,13 @@ pub struct Unplanned {
     pub buffer_cells: u32,
     /// `start_blocked`, `goal_blocked`, `unreachable` or `would_collide` (planned, but the robot
     /// following the path would touch something: see [`first_collision`]).
-    pub reason: &'static str,
+    pub reason: Cow<'static, str>,
     /// The same in words.
     pub message: String,
 }
 
 /// All candidates from one start.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct CandidateSet {
     /// Where the paths start, world frame.
     pub from_m: Point2,
@@ -98,7 +100,7 @@ pub struct CandidateSet {
 }
 
 /// The thresholds the metrics used, so that a reader of the output knows them.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct CandidateSettings {
     /// Buffers tried, cells.
     pub buffers_cells: Vec<u32>,
@@ -215,7 +217,7 @@ fn refusal(scene: &Scene, goal: &Goal, buffer_cells: u32, path: &PlannedPath) ->
     Some(Unplanned {
         goal_id: goal.id.clone(),
         buffer_cells,
-        reason: "would_collide",
+        reason: Cow::Borrowed("would_collide"),
         message: format!(
             "the planned path would touch {} on segment {} (at {:.2}, {:.2} m)",
             collision.hit, collision.segment, collision.at_m.x, collision.at_m.y
@@ -227,7 +229,7 @@ fn unplanned_entry(goal: &Goal, buffer_cells: u32, e: PlanError) -> Unplanned {
     Unplanned {
         goal_id: goal.id.clone(),
         buffer_cells,
-        reason: e.code(),
+        reason: Cow::Borrowed(e.code()),
         message: e.to_string(),
     }
 }

@@ -28,7 +28,7 @@ fn format_size(size_m: [f64; 2]) -> String {
 }
 
 fn kind_words(o: &NearbyObstacle) -> &'static str {
-    match (o.shape, o.aspect_ratio) {
+    match (&*o.shape, o.aspect_ratio) {
         (_, Some(a)) if a >= SKINNY_ASPECT => "long skinny",
         (_, Some(a)) if a >= ELONGATED_ASPECT => "elongated",
         ("circle", _) => "round",
@@ -99,7 +99,7 @@ mod tests {
         let bar = NearbyObstacle {
             id: "bar".into(),
             label: Some("toxic spill".into()),
-            shape: "rect",
+            shape: "rect".into(),
             distance_m: 0.04,
             size_m: [0.30, 0.03],
             aspect_ratio: Some(10.0),

@@ -3,7 +3,9 @@
 //!
 //! Every number is finite: where a quantity does not exist (no obstacle anywhere, no passage) it is `None`.
 
-use serde::Serialize;
+use std::borrow::Cow;
+
+use serde::{Deserialize, Serialize};
 
 use crate::distance::{DistanceField, FAR_SQ};
 use crate::geometry::{point_segment_distance, Point2};
@@ -94,7 +96,7 @@ pub fn clearance_m(
 }
 
 /// The narrowest gap a path passes through.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Passage {
     /// Free width across the path between occupied cells' edges, metres.
     pub width_m: f64,
@@ -166,14 +168,14 @@ fn ray_to_blocked(grid: &OccupancyGrid, field: &DistanceField, from: Point2, dir
 }
 
 /// An obstacle close to a path or a goal.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct NearbyObstacle {
     /// Its id.
     pub id: String,
     /// Its label, if any.
     pub label: Option<String>,
     /// `rect`, `circle` or `polygon`.
-    pub shape: &'static str,
+    pub shape: Cow<'static, str>,
     /// Distance, metres (see the function that produced it for from what).
     pub distance_m: f64,
     /// Length and width of its smallest enclosing rectangle, metres (length >= width).
@@ -187,7 +189,7 @@ fn nearby(o: &Obstacle, distance_m: f64) -> NearbyObstacle {
     NearbyObstacle {
         id: o.id.clone(),
         label: o.label.clone(),
-        shape: o.shape.kind(),
+        shape: Cow::Borrowed(o.shape.kind()),
         distance_m,
         size_m,
         aspect_ratio: (size_m[1] > 0.0).then(|| size_m[0] / size_m[1]),
@@ -225,7 +227,7 @@ pub fn obstacles_near_path(
 }
 
 /// An obstacle with a keepout of its own, and how far a path keeps from it.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct KeptOut {
     /// The obstacle's id.
     pub id: String,

@@ -13,6 +13,7 @@ pub mod limits;
 pub mod log;
 pub mod motion;
 pub mod raw;
+pub mod readback;
 pub mod score;
 pub mod summary;
 
@@ -31,6 +32,7 @@ use semnav_reason::reasoner::{DecisionContext, DecisionRecord, DecisionRequest, 
 pub use body::{Body, Control, Execution, TrackPoint};
 pub use log::{Event, EventSink, JsonLines, NoLog, Recorded};
 pub use raw::{RawPlan, RawRequest, Waypointer};
+pub use readback::{read_run, ReadError, ReadRun};
 pub use score::{score, MissionScore, StageScore};
 pub use summary::{RunSummary, StageSummary};
 
@@ -572,6 +574,13 @@ fn execute(
             })?;
             break StageEnd::Unsafe { collision };
         }
+        log.event(&Event::Execute {
+            stage: run.stage,
+            goal,
+            buffer_cells: run.buffer_cells,
+            t_s: body.time_s(),
+            path_m: &path_m,
+        })?;
         let execution = follow(scenario, body, run.stage, &path_m[1..], log)?;
         let blocked = execution.blocked.clone();
         let t = match total.take() {

@@ -80,6 +80,20 @@ pub enum Event<'a> {
         /// Whether a path exists with it (if not, the candidate's own path is kept).
         planned: bool,
     },
+    /// A path passed the safety check and the body starts walking it: the stage's path, then each one
+    /// re-planned after the collision monitor stopped the robot.
+    Execute {
+        /// Stage number.
+        stage: usize,
+        /// The goal it leads to.
+        goal: &'a str,
+        /// The buffer it was planned with, cells (`None` for a raw plan).
+        buffer_cells: Option<u32>,
+        /// Body time, seconds.
+        t_s: f64,
+        /// The path, start included.
+        path_m: &'a [Point2],
+    },
     /// The path about to be executed failed the safety check; it is not executed.
     Unsafe {
         /// Stage number.

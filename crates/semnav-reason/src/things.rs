@@ -69,7 +69,7 @@ pub(crate) fn obstacle_words(scene: &Scene, o: &NearbyObstacle, labelled: Labell
     } else {
         format!("{:.0} x {:.0} cm", o.size_m[0] * 100.0, o.size_m[1] * 100.0)
     };
-    let outline = outline_words(o.shape, o.aspect_ratio);
+    let outline = outline_words(&o.shape, o.aspect_ratio);
     let shaped = format!("{} {outline} obstacle {size}", article(outline));
     match &o.label {
         Some(label) if labelled.shape => (
