@@ -17,5 +17,5 @@ pub mod trial;
 
 pub use concepts::Split;
 pub use generate::{generate, ConceptFamily, Family, GenerateError};
-pub use runner::{read_results, results_file, run_eval, EvalError, EvalOptions, Suite};
+pub use runner::{read_results, results_file, run_eval, EvalError, EvalOptions, Suite, TrialLog, TrialLogs};
 pub use trial::{run_trial, Contender, SuiteMode, TrialError, TrialRecord, TrialSpec};

@@ -14,6 +14,7 @@ use std::sync::mpsc;
 
 use semnav_core::rng::{mix_str, splitmix64};
 use semnav_core::scene::Scenario;
+use semnav_mission::{EventSink, NoLog};
 use semnav_sim::MotionNoise;
 
 use crate::trial::{run_trial, Contender, SuiteMode, TrialError, TrialRecord, TrialSpec};
@@ -91,6 +92,25 @@ pub enum EvalError {
     },
 }
 
+/// Where each trial's events go, besides its line in the results (the CLI records each trial to a
+/// file of its own). Called from the worker threads.
+pub trait TrialLogs: Sync {
+    /// The sink of trial `trial` of `scenario` in `suite` by the contender named `contender`.
+    fn open<'a>(
+        &'a self,
+        suite: &str,
+        scenario: &'a Scenario,
+        contender: &str,
+        trial: usize,
+    ) -> std::io::Result<Box<dyn TrialLog + 'a>>;
+}
+
+/// One trial's sink: its events, then [`TrialLog::close`] once the trial is over.
+pub trait TrialLog: EventSink {
+    /// Finish the trial's log (a file is complete after this).
+    fn close(self: Box<Self>) -> std::io::Result<()>;
+}
+
 /// One trial to run, by index into the suites and contenders.
 #[derive(Debug, Clone, Copy)]
 struct Job {
@@ -148,14 +168,16 @@ pub fn read_results(path: &Path) -> Result<Vec<TrialRecord>, EvalError> {
 }
 
 /// Run every trial of `suites` with every contender that `results` (a JSON-lines file) does not hold
-/// yet, appending each as it finishes; `progress(done, total, record)` is called after each. With
-/// `resume` false the file must not exist. Returns every trial of the file, old and new.
+/// yet, appending each as it finishes; `progress(done, total, record)` is called after each; each
+/// trial's events go to its sink from `logs`, if given. With `resume` false the file must not exist.
+/// Returns every trial of the file, old and new.
 pub fn run_eval(
     suites: &[Suite],
     contenders: &[Contender],
     options: &EvalOptions,
     results: &Path,
     resume: bool,
+    logs: Option<&dyn TrialLogs>,
     progress: &mut dyn FnMut(usize, usize, &TrialRecord),
 ) -> Result<Vec<TrialRecord>, EvalError> {
     for suite in suites.iter().filter(|s| s.mode == SuiteMode::Raw) {
@@ -244,14 +266,14 @@ pub fn run_eval(
                         seed: job.seed,
                         noise: options.noise,
                     };
-                    let result = runtime
-                        .block_on(run_trial(scenario, contender, spec))
-                        .map_err(|source| EvalError::Trial {
+                    let result = run_logged(&runtime, logs, scenario, contender, spec).map_err(|source| {
+                        EvalError::Trial {
                             scenario: scenario.name.clone(),
                             reasoner: contender.name().to_string(),
                             trial: job.trial,
                             source,
-                        });
+                        }
+                    });
                     if send.send(result).is_err() {
                         break;
                     }
@@ -286,6 +308,25 @@ pub fn run_eval(
         Ok(())
     })?;
     Ok(records)
+}
+
+/// One trial on `runtime`, its events to its sink from `logs` (closed after it).
+fn run_logged(
+    runtime: &tokio::runtime::Runtime,
+    logs: Option<&dyn TrialLogs>,
+    scenario: &Scenario,
+    contender: &Contender,
+    spec: TrialSpec<'_>,
+) -> Result<TrialRecord, TrialError> {
+    let Some(logs) = logs else {
+        return runtime.block_on(run_trial(scenario, contender, spec, &mut NoLog));
+    };
+    let mut log = logs
+        .open(spec.suite, scenario, contender.name(), spec.trial)
+        .map_err(|e| TrialError::Mission(e.into()))?;
+    let record = runtime.block_on(run_trial(scenario, contender, spec, log.as_mut()))?;
+    log.close().map_err(|e| TrialError::Mission(e.into()))?;
+    Ok(record)
 }
 
 /// Where an evaluation's files go in `dir`.

@@ -8,7 +8,9 @@ use serde::{Deserialize, Serialize};
 use semnav_core::scene::Scenario;
 use semnav_mission::motion::GaitModel;
 use semnav_mission::raw::Waypointer;
-use semnav_mission::{run_mission, score, MissionError, Mode, NoLog, StageEnd, StageRun};
+use semnav_mission::{
+    run_mission, score, Event, EventSink, MissionError, Mode, RunSummary, StageEnd, StageRun,
+};
 use semnav_reason::reasoner::{DecisionRecord, Reasoner};
 use semnav_sim::{FollowParams, MotionNoise, SimBittle, SimBody};
 
@@ -155,11 +157,12 @@ pub struct TrialSpec<'a> {
     pub noise: MotionNoise,
 }
 
-/// Run `scenario` once with `contender` as `spec` says.
+/// Run `scenario` once with `contender` as `spec` says, every event (the summary last) going to `log`.
 pub async fn run_trial(
     scenario: &Scenario,
     contender: &Contender,
     spec: TrialSpec<'_>,
+    log: &mut dyn EventSink,
 ) -> Result<TrialRecord, TrialError> {
     let mut body = SimBody {
         robot: SimBittle::new(
@@ -178,8 +181,12 @@ pub async fn run_trial(
         (Contender::Reasoner { hybrid, .. }, SuiteMode::Hybrid) => Mode::Hybrid(hybrid.as_ref()),
         (Contender::Reasoner { raw: Some(raw), .. }, SuiteMode::Raw) => Mode::Raw(raw.as_ref()),
     };
-    let run = run_mission(scenario, mode, &mut body, &mut NoLog).await?;
+    let run = run_mission(scenario, mode, &mut body, log).await?;
     let verdict = score(scenario, &run);
+    log.event(&Event::Summary {
+        summary: &RunSummary::new(&run, &verdict),
+    })
+    .map_err(MissionError::Log)?;
     let agreements: Vec<bool> = verdict.stages.iter().filter_map(|s| s.buffer_agreement).collect();
     let mut latencies = Vec::new();
     let (mut calls, mut rejected_calls, mut fallbacks, mut tokens) = (0, 0, 0, None::<u64>);

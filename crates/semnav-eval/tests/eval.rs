@@ -51,7 +51,16 @@ fn an_interrupted_run_resumes_to_the_same_tables() {
     ];
     let dir = tempfile::tempdir().unwrap();
     let whole = dir.path().join("whole.jsonl");
-    let all = run_eval(&suites, &contenders, &options(), &whole, false, &mut |_, _, _| {}).unwrap();
+    let all = run_eval(
+        &suites,
+        &contenders,
+        &options(),
+        &whole,
+        false,
+        None,
+        &mut |_, _, _| {},
+    )
+    .unwrap();
     assert_eq!(all.len(), (6 + 4 + 3) * 2 * 3);
     // A hybrid trial keeps its decision records, stage by stage, and they read back as written; the
     // planner alone and the raw mode have none.
@@ -83,12 +92,27 @@ fn an_interrupted_run_resumes_to_the_same_tables() {
     );
     std::fs::write(&cut, partial).unwrap();
     assert_eq!(read_results(&cut).unwrap().len(), 20, "the cut line is dropped");
-    let err = run_eval(&suites, &contenders, &options(), &cut, false, &mut |_, _, _| {}).unwrap_err();
+    let err = run_eval(
+        &suites,
+        &contenders,
+        &options(),
+        &cut,
+        false,
+        None,
+        &mut |_, _, _| {},
+    )
+    .unwrap_err();
     assert!(err.to_string().contains("exists: resume it"), "{err}");
     let mut ran = 0;
-    let resumed = run_eval(&suites, &contenders, &options(), &cut, true, &mut |_, _, _| {
-        ran += 1
-    })
+    let resumed = run_eval(
+        &suites,
+        &contenders,
+        &options(),
+        &cut,
+        true,
+        None,
+        &mut |_, _, _| ran += 1,
+    )
     .unwrap();
     assert_eq!(ran, all.len() - 20, "only the missing trials ran");
     assert_eq!(resumed.len(), all.len());
@@ -164,6 +188,7 @@ fn the_harness_never_shows_expect_to_a_reasoner() {
         &options(),
         &dir.path().join("t.jsonl"),
         false,
+        None,
         &mut |_, _, _| {},
     )
     .unwrap();
@@ -174,4 +199,76 @@ fn the_harness_never_shows_expect_to_a_reasoner() {
         "{:?}",
         snoop.seen.lock().unwrap()
     );
+}
+
+/// Keeps each trial's event kinds, by trial, once the trial's log is closed.
+#[derive(Default)]
+struct KeptLogs(Mutex<Vec<(String, usize, Vec<String>)>>);
+
+struct KeptLog<'a> {
+    logs: &'a KeptLogs,
+    key: (String, usize),
+    kinds: Vec<String>,
+}
+
+impl semnav_mission::EventSink for KeptLog<'_> {
+    fn event(&mut self, event: &semnav_mission::Event<'_>) -> std::io::Result<()> {
+        let value = serde_json::to_value(event)?;
+        self.kinds.push(value["event"].as_str().unwrap().to_string());
+        Ok(())
+    }
+}
+
+impl semnav_eval::TrialLog for KeptLog<'_> {
+    fn close(self: Box<Self>) -> std::io::Result<()> {
+        let (scenario, trial) = self.key.clone();
+        self.logs.0.lock().unwrap().push((scenario, trial, self.kinds));
+        Ok(())
+    }
+}
+
+impl semnav_eval::TrialLogs for KeptLogs {
+    fn open<'a>(
+        &'a self,
+        _suite: &str,
+        scenario: &'a semnav_core::scene::Scenario,
+        _contender: &str,
+        trial: usize,
+    ) -> std::io::Result<Box<dyn semnav_eval::TrialLog + 'a>> {
+        Ok(Box::new(KeptLog {
+            logs: self,
+            key: (scenario.name.clone(), trial),
+            kinds: Vec::new(),
+        }))
+    }
+}
+
+#[test]
+fn each_trial_gets_a_log_of_its_own_closed_after_its_summary() {
+    let suites = [suite(Family::Sequential, 3, SuiteMode::Hybrid)];
+    let logs = KeptLogs::default();
+    let dir = tempfile::tempdir().unwrap();
+    let records = run_eval(
+        &suites,
+        &[baseline(Baseline::Shortest)],
+        &options(),
+        &dir.path().join("t.jsonl"),
+        false,
+        Some(&logs),
+        &mut |_, _, _| {},
+    )
+    .unwrap();
+    let mut kept = logs.0.into_inner().unwrap();
+    kept.sort();
+    let mut keys: Vec<_> = records.iter().map(|r| (r.scenario.clone(), r.trial)).collect();
+    keys.sort();
+    assert_eq!(
+        kept.iter().map(|(s, t, _)| (s.clone(), *t)).collect::<Vec<_>>(),
+        keys
+    );
+    for (_, _, kinds) in &kept {
+        assert_eq!(kinds.first().map(String::as_str), Some("run_start"));
+        assert_eq!(kinds.last().map(String::as_str), Some("summary"));
+        assert!(kinds.iter().any(|k| k == "execute") && kinds.iter().any(|k| k == "pose"));
+    }
 }

@@ -14,18 +14,23 @@ pub mod bittle_driver;
 pub mod body;
 #[cfg(feature = "camera")]
 pub mod camera;
+pub mod channels;
 pub mod config;
 pub mod convert;
 pub mod goals;
 pub mod msg;
 pub mod node;
+pub mod record;
 pub mod robot;
 pub mod sim_robot;
 pub mod sink;
+pub mod view;
 
 pub use body::{BodyError, RosBody};
 pub use config::{ConfigError, RosConfig, Topics};
 pub use goals::{goals_json, parse_goals, GoalSpec, GoalsError};
 pub use node::{GoalsHeard, HeardPose, RosError, RosNode};
+pub use record::{read_recording, McapRecorder, ReadError, RecordError, Recording};
 pub use robot::{PosePublisher, RobotLink};
 pub use sink::RosSink;
+pub use view::{GraphView, Shown};

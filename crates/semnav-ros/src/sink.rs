@@ -1,23 +1,19 @@
-//! The mission's events on the graph: the keepout layer at the start and whenever a decision gives
-//! obstacles a keepout of their own, each stage's candidates on the candidate topics and each decision
-//! as JSON on the decision topic; then every event goes on to the run's own sink (its log).
+//! The mission's events on the graph: what [`GraphView`] shows of them that the body does not publish
+//! itself (the keepout layer, each stage's candidates, each decision as JSON) goes on the node's topics;
+//! then every event goes on to the run's own sink (its log).
 
-use semnav_core::geometry::Point2;
-use semnav_core::planner::keepout_mask;
 use semnav_core::scene::Scene;
-use semnav_mission::{kept_out_scene, Event, EventSink};
+use semnav_mission::{Event, EventSink};
 
 use crate::node::RosNode;
+use crate::view::{GraphView, Shown};
 
 /// Publishes the keepout layer, candidates and decisions of a run on `scene`, then passes every event
 /// to `inner`.
 pub struct RosSink<'a> {
     node: &'a RosNode,
-    scene: &'a Scene,
+    view: GraphView<'a>,
     inner: &'a mut dyn EventSink,
-    /// Whether the keepout layer published last is a decision's (the next stage starts from the
-    /// scene's own again).
-    decision_layer: bool,
 }
 
 impl<'a> RosSink<'a> {
@@ -25,9 +21,8 @@ impl<'a> RosSink<'a> {
     pub fn new(node: &'a RosNode, scene: &'a Scene, inner: &'a mut dyn EventSink) -> RosSink<'a> {
         RosSink {
             node,
-            scene,
+            view: GraphView::new(scene),
             inner,
-            decision_layer: false,
         }
     }
 }
@@ -38,34 +33,16 @@ fn publish_failed(e: crate::node::RosError) -> std::io::Error {
 
 impl EventSink for RosSink<'_> {
     fn event(&mut self, event: &Event<'_>) -> std::io::Result<()> {
-        match event {
-            Event::RunStart { .. } => {
-                let mask = keepout_mask(self.scene);
-                self.node.publish_keepout(&mask).map_err(publish_failed)?;
+        for shown in self.view.shown(event)? {
+            match shown {
+                Shown::Keepout(mask) => self.node.publish_keepout(&mask).map_err(publish_failed)?,
+                Shown::Candidates(paths) => {
+                    self.node.publish_candidates(&paths).map_err(publish_failed)?;
+                }
+                Shown::Decision(json) => self.node.publish_decision(json).map_err(publish_failed)?,
+                // The map is published when the node starts, the plan by the body, the pose by the robot.
+                Shown::Map(_) | Shown::Plan(_) | Shown::Pose(_) => {}
             }
-            Event::StageStart { .. } if self.decision_layer => {
-                let mask = keepout_mask(self.scene);
-                self.node.publish_keepout(&mask).map_err(publish_failed)?;
-                self.decision_layer = false;
-            }
-            Event::Replan {
-                keepouts,
-                planned: true,
-                ..
-            } if !keepouts.is_empty() => {
-                let mask = keepout_mask(&kept_out_scene(self.scene, keepouts));
-                self.node.publish_keepout(&mask).map_err(publish_failed)?;
-                self.decision_layer = true;
-            }
-            Event::Candidates { set, .. } => {
-                let paths: Vec<&[Point2]> = set.candidates.iter().map(|c| c.waypoints_m.as_slice()).collect();
-                self.node.publish_candidates(&paths).map_err(publish_failed)?;
-            }
-            Event::Decision { .. } => {
-                let json = serde_json::to_string(event).map_err(std::io::Error::other)?;
-                self.node.publish_decision(json).map_err(publish_failed)?;
-            }
-            _ => {}
         }
         self.inner.event(event)
     }

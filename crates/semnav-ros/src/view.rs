@@ -1,0 +1,109 @@
+//! What the graph shows of a run: the mission's events turned into what goes on the graph's topics (the
+//! map, the keepout layer, the candidates, the plan, each decision, the robot's pose), each at the robot
+//! time it belongs to. The ROS node publishes the part the body does not; a recording and the live view
+//! send it all.
+
+use semnav_core::geometry::Point2;
+use semnav_core::grid::OccupancyGrid;
+use semnav_core::planner::keepout_mask;
+use semnav_core::raster::rasterize;
+use semnav_core::scene::{Pose2, Scene};
+use semnav_mission::{kept_out_scene, Event};
+
+/// One thing for a topic.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Shown<'e> {
+    /// The occupancy grid, at the run's start.
+    Map(OccupancyGrid),
+    /// The keepout layer ([`keepout_mask`]): the scene's, or a decision's with its keepouts.
+    Keepout(OccupancyGrid),
+    /// A stage's candidates' paths, in candidate order.
+    Candidates(Vec<&'e [Point2]>),
+    /// The path the body starts walking.
+    Plan(&'e [Point2]),
+    /// A decision event as JSON (the run log's line).
+    Decision(String),
+    /// Where the robot is.
+    Pose(Pose2),
+}
+
+/// Turns a run's events into [`Shown`] things, keeping the robot time.
+#[derive(Debug)]
+pub struct GraphView<'s> {
+    scene: &'s Scene,
+    /// Whether the keepout layer shown last is a decision's (the next stage starts from the scene's
+    /// own again).
+    decision_layer: bool,
+    now_s: f64,
+}
+
+impl<'s> GraphView<'s> {
+    /// The view of a run on `scene`.
+    pub fn new(scene: &'s Scene) -> GraphView<'s> {
+        GraphView {
+            scene,
+            decision_layer: false,
+            now_s: 0.0,
+        }
+    }
+
+    /// The robot time of the latest event that had one (0 before), seconds.
+    pub fn now_s(&self) -> f64 {
+        self.now_s
+    }
+
+    /// What `event` shows; [`GraphView::now_s`] is its time afterwards. Fails only if the decision
+    /// cannot be written as JSON.
+    pub fn shown<'e>(&mut self, event: &Event<'e>) -> Result<Vec<Shown<'e>>, serde_json::Error> {
+        Ok(match event {
+            Event::RunStart { .. } => {
+                vec![
+                    Shown::Map(rasterize(self.scene)),
+                    Shown::Keepout(keepout_mask(self.scene)),
+                ]
+            }
+            Event::StageStart { pose, .. } => {
+                self.now_s = pose.t_s;
+                let mut shown = vec![Shown::Pose(pose2(pose))];
+                if std::mem::take(&mut self.decision_layer) {
+                    shown.push(Shown::Keepout(keepout_mask(self.scene)));
+                }
+                shown
+            }
+            Event::Replan {
+                keepouts,
+                planned: true,
+                ..
+            } if !keepouts.is_empty() => {
+                self.decision_layer = true;
+                vec![Shown::Keepout(keepout_mask(&kept_out_scene(
+                    self.scene, keepouts,
+                )))]
+            }
+            Event::Candidates { set, .. } => vec![Shown::Candidates(
+                set.candidates.iter().map(|c| c.waypoints_m.as_slice()).collect(),
+            )],
+            Event::Decision { .. } => vec![Shown::Decision(serde_json::to_string(event)?)],
+            Event::Execute { t_s, path_m, .. } => {
+                self.now_s = *t_s;
+                vec![Shown::Plan(path_m)]
+            }
+            Event::Pose { pose, .. } => {
+                self.now_s = pose.t_s;
+                vec![Shown::Pose(pose2(pose))]
+            }
+            Event::Collision { t_s, .. } | Event::StageEnd { t_s, .. } => {
+                self.now_s = *t_s;
+                Vec::new()
+            }
+            _ => Vec::new(),
+        })
+    }
+}
+
+fn pose2(p: &semnav_mission::TrackPoint) -> Pose2 {
+    Pose2 {
+        position: p.position(),
+        heading_rad: p.heading_rad,
+    }
+}
