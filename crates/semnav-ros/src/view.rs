@@ -8,7 +8,7 @@ use semnav_core::grid::OccupancyGrid;
 use semnav_core::planner::keepout_mask;
 use semnav_core::raster::rasterize;
 use semnav_core::scene::{Pose2, Scene};
-use semnav_mission::{kept_out_scene, Event};
+use semnav_mission::{kept_out_scene, Event, TrackPoint};
 
 /// One thing for a topic.
 #[derive(Debug, Clone, PartialEq)]
@@ -35,6 +35,8 @@ pub struct GraphView<'s> {
     /// own again).
     decision_layer: bool,
     now_s: f64,
+    /// The time of the pose shown last: a sample no later than it is not shown again.
+    pose_s: Option<f64>,
 }
 
 impl<'s> GraphView<'s> {
@@ -44,6 +46,7 @@ impl<'s> GraphView<'s> {
             scene,
             decision_layer: false,
             now_s: 0.0,
+            pose_s: None,
         }
     }
 
@@ -64,7 +67,7 @@ impl<'s> GraphView<'s> {
             }
             Event::StageStart { pose, .. } => {
                 self.now_s = pose.t_s;
-                let mut shown = vec![Shown::Pose(pose2(pose))];
+                let mut shown: Vec<Shown<'e>> = self.pose(pose).into_iter().collect();
                 if std::mem::take(&mut self.decision_layer) {
                     shown.push(Shown::Keepout(keepout_mask(self.scene)));
                 }
@@ -90,7 +93,7 @@ impl<'s> GraphView<'s> {
             }
             Event::Pose { pose, .. } => {
                 self.now_s = pose.t_s;
-                vec![Shown::Pose(pose2(pose))]
+                self.pose(pose).into_iter().collect()
             }
             Event::Collision { t_s, .. } | Event::StageEnd { t_s, .. } => {
                 self.now_s = *t_s;
@@ -101,9 +104,16 @@ impl<'s> GraphView<'s> {
     }
 }
 
-fn pose2(p: &semnav_mission::TrackPoint) -> Pose2 {
-    Pose2 {
-        position: p.position(),
-        heading_rad: p.heading_rad,
+impl GraphView<'_> {
+    /// The pose of `p`, unless one as late was shown already.
+    fn pose<'e>(&mut self, p: &TrackPoint) -> Option<Shown<'e>> {
+        if self.pose_s.is_some_and(|s| p.t_s <= s) {
+            return None;
+        }
+        self.pose_s = Some(p.t_s);
+        Some(Shown::Pose(Pose2 {
+            position: p.position(),
+            heading_rad: p.heading_rad,
+        }))
     }
 }

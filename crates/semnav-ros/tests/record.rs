@@ -1,0 +1,294 @@
+//! Recordings: a two-stage run on the simulated Bittle recorded to MCAP reads back with its scenario and
+//! every event; a file cut anywhere or damaged is a typed error, never a panic; and the MCAP project's own
+//! Python reader with its ROS2 decoder (independent of this code) finds every topic with its schema,
+//! decodes every message, and sees the map's cells and the plan's poses that semnav computed, with stamps
+//! that never go back.
+//!
+//! The Python check needs `SEMNAV_RECORD_PEERS_PYTHON` (`scripts/record-peers` prints it); without it
+//! that test skips, and fails with `SEMNAV_REQUIRE_RECORD_PEERS=1`.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
+
+use std::io::Cursor;
+use std::path::{Path, PathBuf};
+
+use semnav_core::raster::rasterize;
+use semnav_core::scenario::{self, ParseOptions};
+use semnav_core::scene::Scenario;
+use semnav_mission::motion::GaitModel;
+use semnav_mission::{run_mission, Event, EventSink, Mode, Recorded};
+use semnav_reason::baseline::Baseline;
+use semnav_ros::{convert, read_recording, McapRecorder, ReadError, RosConfig};
+use semnav_sim::{FollowParams, MotionNoise, SimBittle, SimBody};
+use serde_json::Value;
+
+fn example(name: &str) -> Scenario {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("../../examples/{name}.yaml"));
+    scenario::load(&path, &ParseOptions::default()).unwrap()
+}
+
+/// Both sinks.
+struct Tee<'a, 'b>(&'a mut dyn EventSink, &'b mut Recorded);
+
+impl EventSink for Tee<'_, '_> {
+    fn event(&mut self, event: &Event<'_>) -> std::io::Result<()> {
+        self.0.event(event)?;
+        self.1.event(event)
+    }
+}
+
+/// `s` run in hybrid mode by the shortest-path baseline on the noisy simulator, recorded: the file's
+/// bytes and the events as the run log has them.
+fn recorded_run(s: &Scenario) -> (Vec<u8>, Vec<Value>) {
+    let mut recorder = McapRecorder::new(Cursor::new(Vec::new()), s, &RosConfig::default()).unwrap();
+    let mut log = Recorded::default();
+    let mut body = SimBody {
+        robot: SimBittle::new(
+            s.scene.robot.pose,
+            GaitModel::default(),
+            MotionNoise::typical(),
+            3,
+        ),
+        params: FollowParams::default(),
+    };
+    let reasoner = Baseline::Shortest;
+    tokio::runtime::Builder::new_current_thread()
+        .build()
+        .unwrap()
+        .block_on(run_mission(
+            s,
+            Mode::Hybrid(&reasoner),
+            &mut body,
+            &mut Tee(&mut recorder, &mut log),
+        ))
+        .unwrap();
+    let bytes = recorder.finish().unwrap().into_inner();
+    (bytes, log.events)
+}
+
+#[test]
+fn a_recorded_run_reads_back_with_its_scenario_and_every_event() {
+    let s = example("two-stage");
+    let (bytes, events) = recorded_run(&s);
+    let read = read_recording(&bytes).unwrap();
+    let back = scenario::parse(
+        &read.scenario_yaml,
+        "recorded",
+        "recorded",
+        &ParseOptions::default(),
+    )
+    .unwrap();
+    assert_eq!(back.scene, s.scene);
+    assert_eq!(back.mission, s.mission);
+    assert_eq!(read.events, events);
+    let topics: Vec<&str> = read.topics.iter().map(|(t, _, _)| t.as_str()).collect();
+    for topic in [
+        "/map",
+        "/candidates/c0",
+        "/candidates/c15",
+        "/plan",
+        "/decision",
+        "/pose",
+        "/semnav/events",
+    ] {
+        assert!(topics.contains(&topic), "{topic} missing from {topics:?}");
+    }
+    // The scene has no keepout: there is no keepout layer to record.
+    assert!(!topics.contains(&"/keepout"), "{topics:?}");
+    let count = |topic: &str| {
+        read.topics
+            .iter()
+            .find(|(t, _, _)| t == topic)
+            .map_or(0, |(_, _, n)| *n)
+    };
+    assert_eq!(
+        count("/plan"),
+        events.iter().filter(|e| e["event"] == "execute").count()
+    );
+    assert_eq!(count("/decision"), 2);
+    assert_eq!(count("/map"), 1);
+}
+
+#[test]
+fn a_keepout_layer_is_recorded_where_there_is_one() {
+    let mut s = example("two-stage");
+    s.scene.obstacles[0].keepout_m = Some(0.1);
+    let (bytes, _) = recorded_run(&s);
+    let read = read_recording(&bytes).unwrap();
+    let keepouts = read.topics.iter().find(|(t, _, _)| t == "/keepout").unwrap();
+    assert_eq!(
+        (keepouts.1.as_str(), keepouts.2),
+        ("nav_msgs/msg/OccupancyGrid", 1)
+    );
+}
+
+#[test]
+fn a_file_cut_anywhere_or_damaged_is_an_error_not_a_panic() {
+    let (bytes, _) = recorded_run(&example("two-stage"));
+    let step = (bytes.len() / 400).max(1);
+    for cut in (0..bytes.len()).step_by(step).chain([bytes.len() - 1]) {
+        let result = read_recording(&bytes[..cut]);
+        assert!(
+            result.is_err(),
+            "cut at {cut} of {} read as a recording",
+            bytes.len()
+        );
+    }
+    let text = read_recording(&bytes[..bytes.len() / 2]).unwrap_err().to_string();
+    assert!(text.contains("MCAP"), "{text}");
+    assert!(matches!(
+        read_recording(b"not an mcap file at all"),
+        Err(ReadError::Mcap(_))
+    ));
+    // Damaged bytes anywhere: read or refused, but never a panic.
+    for k in 0..400 {
+        let mut damaged = bytes.clone();
+        let at = (k * 7919 + 13) % damaged.len();
+        damaged[at] ^= 0x5a;
+        let _ = read_recording(&damaged);
+    }
+}
+
+fn peers_python() -> Option<PathBuf> {
+    match std::env::var_os("SEMNAV_RECORD_PEERS_PYTHON") {
+        Some(p) => Some(PathBuf::from(p)),
+        None => {
+            assert!(
+                std::env::var("SEMNAV_REQUIRE_RECORD_PEERS").as_deref() != Ok("1"),
+                "SEMNAV_REQUIRE_RECORD_PEERS=1 but SEMNAV_RECORD_PEERS_PYTHON is not set: run scripts/record-peers"
+            );
+            eprintln!("skipped: the MCAP reader peer is not installed (scripts/record-peers)");
+            None
+        }
+    }
+}
+
+#[test]
+fn the_mcap_projects_own_reader_decodes_every_topic_as_semnav_computed_it() {
+    let Some(python) = peers_python() else {
+        return;
+    };
+    let mut s = example("two-stage");
+    s.scene.obstacles[0].keepout_m = Some(0.1);
+    let (bytes, events) = recorded_run(&s);
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("run.mcap");
+    std::fs::write(&file, &bytes).unwrap();
+    let out = std::process::Command::new(python)
+        .arg(Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/peers/mcap_peer.py"))
+        .arg(&file)
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let lines: Vec<Value> = String::from_utf8_lossy(&out.stdout)
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
+    let (head, messages) = lines.split_first().unwrap();
+    assert_eq!(head["profile"], "ros2");
+
+    // Every topic with its schema.
+    let config = RosConfig::default();
+    let mut expected = vec![
+        ("/map".to_string(), "nav_msgs/msg/OccupancyGrid"),
+        ("/keepout".into(), "nav_msgs/msg/OccupancyGrid"),
+        ("/plan".into(), "nav_msgs/msg/Path"),
+        ("/pose".into(), "geometry_msgs/msg/PoseStamped"),
+        ("/decision".into(), "std_msgs/msg/String"),
+        ("/semnav/events".into(), "std_msgs/msg/String"),
+        ("/semnav/scenario".into(), "std_msgs/msg/String"),
+    ];
+    expected
+        .extend((0..config.max_candidate_topics).map(|k| (format!("/candidates/c{k}"), "nav_msgs/msg/Path")));
+    let channels = head["channels"].as_object().unwrap();
+    assert_eq!(channels.len(), expected.len(), "{channels:?}");
+    for (topic, schema) in &expected {
+        let c = &channels[topic.as_str()];
+        assert_eq!(
+            (
+                c["schema"].as_str(),
+                c["schema_encoding"].as_str(),
+                c["message_encoding"].as_str()
+            ),
+            (Some(*schema), Some("ros2msg"), Some("cdr")),
+            "{topic}"
+        );
+        assert!(
+            messages.iter().any(|m| m["topic"] == topic.as_str()),
+            "no message on {topic}"
+        );
+    }
+
+    // The map's cells as semnav rasterised them.
+    let grid = rasterize(&s.scene);
+    let map: Vec<&Value> = messages.iter().filter(|m| m["topic"] == "/map").collect();
+    assert_eq!(map.len(), 1);
+    assert_eq!(
+        (map[0]["width"].as_u64(), map[0]["height"].as_u64()),
+        (Some(grid.width() as u64), Some(grid.height() as u64))
+    );
+    let cells: Vec<i64> = convert::map(&grid, "map", ros2_client::builtin_interfaces::Time::ZERO)
+        .data
+        .iter()
+        .map(|&b| i64::from(b as i8))
+        .collect();
+    let decoded: Vec<i64> = map[0]["data"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| v.as_i64().unwrap())
+        .collect();
+    assert_eq!(decoded, cells);
+    assert!(cells.contains(&100) && cells.contains(&0));
+    assert_eq!(map[0]["frame_id"], "map");
+
+    // Each plan's poses are the path the mission executed.
+    let executed: Vec<Vec<[f64; 2]>> = events
+        .iter()
+        .filter(|e| e["event"] == "execute")
+        .map(|e| {
+            let points: Vec<semnav_core::geometry::Point2> =
+                serde_json::from_value(e["path_m"].clone()).unwrap();
+            points.iter().map(|p| [p.x, p.y]).collect()
+        })
+        .collect();
+    let plans: Vec<Vec<[f64; 2]>> = messages
+        .iter()
+        .filter(|m| m["topic"] == "/plan")
+        .map(|m| serde_json::from_value(m["poses"].clone()).unwrap())
+        .collect();
+    assert_eq!(plans.len(), 2, "two stages, one path each");
+    assert_eq!(plans, executed);
+
+    // The decisions are the run log's decision events; the events are all of the log.
+    let decisions: Vec<Value> = messages
+        .iter()
+        .filter(|m| m["topic"] == "/decision")
+        .map(|m| serde_json::from_str(m["data"].as_str().unwrap()).unwrap())
+        .collect();
+    let logged: Vec<&Value> = events.iter().filter(|e| e["event"] == "decision").collect();
+    assert_eq!(decisions.iter().collect::<Vec<_>>(), logged);
+    let all: Vec<Value> = messages
+        .iter()
+        .filter(|m| m["topic"] == "/semnav/events")
+        .map(|m| serde_json::from_str(m["data"].as_str().unwrap()).unwrap())
+        .collect();
+    assert_eq!(all, events);
+
+    // Stamps: in robot time, never going back; the pose samples' strictly increasing, and the headers'
+    // stamps are the log times.
+    let times: Vec<u64> = messages.iter().map(|m| m["log_time"].as_u64().unwrap()).collect();
+    assert!(times.windows(2).all(|w| w[0] <= w[1]), "log times go back");
+    let poses: Vec<&Value> = messages.iter().filter(|m| m["topic"] == "/pose").collect();
+    assert!(poses.len() > 20, "{} poses", poses.len());
+    assert!(poses
+        .windows(2)
+        .all(|w| w[0]["log_time"].as_u64() < w[1]["log_time"].as_u64()));
+    for m in messages.iter().filter(|m| m.get("stamp").is_some()) {
+        assert_eq!(m["stamp"], m["log_time"], "{}", m["topic"]);
+    }
+    let last_s = times.last().copied().unwrap() as f64 / 1e9;
+    let total_s = events.iter().rev().find(|e| e["event"] == "stage_end").unwrap()["t_s"]
+        .as_f64()
+        .unwrap();
+    assert!((last_s - total_s).abs() < 1e-6, "{last_s} {total_s}");
+}
