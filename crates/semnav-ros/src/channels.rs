@@ -7,8 +7,13 @@ use byteorder::LittleEndian;
 use ros2_client::builtin_interfaces::Time;
 use serde::{Deserialize, Serialize};
 
+use semnav_core::grid::CellState;
+use semnav_core::scenario::to_yaml;
+use semnav_core::scene::{Scenario, Scene};
+use semnav_mission::Event;
+
 use crate::config::RosConfig;
-use crate::view::Shown;
+use crate::view::{GraphView, Shown};
 use crate::{convert, msg};
 
 /// Every event of the run log, as JSON (the log's lines), on this topic.
@@ -150,6 +155,72 @@ impl Channels {
             ),
         }
     }
+}
+
+/// A run's events as channel messages: what [`GraphView`] shows of each, in CDR, and the event itself
+/// on [`EVENTS_TOPIC`], stamped in robot time that never goes back (whole nanoseconds); the keepout
+/// layer only from the first one with a keepout in it on.
+#[derive(Debug)]
+pub struct Encoder<'s> {
+    channels: Channels,
+    view: GraphView<'s>,
+    frame_id: String,
+    last_ns: u64,
+    keepout_seen: bool,
+}
+
+impl<'s> Encoder<'s> {
+    /// The encoder of a run on `scene` with `config`'s topics and frame.
+    pub fn new(scene: &'s Scene, config: &RosConfig) -> Encoder<'s> {
+        Encoder {
+            channels: Channels::new(config),
+            view: GraphView::new(scene),
+            frame_id: config.frame_id.clone(),
+            last_ns: 0,
+            keepout_seen: false,
+        }
+    }
+
+    /// The channels it encodes for.
+    pub fn channels(&self) -> &Channels {
+        &self.channels
+    }
+
+    /// The messages of `event` and their stamp, nanoseconds of robot time.
+    pub fn event(&mut self, event: &Event<'_>) -> Result<(u64, Vec<Encoded>), CdrError> {
+        let shown = self
+            .view
+            .shown(event)
+            .map_err(|e| CdrError::Encode(e.to_string()))?;
+        let stamp_ns = ((self.view.now_s().max(0.0) * 1e9).round() as u64).max(self.last_ns);
+        self.last_ns = stamp_ns;
+        let stamp = Time::from_nanos(i64::try_from(stamp_ns).unwrap_or(i64::MAX));
+        let mut out = Vec::new();
+        for s in &shown {
+            if let Shown::Keepout(mask) = s {
+                self.keepout_seen |= mask.cells().contains(&CellState::Occupied);
+                if !self.keepout_seen {
+                    continue;
+                }
+            }
+            out.extend(self.channels.encode(s, &self.frame_id, stamp)?);
+        }
+        let json = serde_json::to_string(event).map_err(|e| CdrError::Encode(e.to_string()))?;
+        out.push(Encoded {
+            topic: Topic::Events,
+            data: string(&json)?,
+        });
+        Ok((stamp_ns, out))
+    }
+}
+
+/// The scenario's message (YAML) on [`SCENARIO_TOPIC`].
+pub fn scenario_message(scenario: &Scenario) -> Result<Encoded, CdrError> {
+    let yaml = to_yaml(scenario).map_err(|e| CdrError::Encode(format!("the scenario as YAML: {e}")))?;
+    Ok(Encoded {
+        topic: Topic::Scenario,
+        data: string(&yaml)?,
+    })
 }
 
 fn channel(topic: Topic, name: &str, (schema_name, schema): &(&'static str, String)) -> Channel {

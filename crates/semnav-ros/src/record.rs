@@ -1,5 +1,5 @@
-//! A run recorded as a ROS2 bag in MCAP, and read back. The recorder is an event sink: what
-//! [`GraphView`] shows of the events goes on the graph's topic names as the ROS nodes send it (CDR,
+//! A run recorded as a ROS2 bag in MCAP, and read back. The recorder is an event sink that writes what
+//! the channels' [`Encoder`] makes of each event: the graph's topics as the ROS nodes send them (CDR,
 //! `ros2msg` schemas), every event also as JSON on [`EVENTS_TOPIC`] and the scenario on
 //! [`SCENARIO_TOPIC`], each stamped in robot time; the keepout layer only where there is one. Reading
 //! gives back the scenario and the events ([`read_recording`]), with a typed error for a file that is
@@ -9,16 +9,14 @@ use std::collections::BTreeMap;
 use std::io::{Seek, Write};
 use std::path::Path;
 
-use ros2_client::builtin_interfaces::Time;
-use semnav_core::scenario::to_yaml;
 use semnav_core::scene::Scenario;
 use semnav_mission::{Event, EventSink};
 
 use crate::channels::{
-    string, string_from_cdr, Channels, Topic, EVENTS_TOPIC, MESSAGE_ENCODING, SCENARIO_TOPIC, SCHEMA_ENCODING,
+    scenario_message, string_from_cdr, Encoded, Encoder, EVENTS_TOPIC, MESSAGE_ENCODING, SCENARIO_TOPIC,
+    SCHEMA_ENCODING,
 };
 use crate::config::RosConfig;
-use crate::view::{GraphView, Shown};
 
 /// A recording that could not be written.
 #[derive(Debug, thiserror::Error)]
@@ -34,9 +32,6 @@ pub enum RecordError {
     /// The MCAP writer refused.
     #[error("writing MCAP: {0}")]
     Mcap(#[from] mcap::McapError),
-    /// The scenario could not be written as YAML.
-    #[error("the scenario as YAML: {0}")]
-    Scenario(String),
     /// A message could not be encoded.
     #[error(transparent)]
     Cdr(#[from] crate::channels::CdrError),
@@ -45,15 +40,10 @@ pub enum RecordError {
 /// Writes a run's events to an MCAP file as they come.
 pub struct McapRecorder<'s, W: Write + Seek> {
     writer: mcap::Writer<W>,
-    channels: Channels,
-    /// MCAP channel ids, by [`Channels::slot`].
+    encoder: Encoder<'s>,
+    /// MCAP channel ids, by [`Channels::slot`](crate::channels::Channels::slot).
     ids: Vec<u16>,
-    view: GraphView<'s>,
-    frame_id: String,
     sequence: u32,
-    last_ns: u64,
-    /// Whether a keepout layer with a keepout in it was recorded (from then on every layer is).
-    keepout_seen: bool,
 }
 
 impl<'s> McapRecorder<'s, std::io::BufWriter<std::fs::File>> {
@@ -76,24 +66,19 @@ impl<'s, W: Write + Seek> McapRecorder<'s, W> {
             .library(concat!("semnav ", env!("CARGO_PKG_VERSION")))
             .compression(None)
             .create(out)?;
-        let channels = Channels::new(config);
-        let mut ids = Vec::with_capacity(channels.all.len());
-        for c in &channels.all {
+        let encoder = Encoder::new(&scenario.scene, config);
+        let mut ids = Vec::with_capacity(encoder.channels().all.len());
+        for c in &encoder.channels().all {
             let schema = writer.add_schema(c.schema_name, SCHEMA_ENCODING, c.schema.as_bytes())?;
             ids.push(writer.add_channel(schema, &c.name, MESSAGE_ENCODING, &BTreeMap::new())?);
         }
         let mut recorder = McapRecorder {
             writer,
-            channels,
+            encoder,
             ids,
-            view: GraphView::new(&scenario.scene),
-            frame_id: config.frame_id.clone(),
             sequence: 0,
-            last_ns: 0,
-            keepout_seen: false,
         };
-        let yaml = to_yaml(scenario).map_err(|e| RecordError::Scenario(e.to_string()))?;
-        recorder.write(Topic::Scenario, 0, &string(&yaml)?)?;
+        recorder.write(&scenario_message(scenario)?, 0)?;
         Ok(recorder)
     }
 
@@ -103,8 +88,8 @@ impl<'s, W: Write + Seek> McapRecorder<'s, W> {
         Ok(self.writer.into_inner())
     }
 
-    fn write(&mut self, topic: Topic, stamp_ns: u64, data: &[u8]) -> Result<(), mcap::McapError> {
-        let Some(slot) = self.channels.slot(topic) else {
+    fn write(&mut self, message: &Encoded, stamp_ns: u64) -> Result<(), mcap::McapError> {
+        let Some(slot) = self.encoder.channels().slot(message.topic) else {
             return Ok(());
         };
         self.sequence += 1;
@@ -114,42 +99,14 @@ impl<'s, W: Write + Seek> McapRecorder<'s, W> {
             log_time: stamp_ns,
             publish_time: stamp_ns,
         };
-        self.writer.write_to_known_channel(&header, data)
+        self.writer.write_to_known_channel(&header, &message.data)
     }
 
     fn record(&mut self, event: &Event<'_>) -> Result<(), RecordError> {
-        let shown = self
-            .view
-            .shown(event)
-            .map_err(std::io::Error::from)
-            .map_err(|source| RecordError::Io {
-                file: "(event)".into(),
-                source,
-            })?;
-        // Robot time, never going back (a stamp rounds to whole nanoseconds).
-        let stamp_ns = ((self.view.now_s().max(0.0) * 1e9).round() as u64).max(self.last_ns);
-        self.last_ns = stamp_ns;
-        let stamp = Time::from_nanos(i64::try_from(stamp_ns).unwrap_or(i64::MAX));
-        for s in &shown {
-            if let Shown::Keepout(mask) = s {
-                let any = mask
-                    .cells()
-                    .iter()
-                    .any(|c| *c == semnav_core::grid::CellState::Occupied);
-                self.keepout_seen |= any;
-                if !self.keepout_seen {
-                    continue;
-                }
-            }
-            for m in self.channels.encode(s, &self.frame_id, stamp)? {
-                self.write(m.topic, stamp_ns, &m.data)?;
-            }
+        let (stamp_ns, messages) = self.encoder.event(event)?;
+        for m in &messages {
+            self.write(m, stamp_ns)?;
         }
-        let json = serde_json::to_string(event).map_err(|e| RecordError::Io {
-            file: "(event)".into(),
-            source: e.into(),
-        })?;
-        self.write(Topic::Events, stamp_ns, &string(&json)?)?;
         Ok(())
     }
 }
@@ -187,6 +144,10 @@ pub enum ReadError {
         /// What is wrong.
         message: String,
     },
+    /// The records do not tile the file (the MCAP reader trusts a record's length inside a chunk, so
+    /// the lengths are checked first).
+    #[error("not a complete MCAP file (truncated or malformed): {0}")]
+    Framing(String),
     /// A topic the run must have has no message.
     #[error("no message on {0}: not a semnav recording")]
     Missing(&'static str),
@@ -194,6 +155,7 @@ pub enum ReadError {
 
 /// The scenario and the events of a recording (the whole file's bytes).
 pub fn read_recording(bytes: &[u8]) -> Result<Recording, ReadError> {
+    check_framing(bytes)?;
     // A file without its summary and footer was cut short: refuse it whole rather than read part.
     mcap::Summary::read(bytes)?.ok_or(ReadError::Missing("the summary section"))?;
     let mut scenario_yaml = None;
@@ -230,4 +192,89 @@ pub fn read_recording(bytes: &[u8]) -> Result<Recording, ReadError> {
         events,
         topics: topics.into_iter().map(|(t, (s, n))| (t, s, n)).collect(),
     })
+}
+
+/// The MCAP magic, at both ends of a file.
+const MAGIC: &[u8] = b"\x89MCAP0\r\n";
+/// The opcodes of the records whose framing is checked.
+const OP_FOOTER: u8 = 0x02;
+const OP_CHUNK: u8 = 0x06;
+
+/// Every record's length within the file and, inside each chunk, within the chunk, ending with the
+/// footer and the magic; chunks uncompressed (semnav writes no other).
+fn check_framing(bytes: &[u8]) -> Result<(), ReadError> {
+    let bad = |message: String| Err(ReadError::Framing(message));
+    if bytes.len() < 2 * MAGIC.len() || !bytes.starts_with(MAGIC) || !bytes.ends_with(MAGIC) {
+        return bad(format!(
+            "{} bytes without the MCAP magic at both ends",
+            bytes.len()
+        ));
+    }
+    let body = &bytes[MAGIC.len()..bytes.len() - MAGIC.len()];
+    let mut at = 0;
+    loop {
+        let (opcode, record) = match next_record(body, at) {
+            Ok(r) => r,
+            Err(e) => return bad(format!("the record at byte {}: {e}", at + MAGIC.len())),
+        };
+        if opcode == OP_CHUNK {
+            if let Err(e) = check_chunk(record) {
+                return bad(format!("the chunk at byte {}: {e}", at + MAGIC.len()));
+            }
+        }
+        at += 9 + record.len();
+        if opcode == OP_FOOTER {
+            return if at == body.len() {
+                Ok(())
+            } else {
+                bad(format!("{} bytes after the footer", body.len() - at))
+            };
+        }
+    }
+}
+
+/// The opcode and body of the record at `at` of `data`.
+fn next_record(data: &[u8], at: usize) -> Result<(u8, &[u8]), String> {
+    let head = data
+        .get(at..at + 9)
+        .ok_or("the file ends inside a record's header")?;
+    let len = u64::from_le_bytes([
+        head[1], head[2], head[3], head[4], head[5], head[6], head[7], head[8],
+    ]);
+    let end = usize::try_from(len)
+        .ok()
+        .and_then(|len| (at + 9).checked_add(len))
+        .filter(|&end| end <= data.len())
+        .ok_or_else(|| format!("a length of {len} bytes runs past the end"))?;
+    Ok((head[0], &data[at + 9..end]))
+}
+
+/// A chunk's records fill its records section exactly.
+fn check_chunk(chunk: &[u8]) -> Result<(), String> {
+    let u64_at = |k: usize| {
+        chunk
+            .get(k..k + 8)
+            .map(|b| u64::from_le_bytes([b[0], b[1], b[2], b[3], b[4], b[5], b[6], b[7]]))
+    };
+    let compression_len = chunk
+        .get(28..32)
+        .map(|b| u32::from_le_bytes([b[0], b[1], b[2], b[3]]) as usize)
+        .ok_or("its header is cut short")?;
+    if compression_len != 0 {
+        return Err("it is compressed (semnav writes and reads uncompressed recordings)".into());
+    }
+    let records_len = u64_at(32).ok_or("its header is cut short")?;
+    let records = &chunk[40..];
+    if records_len != records.len() as u64 {
+        return Err(format!(
+            "{records_len} bytes of records in {} bytes",
+            records.len()
+        ));
+    }
+    let mut at = 0;
+    while at < records.len() {
+        let (_, record) = next_record(records, at)?;
+        at += 9 + record.len();
+    }
+    Ok(())
 }

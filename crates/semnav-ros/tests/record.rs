@@ -137,13 +137,22 @@ fn a_file_cut_anywhere_or_damaged_is_an_error_not_a_panic() {
     assert!(text.contains("MCAP"), "{text}");
     assert!(matches!(
         read_recording(b"not an mcap file at all"),
-        Err(ReadError::Mcap(_))
+        Err(ReadError::Framing(_))
     ));
     // Damaged bytes anywhere: read or refused, but never a panic.
-    for k in 0..400 {
+    let mut state = 0x2545_f491_4f6c_dd1d_u64;
+    let mut next = || {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        state
+    };
+    for _ in 0..1500 {
         let mut damaged = bytes.clone();
-        let at = (k * 7919 + 13) % damaged.len();
-        damaged[at] ^= 0x5a;
+        for _ in 0..1 + next() % 3 {
+            let at = (next() % damaged.len() as u64) as usize;
+            damaged[at] = next() as u8;
+        }
         let _ = read_recording(&damaged);
     }
 }
