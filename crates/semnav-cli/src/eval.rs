@@ -16,12 +16,13 @@ use semnav_core::scene::Scenario;
 use semnav_eval::report::{self, paper_comparison};
 use semnav_eval::{
     generate, read_results, results_file, run_eval, ConceptFamily, Contender, EvalError, EvalOptions, Family,
-    Split, Suite, SuiteMode,
+    Split, Suite, SuiteMode, TrialLogs,
 };
 use semnav_sim::MotionNoise;
 use semnav_viz::{histogram_chart, interval_chart, save_png, RateBar};
 
 use crate::models::{ModelArgs, RawArgs, DEFAULT_REASONER};
+use crate::watch::TrialRecordings;
 use crate::BadInput;
 
 /// How reasoners run a directory suite.
@@ -69,6 +70,10 @@ pub struct EvalArgs {
     /// Print the summary as one JSON document instead of the Markdown tables.
     #[arg(long)]
     json: bool,
+    /// Record every trial as a ROS2 bag (MCAP) in this directory (created), one file per trial:
+    /// SUITE-SCENARIO-REASONER-TRIAL.mcap (`semnav replay` reads one back).
+    #[arg(long, value_name = "DIR")]
+    record: Option<PathBuf>,
     /// The raw mode's settings.
     #[command(flatten)]
     raw: RawArgs,
@@ -377,12 +382,17 @@ pub fn run(args: &EvalArgs) -> anyhow::Result<ExitCode> {
         ProgressStyle::with_template("{bar:40} {pos}/{len} trials, {elapsed} ({eta} left) {msg}")
             .unwrap_or_else(|_| ProgressStyle::default_bar()),
     );
+    let recordings = match &args.record {
+        Some(dir) => Some(TrialRecordings::new(dir)?),
+        None => None,
+    };
     let records = run_eval(
         &suites,
         &contenders,
         &options,
         &file,
         args.resume,
+        recordings.as_ref().map(|r| r as &dyn TrialLogs),
         &mut |done, total, r| {
             bar.set_length(total as u64);
             bar.set_position(done as u64);
@@ -402,6 +412,9 @@ pub fn run(args: &EvalArgs) -> anyhow::Result<ExitCode> {
         other => other.into(),
     })?;
     bar.finish_and_clear();
+    if let Some(dir) = &args.record {
+        eprintln!("recordings: {}", dir.display());
+    }
     let paper = args.suites.iter().any(|s| s == "paper");
     write_report(&args.out, &records, args.json, paper)?;
     Ok(ExitCode::SUCCESS)

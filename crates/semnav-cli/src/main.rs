@@ -15,6 +15,7 @@ mod ros;
 mod run;
 mod terminal;
 mod vision;
+mod watch;
 
 use std::process::ExitCode;
 

@@ -178,7 +178,7 @@ fn run_mission_node(args: &RosRunArgs) -> anyhow::Result<ExitCode> {
     let mut log = NoLog;
     let mut sink = RosSink::new(&node, &s.scene, &mut log);
     let on = format!("the ROS2 graph (pose from {})", config.topics.pose);
-    let code = run::run_on(&args.mission, &s, &mut body, Some(&mut sink), &on)?;
+    let code = run::run_on(&args.mission, &s, &mut body, Some(&mut sink), &on, &config)?;
     if let Some(e) = body.take_error() {
         eprintln!("note: {e}");
     }

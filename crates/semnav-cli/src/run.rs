@@ -21,11 +21,13 @@ use semnav_mission::{
 };
 use semnav_reason::decision::{Decision, Keepout};
 use semnav_reason::reasoner::Reasoner;
+use semnav_ros::RosConfig;
 use semnav_sim::{FollowParams, MotionNoise, SimBittle, SimBody};
 use semnav_viz::{render_run, save_png, RenderOptions, StageTrace};
 
 use crate::models::{ModelArgs, RawArgs, DEFAULT_REASONER};
 use crate::terminal::shown_line;
+use crate::watch::{WatchArgs, Watchers};
 use crate::{BadInput, EXIT_FALLBACK};
 
 /// How the run gets its paths.
@@ -59,6 +61,9 @@ pub struct MissionArgs {
     /// Draw the run (scene, candidates, paths, tracks) to this PNG file.
     #[arg(long, value_name = "FILE")]
     png: Option<PathBuf>,
+    /// Recording and watching the run.
+    #[command(flatten)]
+    watch: WatchArgs,
     /// The raw mode's settings.
     #[command(flatten)]
     raw: RawArgs,
@@ -82,10 +87,11 @@ pub struct RunArgs {
 }
 
 /// Collects the candidate sets for the picture while passing every event to the body's own sink (if it
-/// has one) and to the log.
+/// has one), to the log, and to the recording and the live view.
 struct Recorder<'a> {
     log: Option<JsonLines<std::io::BufWriter<std::fs::File>>>,
     body_sink: Option<&'a mut dyn EventSink>,
+    watchers: Watchers<'a>,
     candidates: Vec<CandidateSet>,
 }
 
@@ -96,6 +102,12 @@ impl EventSink for Recorder<'_> {
         }
         if let Some(sink) = &mut self.body_sink {
             sink.event(event)?;
+        }
+        if let Some((recorder, _)) = &mut self.watchers.record {
+            recorder.event(event)?;
+        }
+        if let Some(view) = &mut self.watchers.live {
+            view.event(event)?;
         }
         match &mut self.log {
             Some(log) => log.event(event),
@@ -147,7 +159,7 @@ pub fn run(args: &RunArgs) -> anyhow::Result<ExitCode> {
     } else {
         "the simulated Bittle"
     };
-    run_on(&args.mission, &s, &mut body, None, on)
+    run_on(&args.mission, &s, &mut body, None, on, &RosConfig::default())
 }
 
 impl MissionArgs {
@@ -163,13 +175,15 @@ pub fn load(args: &MissionArgs) -> anyhow::Result<Scenario> {
 }
 
 /// Run the mission of `s` on `body` (described as `on` in the output), every event also going to
-/// `body_sink`; exit status 1 when the mission does not succeed.
-pub fn run_on(
+/// `body_sink`, recorded and served live with `config`'s topic names if asked; exit status 1 when the
+/// mission does not succeed.
+pub fn run_on<'a>(
     args: &MissionArgs,
-    s: &Scenario,
+    s: &'a Scenario,
     body: &mut dyn Body,
-    body_sink: Option<&mut dyn EventSink>,
+    body_sink: Option<&'a mut dyn EventSink>,
     on: &str,
+    config: &RosConfig,
 ) -> anyhow::Result<ExitCode> {
     let decider = decider(args, s)?;
     let mode = match &decider {
@@ -186,6 +200,7 @@ pub fn run_on(
     let mut recorder = Recorder {
         log,
         body_sink,
+        watchers: args.watch.start(s, config)?,
         candidates: Vec::new(),
     };
     let runtime = tokio::runtime::Builder::new_current_thread()
@@ -195,8 +210,15 @@ pub fn run_on(
     let verdict = score(s, &mission);
     let summary = RunSummary::new(&mission, &verdict);
     recorder.event(&Event::Summary { summary: &summary })?;
+    let mut files = recorder.watchers.finish()?;
     if let Some(path) = &args.png {
         picture(s, &mission, &recorder.candidates, &summary, path)?;
+    }
+    if let Some(log) = &args.log {
+        files.insert(0, format!("log: {}", shown_line(&log.display().to_string())));
+    }
+    if let Some(png) = &args.png {
+        files.push(format!("picture: {}", shown_line(&png.display().to_string())));
     }
     if args.json {
         println!(
@@ -204,7 +226,7 @@ pub fn run_on(
             serde_json::to_string_pretty(&serde_json::json!({ "run": mission, "summary": summary }))?
         );
     } else {
-        print(s, &mission, &summary, args, on);
+        print(s, &mission, &summary, on, &files);
     }
     args.models.refused()?;
     let fallbacks: Vec<usize> = mission
@@ -268,7 +290,8 @@ fn kept_out(d: &Decision, scene: &Scene) -> String {
     format!(" with keepout {}", each.join(", "))
 }
 
-fn print(s: &Scenario, mission: &MissionRun, summary: &RunSummary, args: &MissionArgs, on: &str) {
+/// Print a run: a line per stage, the verdict, then `files` (the files written, a line each).
+pub fn print(s: &Scenario, mission: &MissionRun, summary: &RunSummary, on: &str, files: &[String]) {
     println!(
         "{} in {} mode with {} on {on}",
         shown_line(&s.name),
@@ -333,15 +356,13 @@ fn print(s: &Scenario, mission: &MissionRun, summary: &RunSummary, args: &Missio
         if summary.success { "success" } else { "failure" },
         mission.total_time_s
     );
-    if let Some(log) = &args.log {
-        println!("log: {}", shown_line(&log.display().to_string()));
-    }
-    if let Some(png) = &args.png {
-        println!("picture: {}", shown_line(&png.display().to_string()));
+    for line in files {
+        println!("{line}");
     }
 }
 
-fn picture(
+/// Draw a run of `s` with the candidates offered at each stage to the PNG file at `path`.
+pub fn picture(
     s: &Scenario,
     mission: &MissionRun,
     candidates: &[CandidateSet],

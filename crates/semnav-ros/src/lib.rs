@@ -18,6 +18,8 @@ pub mod channels;
 pub mod config;
 pub mod convert;
 pub mod goals;
+#[cfg(feature = "live")]
+pub mod live;
 pub mod msg;
 pub mod node;
 pub mod record;
