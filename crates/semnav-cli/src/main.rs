@@ -11,6 +11,7 @@ mod models;
 mod movingai;
 mod plan;
 mod refusal;
+mod replay;
 mod ros;
 mod run;
 mod terminal;
@@ -40,6 +41,8 @@ enum Command {
     /// Run a whole mission on the simulated Bittle (astar, hybrid or raw mode) and score it against the
     /// scenario's expectations.
     Run(Box<run::RunArgs>),
+    /// Print a recorded run (`--record FILE.mcap`) again, stage by stage with its decisions, and draw it.
+    Replay(replay::ReplayArgs),
     /// Evaluate reasoners on suites of scenarios, many seeded trials each, and print the paper's tables.
     Eval(Box<eval::EvalArgs>),
     /// Write seeded scenarios of one family (courses, toxic, battery, crowded, sequential).
@@ -112,6 +115,7 @@ fn main() -> ExitCode {
         Command::Decide(args) => decide::run(&args),
         Command::Movingai(args) => movingai::run(&args),
         Command::Run(args) => run::run(&args),
+        Command::Replay(args) => replay::run(&args),
         Command::Eval(args) => eval::run(&args),
         Command::Generate(args) => eval::run_generate(&args),
         Command::Model(command) => model::run(&command),

@@ -210,7 +210,7 @@ mod live {
         let options = LiveOptions {
             pace: (pace > 0.0).then_some(pace),
         };
-        let mut view = LiveView::start(addr, s, config, options)?;
+        let view = LiveView::start(addr, s, config, options)?;
         eprintln!(
             "live view on ws://{} (open it in Foxglove or Lichtblick)",
             view.addr()

@@ -124,7 +124,7 @@ pub struct Recording {
     pub scenario_yaml: String,
     /// Every event of the run log, in order.
     pub events: Vec<serde_json::Value>,
-    /// Each channel's topic, ROS type and number of messages, in topic order.
+    /// Each topic with messages, its ROS type and its number of messages, in the order of their first.
     pub topics: Vec<(String, String, usize)>,
 }
 
@@ -160,7 +160,7 @@ pub fn read_recording(bytes: &[u8]) -> Result<Recording, ReadError> {
     mcap::Summary::read(bytes)?.ok_or(ReadError::Missing("the summary section"))?;
     let mut scenario_yaml = None;
     let mut events = Vec::new();
-    let mut topics: BTreeMap<String, (String, usize)> = BTreeMap::new();
+    let mut topics: Vec<(String, String, usize)> = Vec::new();
     for (index, message) in mcap::MessageStream::new(bytes)?.enumerate() {
         let message = message?;
         let topic = &message.channel.topic;
@@ -169,7 +169,10 @@ pub fn read_recording(bytes: &[u8]) -> Result<Recording, ReadError> {
             .schema
             .as_ref()
             .map_or(String::new(), |s| s.name.clone());
-        topics.entry(topic.clone()).or_insert((schema, 0)).1 += 1;
+        match topics.iter_mut().find(|(t, _, _)| t == topic) {
+            Some(seen) => seen.2 += 1,
+            None => topics.push((topic.clone(), schema, 1)),
+        }
         let bad = |message: String| ReadError::Message {
             index,
             topic: topic.clone(),
@@ -190,7 +193,7 @@ pub fn read_recording(bytes: &[u8]) -> Result<Recording, ReadError> {
     Ok(Recording {
         scenario_yaml: scenario_yaml.ok_or(ReadError::Missing(SCENARIO_TOPIC))?,
         events,
-        topics: topics.into_iter().map(|(t, (s, n))| (t, s, n)).collect(),
+        topics,
     })
 }
 
@@ -249,7 +252,7 @@ fn next_record(data: &[u8], at: usize) -> Result<(u8, &[u8]), String> {
     Ok((head[0], &data[at + 9..end]))
 }
 
-/// A chunk's records fill its records section exactly.
+/// A chunk's records fill its records section exactly, and match its checksum where it has one.
 fn check_chunk(chunk: &[u8]) -> Result<(), String> {
     let u64_at = |k: usize| {
         chunk
@@ -270,6 +273,12 @@ fn check_chunk(chunk: &[u8]) -> Result<(), String> {
             "{records_len} bytes of records in {} bytes",
             records.len()
         ));
+    }
+    let crc = chunk
+        .get(24..28)
+        .map_or(0, |b| u32::from_le_bytes([b[0], b[1], b[2], b[3]]));
+    if crc != 0 && crc != crc32fast::hash(records) {
+        return Err("its records do not match their checksum (damaged)".into());
     }
     let mut at = 0;
     while at < records.len() {

@@ -139,6 +139,12 @@ fn a_file_cut_anywhere_or_damaged_is_an_error_not_a_panic() {
         read_recording(b"not an mcap file at all"),
         Err(ReadError::Framing(_))
     ));
+    // A byte changed inside the chunk of messages is caught by its checksum.
+    let mut damaged = bytes.clone();
+    let at = bytes.len() / 3;
+    damaged[at] ^= 0x10;
+    let text = read_recording(&damaged).unwrap_err().to_string();
+    assert!(text.contains("checksum"), "{text}");
     // Damaged bytes anywhere: read or refused, but never a panic.
     let mut state = 0x2545_f491_4f6c_dd1d_u64;
     let mut next = || {
