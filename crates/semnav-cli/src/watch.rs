@@ -123,18 +123,28 @@ impl TrialRecordings {
     }
 }
 
-/// One trial's recording.
-struct TrialRecording<'s>(McapRecorder<'s, std::io::BufWriter<std::fs::File>>);
+/// One trial's recording, kept in memory until the trial ends (a trial is short, and one write of the
+/// whole file is cheaper than a buffered file that the MCAP writer seeks in), then written to `path`.
+struct TrialRecording<'s> {
+    recorder: McapRecorder<'s, std::io::Cursor<Vec<u8>>>,
+    path: PathBuf,
+}
 
 impl EventSink for TrialRecording<'_> {
     fn event(&mut self, event: &Event<'_>) -> std::io::Result<()> {
-        self.0.event(event)
+        self.recorder.event(event)
     }
 }
 
 impl TrialLog for TrialRecording<'_> {
     fn close(self: Box<Self>) -> std::io::Result<()> {
-        self.0.finish().map(drop).map_err(std::io::Error::other)
+        let bytes = self
+            .recorder
+            .finish()
+            .map_err(std::io::Error::other)?
+            .into_inner();
+        std::fs::write(&self.path, bytes)
+            .map_err(|e| std::io::Error::new(e.kind(), format!("{}: {e}", self.path.display())))
     }
 }
 
@@ -156,9 +166,12 @@ impl TrialLogs for TrialRecordings {
                 }
             })
             .collect();
-        let recorder = McapRecorder::create(&self.dir.join(name), scenario, &self.config)
+        let recorder = McapRecorder::new(std::io::Cursor::new(Vec::new()), scenario, &self.config)
             .map_err(std::io::Error::other)?;
-        Ok(Box::new(TrialRecording(recorder)))
+        Ok(Box::new(TrialRecording {
+            recorder,
+            path: self.dir.join(name),
+        }))
     }
 }
 

@@ -17,11 +17,13 @@ use semnav_ros::channels::from_cdr;
 use semnav_ros::{convert, msg};
 use serde_json::Value;
 
+mod common;
+#[path = "../../semnav-ros/tests/record_peers/mod.rs"]
+mod record_peers;
+
+/// `semnav args`, failing on a panic or a crash, killed after 2 minutes.
 fn semnav(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_semnav"))
-        .args(args)
-        .output()
-        .unwrap()
+    common::semnav_within(args, std::time::Duration::from_secs(120))
 }
 
 fn example(name: &str) -> String {
@@ -34,6 +36,23 @@ fn example(name: &str) -> String {
 
 fn text(bytes: &[u8]) -> String {
     String::from_utf8_lossy(bytes).into_owned()
+}
+
+/// `two-stage.yaml` run by the shortest-path baseline and recorded to `file`, with `more` flags.
+fn recorded(file: &Path, more: &[&str]) -> Output {
+    let file = file.display().to_string();
+    let mut args = vec![
+        "run",
+        &example("two-stage.yaml"),
+        "--reasoner",
+        "shortest",
+        "--record",
+        &file,
+    ];
+    args.extend_from_slice(more);
+    let o = semnav(&args);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    o
 }
 
 /// The paths the run log says were executed.
@@ -51,17 +70,7 @@ fn executed(log: &Path) -> Vec<Vec<Point2>> {
 fn replay_prints_and_draws_the_recorded_run_as_the_run_did() {
     let dir = tempfile::tempdir().unwrap();
     let p = |name: &str| dir.path().join(name).display().to_string();
-    let run = semnav(&[
-        "run",
-        &example("two-stage.yaml"),
-        "--reasoner",
-        "shortest",
-        "--record",
-        &p("run.mcap"),
-        "--png",
-        &p("run.png"),
-    ]);
-    assert!(run.status.success(), "{}", text(&run.stderr));
+    let run = recorded(&dir.path().join("run.mcap"), &["--png", &p("run.png")]);
     let replay = semnav(&["replay", &p("run.mcap"), "--png", &p("replay.png")]);
     assert!(replay.status.success(), "{}", text(&replay.stderr));
     let (ran, replayed) = (text(&run.stdout), text(&replay.stdout));
@@ -95,15 +104,7 @@ fn replay_prints_and_draws_the_recorded_run_as_the_run_did() {
 fn a_truncated_or_malformed_recording_is_bad_input_not_a_panic() {
     let dir = tempfile::tempdir().unwrap();
     let file = dir.path().join("run.mcap");
-    let run = semnav(&[
-        "run",
-        &example("two-stage.yaml"),
-        "--reasoner",
-        "shortest",
-        "--record",
-        &file.display().to_string(),
-    ]);
-    assert!(run.status.success(), "{}", text(&run.stderr));
+    recorded(&file, &[]);
     let bytes = std::fs::read(&file).unwrap();
     let mut damaged = bytes.clone();
     let at = bytes.len() / 2;
@@ -161,23 +162,9 @@ fn eval_records_every_trial_to_a_file_of_its_own() {
     }
 }
 
-fn peers_python() -> Option<PathBuf> {
-    match std::env::var_os("SEMNAV_RECORD_PEERS_PYTHON") {
-        Some(p) => Some(PathBuf::from(p)),
-        None => {
-            assert!(
-                std::env::var("SEMNAV_REQUIRE_RECORD_PEERS").as_deref() != Ok("1"),
-                "SEMNAV_REQUIRE_RECORD_PEERS=1 but SEMNAV_RECORD_PEERS_PYTHON is not set: run scripts/record-peers"
-            );
-            eprintln!("skipped: the WebSocket client peer is not installed (scripts/record-peers)");
-            None
-        }
-    }
-}
-
 #[test]
 fn a_websocket_client_receives_the_plan_and_the_pose_live_during_a_simulated_run() {
-    let Some(python) = peers_python() else {
+    let Some(python) = record_peers::python() else {
         return;
     };
     let dir = tempfile::tempdir().unwrap();
@@ -211,7 +198,7 @@ fn a_websocket_client_receives_the_plan_and_the_pose_live_during_a_simulated_run
         .unwrap_or_else(|| panic!("no address in {line:?}"))
         .to_string();
     let client = Command::new(python)
-        .arg(Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/peers/live_peer.py"))
+        .arg(record_peers::script("live_peer.py"))
         .args([&url, "/plan", "/pose"])
         .output()
         .unwrap();

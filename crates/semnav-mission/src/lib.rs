@@ -4,9 +4,9 @@
 //! by the run's [`Mode`] (the planner alone, a reasoner's choice re-planned with its buffer and the
 //! keepouts it gives obstacles, or a model's own waypoints), check it with the footprint against the real shapes, execute it on the
 //! [`Body`], and go on from where the robot actually stopped. A stage that cannot be completed ends the
-//! mission with a typed [`StageEnd`]. Every step is an [`Event`] for the run log. Scoring against a
-//! scenario's `expect` is separate ([`score`]) and never visible to the reasoner. Each stage's path
-//! length and robot time are bounded ([`limits`]).
+//! mission with a typed [`StageEnd`]. Every step is an [`Event`] for the run log, from which the run
+//! reads back ([`read_run`]). Scoring against a scenario's `expect` is separate ([`score`]) and never
+//! visible to the reasoner. Each stage's path length and robot time are bounded ([`limits`]).
 
 pub mod body;
 pub mod limits;

@@ -3,12 +3,14 @@
 //! CDR bytes the ROS nodes send (little-endian, with the 4-byte encapsulation header). Besides the ROS
 //! graph's topics there are two of semnav's own: every event of the run log, and the scenario.
 
+use std::sync::OnceLock;
+
 use byteorder::LittleEndian;
 use ros2_client::builtin_interfaces::Time;
 use serde::{Deserialize, Serialize};
 
 use semnav_core::grid::CellState;
-use semnav_core::scenario::to_yaml;
+use semnav_core::scenario::file_form;
 use semnav_core::scene::{Scenario, Scene};
 use semnav_mission::Event;
 
@@ -18,7 +20,7 @@ use crate::{convert, msg};
 
 /// Every event of the run log, as JSON (the log's lines), on this topic.
 pub const EVENTS_TOPIC: &str = "/semnav/events";
-/// The scenario as YAML, once at the start, on this topic.
+/// The scenario file's text, once at the start, on this topic.
 pub const SCENARIO_TOPIC: &str = "/semnav/scenario";
 
 /// The schema encoding of every channel.
@@ -60,7 +62,7 @@ pub struct Channel {
     /// The ROS type, `nav_msgs/msg/OccupancyGrid` and the like.
     pub schema_name: &'static str,
     /// The type's `ros2msg` definition, the types it uses appended.
-    pub schema: String,
+    pub schema: &'static str,
 }
 
 /// One message for a channel.
@@ -86,7 +88,7 @@ impl Channels {
         let t = &config.topics;
         let grid = ("nav_msgs/msg/OccupancyGrid", occupancy_grid_schema());
         let path = ("nav_msgs/msg/Path", path_schema());
-        let string = ("std_msgs/msg/String", STRING.to_string());
+        let string = ("std_msgs/msg/String", STRING);
         let mut all = vec![
             channel(Topic::Map, &t.map, &grid),
             channel(Topic::Keepout, &t.keepout, &grid),
@@ -128,14 +130,20 @@ impl Channels {
         }
     }
 
-    /// The messages of `shown` at `stamp`, in `frame_id`: the candidates one per candidate topic, the
-    /// topics beyond the set an empty path (as the node publishes them).
-    pub fn encode(&self, shown: &Shown<'_>, frame_id: &str, stamp: Time) -> Result<Vec<Encoded>, CdrError> {
+    /// The messages of `shown` at `stamp`, in `frame_id`: the candidates one per candidate topic, on
+    /// the first `candidate_topics` (at most all of them), those beyond the set an empty path.
+    pub fn encode(
+        &self,
+        shown: &Shown<'_>,
+        frame_id: &str,
+        stamp: Time,
+        candidate_topics: usize,
+    ) -> Result<Vec<Encoded>, CdrError> {
         let one = |topic, data| Ok(vec![Encoded { topic, data }]);
         match shown {
             Shown::Map(grid) => one(Topic::Map, cdr(&convert::map(grid, frame_id, stamp))?),
             Shown::Keepout(grid) => one(Topic::Keepout, cdr(&convert::map(grid, frame_id, stamp))?),
-            Shown::Candidates(paths) => (0..self.candidates)
+            Shown::Candidates(paths) => (0..candidate_topics.min(self.candidates))
                 .map(|k| {
                     let points = paths.get(k).copied().unwrap_or(&[]);
                     Ok(Encoded {
@@ -159,7 +167,8 @@ impl Channels {
 
 /// A run's events as channel messages: what [`GraphView`] shows of each, in CDR, and the event itself
 /// on [`EVENTS_TOPIC`], stamped in robot time that never goes back (whole nanoseconds); the keepout
-/// layer only from the first one with a keepout in it on.
+/// layer only from the first one with a keepout in it on; the candidates on as many topics as the set
+/// has, and an empty path on each topic beyond that held one.
 #[derive(Debug)]
 pub struct Encoder<'s> {
     channels: Channels,
@@ -167,6 +176,8 @@ pub struct Encoder<'s> {
     frame_id: String,
     last_ns: u64,
     keepout_seen: bool,
+    /// Candidate topics that hold a path.
+    candidates_held: usize,
 }
 
 impl<'s> Encoder<'s> {
@@ -178,6 +189,7 @@ impl<'s> Encoder<'s> {
             frame_id: config.frame_id.clone(),
             last_ns: 0,
             keepout_seen: false,
+            candidates_held: 0,
         }
     }
 
@@ -197,13 +209,21 @@ impl<'s> Encoder<'s> {
         let stamp = Time::from_nanos(i64::try_from(stamp_ns).unwrap_or(i64::MAX));
         let mut out = Vec::new();
         for s in &shown {
-            if let Shown::Keepout(mask) = s {
-                self.keepout_seen |= mask.cells().contains(&CellState::Occupied);
-                if !self.keepout_seen {
-                    continue;
+            let mut topics = 0;
+            match s {
+                Shown::Keepout(mask) => {
+                    self.keepout_seen = self.keepout_seen || mask.cells().contains(&CellState::Occupied);
+                    if !self.keepout_seen {
+                        continue;
+                    }
                 }
+                Shown::Candidates(paths) => {
+                    topics = paths.len().max(self.candidates_held);
+                    self.candidates_held = paths.len();
+                }
+                _ => {}
             }
-            out.extend(self.channels.encode(s, &self.frame_id, stamp)?);
+            out.extend(self.channels.encode(s, &self.frame_id, stamp, topics)?);
         }
         let json = serde_json::to_string(event).map_err(|e| CdrError::Encode(e.to_string()))?;
         out.push(Encoded {
@@ -214,21 +234,23 @@ impl<'s> Encoder<'s> {
     }
 }
 
-/// The scenario's message (YAML) on [`SCENARIO_TOPIC`].
+/// The scenario's message on [`SCENARIO_TOPIC`]: the scenario file's text, as JSON (YAML too; written
+/// many times faster than YAML, which counts for a short trial).
 pub fn scenario_message(scenario: &Scenario) -> Result<Encoded, CdrError> {
-    let yaml = to_yaml(scenario).map_err(|e| CdrError::Encode(format!("the scenario as YAML: {e}")))?;
+    let text = serde_json::to_string(&file_form(scenario))
+        .map_err(|e| CdrError::Encode(format!("the scenario as JSON: {e}")))?;
     Ok(Encoded {
         topic: Topic::Scenario,
-        data: string(&yaml)?,
+        data: string(&text)?,
     })
 }
 
-fn channel(topic: Topic, name: &str, (schema_name, schema): &(&'static str, String)) -> Channel {
+fn channel(topic: Topic, name: &str, &(schema_name, schema): &(&'static str, &'static str)) -> Channel {
     Channel {
         topic,
         name: name.to_string(),
         schema_name,
-        schema: schema.clone(),
+        schema,
     }
 }
 
@@ -326,22 +348,29 @@ fn definition(own: &str, uses: &[(&str, &str)]) -> String {
     text
 }
 
-fn occupancy_grid_schema() -> String {
-    definition(
-        "std_msgs/Header header\nnav_msgs/MapMetaData info\nint8[] data",
-        &[HEADER, TIME, MAP_META_DATA, POSE, POINT, QUATERNION],
-    )
+fn occupancy_grid_schema() -> &'static str {
+    static TEXT: OnceLock<String> = OnceLock::new();
+    TEXT.get_or_init(|| {
+        definition(
+            "std_msgs/Header header\nnav_msgs/MapMetaData info\nint8[] data",
+            &[HEADER, TIME, MAP_META_DATA, POSE, POINT, QUATERNION],
+        )
+    })
 }
 
-fn path_schema() -> String {
-    definition(
-        "std_msgs/Header header\ngeometry_msgs/PoseStamped[] poses",
-        &[HEADER, TIME, POSE_STAMPED, POSE, POINT, QUATERNION],
-    )
+fn path_schema() -> &'static str {
+    static TEXT: OnceLock<String> = OnceLock::new();
+    TEXT.get_or_init(|| {
+        definition(
+            "std_msgs/Header header\ngeometry_msgs/PoseStamped[] poses",
+            &[HEADER, TIME, POSE_STAMPED, POSE, POINT, QUATERNION],
+        )
+    })
 }
 
-fn pose_stamped_schema() -> String {
-    definition(POSE_STAMPED.1, &[HEADER, TIME, POSE, POINT, QUATERNION])
+fn pose_stamped_schema() -> &'static str {
+    static TEXT: OnceLock<String> = OnceLock::new();
+    TEXT.get_or_init(|| definition(POSE_STAMPED.1, &[HEADER, TIME, POSE, POINT, QUATERNION]))
 }
 
 #[cfg(test)]
@@ -364,7 +393,7 @@ mod tests {
         let channels = Channels::new(&RosConfig::default());
         let points = [Point2::new(0.1, 0.2), Point2::new(0.5, 0.2)];
         let encoded = channels
-            .encode(&Shown::Plan(&points), "map", Time::new(3, 5))
+            .encode(&Shown::Plan(&points), "map", Time::new(3, 5), 0)
             .unwrap_or_default();
         assert_eq!(encoded.len(), 1);
         assert_eq!(&encoded[0].data[..4], &CDR_LE);

@@ -8,7 +8,9 @@
 //! topic until it arrives. Message types are declared by hand in [`msg`]; parameters come from the
 //! project's config file ([`RosConfig`]). The other nodes of the paper's graph are here too: a simulated
 //! Bittle ([`sim_robot`]), the real Bittle's driver ([`bittle_driver`]) and, with the feature `camera`,
-//! the overhead camera ([`camera`]).
+//! the overhead camera ([`camera`]). The same topics, as the nodes send them, make a run's recording
+//! (MCAP, [`record`]) and, with the feature `live`, its live view over the Foxglove WebSocket protocol
+//! (`live`): [`view`] turns the mission's events into what the topics show, [`channels`] into bytes.
 
 pub mod bittle_driver;
 pub mod body;

@@ -3,7 +3,8 @@
 //! `ros2msg` schemas), every event also as JSON on [`EVENTS_TOPIC`] and the scenario on
 //! [`SCENARIO_TOPIC`], each stamped in robot time; the keepout layer only where there is one. Reading
 //! gives back the scenario and the events ([`read_recording`]), with a typed error for a file that is
-//! not such a recording, truncated or malformed.
+//! not such a recording, truncated or malformed (checked record by record, and by the chunks'
+//! checksums where a file has them: semnav writes none).
 
 use std::collections::BTreeMap;
 use std::io::{Seek, Write};
@@ -41,8 +42,9 @@ pub enum RecordError {
 pub struct McapRecorder<'s, W: Write + Seek> {
     writer: mcap::Writer<W>,
     encoder: Encoder<'s>,
-    /// MCAP channel ids, by [`Channels::slot`](crate::channels::Channels::slot).
-    ids: Vec<u16>,
+    /// MCAP channel ids, by [`Channels::slot`](crate::channels::Channels::slot), each added with
+    /// its first message.
+    ids: Vec<Option<u16>>,
     sequence: u32,
 }
 
@@ -61,17 +63,17 @@ impl<'s, W: Write + Seek> McapRecorder<'s, W> {
     /// Record the run of `scenario` to `out`, with `config`'s topic names; the scenario is the first
     /// message.
     pub fn new(out: W, scenario: &'s Scenario, config: &RosConfig) -> Result<Self, RecordError> {
-        let mut writer = mcap::WriteOptions::new()
+        // No checksums over the chunks and the data section: computed a few bytes at a time as each
+        // record is written, they were a fifth of the recording's cost.
+        let writer = mcap::WriteOptions::new()
             .profile("ros2")
             .library(concat!("semnav ", env!("CARGO_PKG_VERSION")))
             .compression(None)
+            .calculate_chunk_crcs(false)
+            .calculate_data_section_crc(false)
             .create(out)?;
         let encoder = Encoder::new(&scenario.scene, config);
-        let mut ids = Vec::with_capacity(encoder.channels().all.len());
-        for c in &encoder.channels().all {
-            let schema = writer.add_schema(c.schema_name, SCHEMA_ENCODING, c.schema.as_bytes())?;
-            ids.push(writer.add_channel(schema, &c.name, MESSAGE_ENCODING, &BTreeMap::new())?);
-        }
+        let ids = vec![None; encoder.channels().all.len()];
         let mut recorder = McapRecorder {
             writer,
             encoder,
@@ -92,9 +94,23 @@ impl<'s, W: Write + Seek> McapRecorder<'s, W> {
         let Some(slot) = self.encoder.channels().slot(message.topic) else {
             return Ok(());
         };
+        let channel_id = match self.ids[slot] {
+            Some(id) => id,
+            None => {
+                let c = &self.encoder.channels().all[slot];
+                let schema = self
+                    .writer
+                    .add_schema(c.schema_name, SCHEMA_ENCODING, c.schema.as_bytes())?;
+                let id = self
+                    .writer
+                    .add_channel(schema, &c.name, MESSAGE_ENCODING, &BTreeMap::new())?;
+                self.ids[slot] = Some(id);
+                id
+            }
+        };
         self.sequence += 1;
         let header = mcap::records::MessageHeader {
-            channel_id: self.ids[slot],
+            channel_id,
             sequence: self.sequence,
             log_time: stamp_ns,
             publish_time: stamp_ns,

@@ -9,7 +9,7 @@
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
 use std::io::Cursor;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 use semnav_core::raster::rasterize;
 use semnav_core::scenario::{self, ParseOptions};
@@ -20,6 +20,8 @@ use semnav_reason::baseline::Baseline;
 use semnav_ros::{convert, read_recording, McapRecorder, ReadError, RosConfig};
 use semnav_sim::{FollowParams, MotionNoise, SimBittle, SimBody};
 use serde_json::Value;
+
+mod record_peers;
 
 fn example(name: &str) -> Scenario {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("../../examples/{name}.yaml"));
@@ -84,7 +86,7 @@ fn a_recorded_run_reads_back_with_its_scenario_and_every_event() {
     for topic in [
         "/map",
         "/candidates/c0",
-        "/candidates/c15",
+        "/candidates/c1",
         "/plan",
         "/decision",
         "/pose",
@@ -139,12 +141,12 @@ fn a_file_cut_anywhere_or_damaged_is_an_error_not_a_panic() {
         read_recording(b"not an mcap file at all"),
         Err(ReadError::Framing(_))
     ));
-    // A byte changed inside the chunk of messages is caught by its checksum.
+    // Eight bytes of a channel's record overwritten.
     let mut damaged = bytes.clone();
-    let at = bytes.len() / 3;
-    damaged[at] ^= 0x10;
+    let at = bytes.windows(14).position(|w| w == b"/semnav/events").unwrap() - 8;
+    damaged[at..at + 8].copy_from_slice(&u64::MAX.to_le_bytes());
     let text = read_recording(&damaged).unwrap_err().to_string();
-    assert!(text.contains("checksum"), "{text}");
+    assert!(text.contains("not a complete MCAP file"), "{text}");
     // Damaged bytes anywhere: read or refused, but never a panic.
     let mut state = 0x2545_f491_4f6c_dd1d_u64;
     let mut next = || {
@@ -163,23 +165,9 @@ fn a_file_cut_anywhere_or_damaged_is_an_error_not_a_panic() {
     }
 }
 
-fn peers_python() -> Option<PathBuf> {
-    match std::env::var_os("SEMNAV_RECORD_PEERS_PYTHON") {
-        Some(p) => Some(PathBuf::from(p)),
-        None => {
-            assert!(
-                std::env::var("SEMNAV_REQUIRE_RECORD_PEERS").as_deref() != Ok("1"),
-                "SEMNAV_REQUIRE_RECORD_PEERS=1 but SEMNAV_RECORD_PEERS_PYTHON is not set: run scripts/record-peers"
-            );
-            eprintln!("skipped: the MCAP reader peer is not installed (scripts/record-peers)");
-            None
-        }
-    }
-}
-
 #[test]
 fn the_mcap_projects_own_reader_decodes_every_topic_as_semnav_computed_it() {
-    let Some(python) = peers_python() else {
+    let Some(python) = record_peers::python() else {
         return;
     };
     let mut s = example("two-stage");
@@ -189,7 +177,7 @@ fn the_mcap_projects_own_reader_decodes_every_topic_as_semnav_computed_it() {
     let file = dir.path().join("run.mcap");
     std::fs::write(&file, &bytes).unwrap();
     let out = std::process::Command::new(python)
-        .arg(Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/peers/mcap_peer.py"))
+        .arg(record_peers::script("mcap_peer.py"))
         .arg(&file)
         .output()
         .unwrap();
@@ -212,8 +200,18 @@ fn the_mcap_projects_own_reader_decodes_every_topic_as_semnav_computed_it() {
         ("/semnav/events".into(), "std_msgs/msg/String"),
         ("/semnav/scenario".into(), "std_msgs/msg/String"),
     ];
-    expected
-        .extend((0..config.max_candidate_topics).map(|k| (format!("/candidates/c{k}"), "nav_msgs/msg/Path")));
+    // As many candidate topics as the largest set had.
+    let offered = events
+        .iter()
+        .filter(|e| e["event"] == "candidates")
+        .map(|e| e["set"]["candidates"].as_array().unwrap().len())
+        .max()
+        .unwrap();
+    assert!(
+        offered >= 2 && offered <= config.max_candidate_topics,
+        "{offered}"
+    );
+    expected.extend((0..offered).map(|k| (format!("/candidates/c{k}"), "nav_msgs/msg/Path")));
     let channels = head["channels"].as_object().unwrap();
     assert_eq!(channels.len(), expected.len(), "{channels:?}");
     for (topic, schema) in &expected {

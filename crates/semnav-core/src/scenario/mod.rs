@@ -289,6 +289,12 @@ pub fn to_yaml(scenario: &Scenario) -> Result<String, serde_norway::Error> {
     serde_norway::to_string(&ScenarioFile::from_model(scenario))
 }
 
+/// The scenario in the form a file has it, every planner setting written out, for a serializer of
+/// another format: written as JSON (which is YAML too), [`parse`] reads it back unchanged.
+pub fn file_form(scenario: &Scenario) -> impl serde::Serialize {
+    ScenarioFile::from_model(scenario)
+}
+
 /// Write `scenario` to `path` as YAML.
 pub fn save(scenario: &Scenario, path: &Path) -> Result<(), ScenarioError> {
     let file = path.display().to_string();
