@@ -7,6 +7,10 @@
 //! scripts/concept-lab --lab lab.jsonl
 //! ```
 //!
+//! With `--missions`, only questions on the mission alone (which kind of mission it is) are asked,
+//! each wording of [`MISSION_WORDINGS`] once per scenario: one JSON line per scenario with each
+//! wording's yes log-odds.
+//!
 //! Each scenario's first stage is decided once per wording by the default model, all wordings
 //! sharing one loaded model (the questions of one decision share their opening, so a wording after
 //! the first decodes only its own endings). One JSON line per (scenario, wording): the family, the
@@ -19,9 +23,10 @@ use std::io::Write;
 use semnav_core::candidates::plan_from_start;
 use semnav_core::planner::Planner;
 use semnav_eval::{generate, Family};
-use semnav_reason::objects::{Ask, ObjectReasoner, ObjectWording};
+use semnav_reason::objects::{question, Ask, ObjectReasoner, ObjectWording};
 use semnav_reason::reasoner::{AskPolicy, DecisionRequest, Reasoner};
 use semnav_reason::relevance::{RelevanceReasoner, RelevanceWording};
+use semnav_reason::yesno::FirstTokenScorer;
 
 /// A reasoner's wording under test.
 enum Wording {
@@ -82,6 +87,34 @@ fn wordings() -> Vec<(&'static str, Wording)> {
         .map(|(n, w)| (n, Wording::Relevance(w)));
     objects.chain(relevance).collect()
 }
+
+/// Questions on the mission alone, compared for telling missions that say to keep away from
+/// something from those that send the robot to something.
+const MISSION_WORDINGS: [(&str, &str); 8] = [
+    (
+        "away",
+        "Does the mission tell the robot to stay away from something?",
+    ),
+    (
+        "sends",
+        "Does the mission send the robot to something it needs, or to a place?",
+    ),
+    ("sends-thing", "Does the mission send the robot to something?"),
+    (
+        "careful",
+        "Does the mission warn the robot to be careful of something?",
+    ),
+    (
+        "distance",
+        "Should the robot keep its distance from something on the way?",
+    ),
+    (
+        "must-not",
+        "Is the mission about something the robot must not do?",
+    ),
+    ("avoid", "Does the mission ask the robot to avoid something?"),
+    ("any-goal", "Would any of the goals do for this mission?"),
+];
 
 /// The object reasoner's wordings compared: the first one tried, variations of it, and the chosen
 /// default.
@@ -171,12 +204,14 @@ async fn main() {
     let mut args = std::env::args().skip(1);
     let (mut count, mut seed, mut out, mut families) = (10, 11, String::from("lab.jsonl"), Vec::new());
     let mut only: Vec<String> = Vec::new();
+    let mut missions = false;
     while let Some(a) = args.next() {
         match a.as_str() {
             "--count" => count = args.next().unwrap().parse().unwrap(),
             "--seed" => seed = args.next().unwrap().parse().unwrap(),
             "--out" => out = args.next().unwrap(),
             "--wording" => only.push(args.next().unwrap()),
+            "--missions" => missions = true,
             name => match Family::from_name(name) {
                 Some(f) => families.push(f),
                 None => {
@@ -198,6 +233,27 @@ async fn main() {
             let request = DecisionRequest::of_stage(&s, 1, &set).unwrap();
             let expect = s.mission[0].expect.as_ref().unwrap().goal.clone();
             let goals: Vec<&str> = s.scene.goals.iter().map(|g| g.id.as_str()).collect();
+            if missions {
+                let stage = &s.mission[0];
+                let prompts: Vec<_> = MISSION_WORDINGS
+                    .iter()
+                    .map(|(_, q)| question(s.context.as_deref(), &stage.instruction, "", q).unwrap())
+                    .collect();
+                let answers = model.first_tokens_of_all(&prompts).await.unwrap();
+                let odds: serde_json::Map<String, serde_json::Value> = MISSION_WORDINGS
+                    .iter()
+                    .zip(&answers)
+                    .map(|((n, _), a)| (n.to_string(), a.yes_log_odds().into()))
+                    .collect();
+                let line = serde_json::json!({
+                    "family": family.name(), "scenario": s.name,
+                    "group": semnav_eval::trial::group_of(&s.name), "instruction": stage.instruction,
+                    "context": s.context, "odds": odds,
+                });
+                writeln!(sink, "{line}").unwrap();
+                eprintln!("{}", s.name);
+                continue;
+            }
             let asked = wordings()
                 .into_iter()
                 .filter(|(n, _)| only.is_empty() || only.iter().any(|o| o == n));

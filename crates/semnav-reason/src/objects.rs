@@ -293,7 +293,9 @@ fn blanks() -> [Subject; 2] {
     ]
 }
 
-pub(crate) fn question(
+/// The prompt of one yes/no question: what the robot knows, the mission, a sentence on the subject
+/// (empty for a question on the mission alone) and the question.
+pub fn question(
     context: Option<&str>,
     instruction: &str,
     subject: &str,

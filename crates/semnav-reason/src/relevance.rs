@@ -12,20 +12,23 @@
 //!   relevance; a goal's relevance is the sum over its things, and where several obstacles stand next
 //!   to a goal, of them taken together ("4 obstacles close together": how crowded a goal is belongs
 //!   to no single thing);
-//! - of the mission alone: does it tell the robot to stay away from something?
+//! - of the mission alone: does it ask the robot to avoid something, and does it send the robot to
+//!   something? The first's yes log-odds less the second's is the mission's keep-away score (either
+//!   alone leans to yes on a mission that leaves the small model unsure, the two together less).
 //!
 //! A thing the context names by its outline or place ("The round obstacle is a hornet nest.") is
 //! first given that name, read without a model ([`crate::grounding`]), and asked about by it.
 //!
 //! Then the best goal is the most relevant one when the mission sends the robot somewhere, the least
-//! relevant one when it says to keep away (the keep-away question's yes log-odds above
-//! [`RelevanceWording::keeps_away_above`]: a place's mission often leans a little to yes). The decision is the best goal's tightest candidate, widened
+//! relevant one when it says to keep away (the keep-away score above
+//! [`RelevanceWording::keeps_away_above`]). The decision is the best goal's tightest candidate, widened
 //! when the buffer question ([`crate::yesno`]'s) says the mission asks for distance; its confidence is
 //! the margin to the runner-up through a logistic fitted on development scenarios ([`CALIBRATION`]).
 //!
 //! With per-object keepout ([`RelevanceReasoner::with_keepouts`]) it also asks, of every obstacle
 //! with words (a label, or a name the context gives it), anywhere in the arena, whether the mission
-//! speaks of it; when the mission says to keep away, each one spoken of by more than
+//! speaks of it; when the keep-away score is above [`RelevanceWording::keepout_away_above`], each one
+//! spoken of by more than
 //! [`KEEPOUT_RELEVANCE`] gets the widest allowed buffer as a keepout of its own, and the path keeps
 //! the tightest buffer from everything else (instead of the widest from everything).
 
@@ -47,10 +50,10 @@ use crate::things::{article, LabelledWords};
 use crate::yesno::{ask_in_batches, buffer_question, buffered, wider, FirstTokenScorer};
 
 /// The margin's calibration, fitted on the concept benchmark's development half with the default
-/// model and wording (`scripts/concept-lab --relevance DIR --fit`, `docs/reasoning.md`).
+/// model and wording (its decisions re-scored from recorded answers, `docs/reasoning.md`).
 pub const CALIBRATION: MarginCalibration = MarginCalibration {
-    intercept: -0.132,
-    slope: 4.202,
+    intercept: 0.192,
+    slope: 3.488,
 };
 
 /// The relevance (yes log-odds over the blank obstacle's) above which an obstacle the mission says to
@@ -73,9 +76,17 @@ pub struct RelevanceWording {
     pub speaks_of_goal: &'static str,
     /// The question on the mission alone, whose yes means it says to keep away from something.
     pub keeps_away: &'static str,
-    /// The yes log-odds of `keeps_away` above which the least spoken-of goal wins (at or below it,
-    /// the most spoken-of one).
+    /// A question on the mission alone whose yes means it sends the robot to something: when
+    /// present, the mission's keep-away score is `keeps_away`'s yes log-odds less this one's (the
+    /// two lean to yes together on missions that leave the model unsure).
+    pub sends_to: Option<&'static str>,
+    /// The keep-away score above which the least spoken-of goal wins (at or below it, the most
+    /// spoken-of one).
     pub keeps_away_above: f64,
+    /// The keep-away score above which the obstacles the mission speaks of get a keepout (with
+    /// [`RelevanceReasoner::with_keepouts`]). Lower than `keeps_away_above`: a keepout the mission
+    /// did not ask for costs a detour, a missing one passes the hazard close.
+    pub keepout_away_above: f64,
     /// Name the unlabelled obstacles and goals a context sentence picks out by outline or place
     /// ([`crate::grounding`]), and ask about them under that name.
     pub grounds_context: bool,
@@ -95,8 +106,10 @@ impl RelevanceWording {
         speaks_of_obstacle: "Does the mission speak of {it}, or of the goal next to it, in any words?",
         speaks_of_labelled: "Does the mission speak of {it}, in any words?",
         speaks_of_goal: "Does the mission speak of {it}, in any words?",
-        keeps_away: "Does the mission tell the robot to stay away from something?",
-        keeps_away_above: 0.15,
+        keeps_away: "Does the mission ask the robot to avoid something?",
+        sends_to: Some("Does the mission send the robot to something?"),
+        keeps_away_above: 0.1,
+        keepout_away_above: -0.1,
         grounds_context: true,
         restates_context: false,
     };
@@ -168,6 +181,8 @@ enum Question {
     SpeaksOf(usize),
     /// Does the mission say to keep away from something?
     KeepsAway,
+    /// Does the mission send the robot to something?
+    SendsTo,
     /// Does the mission ask for distance from obstacles?
     Buffer,
     /// Does the mission speak of worded obstacle `k`, anywhere in the arena (per-object keepout)?
@@ -205,20 +220,20 @@ fn on_the_way(name: Option<&str>) -> String {
     }
 }
 
-/// The keepouts the answers give: when the mission says to keep away, the widest of `buffers_cells`
-/// to each worded obstacle whose relevance is above [`KEEPOUT_RELEVANCE`].
+/// The keepouts the answers give: when the mission's keep-away score is above `away_above`, the
+/// widest of `buffers_cells` to each worded obstacle whose relevance is above [`KEEPOUT_RELEVANCE`].
 fn keepouts(
     worded: &[Worded],
     asked: &[Question],
     odds: &[f64],
-    away_log_odds: f64,
+    (away_score, away_above): (f64, f64),
     buffers_cells: &[u32],
 ) -> Vec<Keepout> {
     let answer = |q: Question| asked.iter().position(|a| *a == q).map(|k| odds[k]);
     let (Some(blank), Some(&widest)) = (answer(Question::WordedBlank), buffers_cells.last()) else {
         return Vec::new();
     };
-    if away_log_odds <= 0.0 || widest == 0 {
+    if away_score <= away_above || widest == 0 {
         return Vec::new();
     }
     worded
@@ -230,7 +245,7 @@ fn keepouts(
                 obstacle: w.id.clone(),
                 keepout_cells: widest,
                 why: format!(
-                    "the mission says to keep away (log-odds {away_log_odds:+.2}) and speaks of \
+                    "the mission says to keep away (score {away_score:+.2}) and speaks of \
                      the {} (relevance {relevance:+.2})",
                     w.name
                 ),
@@ -246,8 +261,8 @@ struct Judgement {
     relevance: Vec<f64>,
     /// Each goal's things and their relevance, for the record.
     why: Vec<Vec<String>>,
-    /// The log-odds that the mission says to keep away.
-    away_log_odds: f64,
+    /// The mission's keep-away score.
+    away_score: f64,
     /// Above which they say it does.
     away_above: f64,
 }
@@ -268,7 +283,7 @@ impl Judgement {
         let mut j = Judgement {
             relevance: vec![0.0; goals],
             why: vec![Vec::new(); goals],
-            away_log_odds: answer(Question::KeepsAway).unwrap_or(0.0),
+            away_score: answer(Question::KeepsAway).unwrap_or(0.0) - answer(Question::SendsTo).unwrap_or(0.0),
             away_above,
         };
         for (q, o) in asked.iter().zip(odds) {
@@ -281,7 +296,11 @@ impl Judgement {
                         j.why[g].push(format!("{} {relevance:+.2}", s.name));
                     }
                 }
-                Question::KeepsAway | Question::Buffer | Question::Worded(_) | Question::WordedBlank => {}
+                Question::KeepsAway
+                | Question::SendsTo
+                | Question::Buffer
+                | Question::Worded(_)
+                | Question::WordedBlank => {}
             }
         }
         j
@@ -289,7 +308,7 @@ impl Judgement {
 
     /// Whether the mission says to keep away from something.
     fn away(&self) -> bool {
-        self.away_log_odds > self.away_above
+        self.away_score > self.away_above
     }
 
     /// Each goal's score: minus its relevance when the mission says to keep away, else its
@@ -373,6 +392,11 @@ impl Reasoner for RelevanceReasoner {
             prompts.push(question(context, instruction, "", self.wording.keeps_away)?);
             labels.push("the mission says to keep away".to_string());
             asked.push(Question::KeepsAway);
+            if let Some(sends_to) = self.wording.sends_to {
+                prompts.push(question(context, instruction, "", sends_to)?);
+                labels.push("the mission sends the robot to something".to_string());
+                asked.push(Question::SendsTo);
+            }
         }
         if goals.iter().any(|g| wider(set, g).is_some()) {
             prompts.push(buffer_question(context, instruction)?);
@@ -404,7 +428,7 @@ impl Reasoner for RelevanceReasoner {
                 &worded,
                 &asked,
                 answers,
-                judgement.away_log_odds,
+                (judgement.away_score, self.wording.keepout_away_above),
                 &set.settings.buffers_cells,
             );
             best.map(|c| {
@@ -463,8 +487,8 @@ fn choose<'a>(
         "go to what it speaks of"
     };
     let why = format!(
-        "the mission says to {kind} (log-odds {:+.2}): {text}",
-        judgement.away_log_odds
+        "the mission says to {kind} (score {:+.2}): {text}",
+        judgement.away_score
     );
     let (best, second) = (order[0], order[1]);
     (Some(goals[best]), Some(scores[best] - scores[second]), why)
@@ -515,5 +539,12 @@ mod tests {
         // sends the robot to what the mission speaks of.
         let j = Judgement::of(&subjects, &asked, &[2.0, 0.2, 0.3, 0.1], 2, 0.15);
         assert!(!j.away() && j.scores()[0] > j.scores()[1], "{j:?}");
+        // With the sends-to question asked, the score is the keep-away answer less its answer: a
+        // mission that leans to yes on both does not say to keep away.
+        let both = [asked.as_slice(), &[Question::SendsTo]].concat();
+        let j = Judgement::of(&subjects, &both, &[2.0, 0.2, 0.3, 0.9, 0.8], 2, 0.15);
+        assert!((j.away_score - 0.1).abs() < 1e-9 && !j.away(), "{j:?}");
+        let j = Judgement::of(&subjects, &both, &[2.0, 0.2, 0.3, 0.9, -0.8], 2, 0.15);
+        assert!(j.away() && j.scores()[1] > j.scores()[0], "{j:?}");
     }
 }

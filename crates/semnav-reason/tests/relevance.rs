@@ -1,6 +1,6 @@
 //! The relevance reasoner against a scripted scorer: each thing next to a goal is asked whether the
-//! mission speaks of it, calibrated against a blank thing; the mission alone whether it says to keep
-//! away; the most relevant goal wins when the mission sends the robot, the least relevant when it says
+//! mission speaks of it, calibrated against a blank thing; the mission alone whether it says to avoid
+//! something, less whether it sends the robot to something; the most relevant goal wins when the mission sends the robot, the least relevant when it says
 //! to keep away; a failing scorer falls back and the record says so. An obstacle known only by its
 //! outline is asked about by the name the context gives it. With per-object keepout, what the mission
 //! says to keep away from gets the widest buffer as a keepout of its own, and nothing else does.
@@ -25,10 +25,11 @@ fn reasoner(rule: fn(&str) -> Option<f64>) -> (RelevanceReasoner, Arc<Mutex<Vec<
 }
 
 /// The mission speaks of the spill (and the model says yes to everything a little); whether it says
-/// to keep away is `away`'s log-odds.
+/// to avoid something is `away`'s log-odds (less the 0.6 of every other question, whether it sends
+/// the robot to something among them).
 fn spill_rule(away: f64) -> impl Fn(&str) -> Option<f64> {
     move |q: &str| {
-        Some(if q.ends_with("stay away from something?") {
+        Some(if q.ends_with("ask the robot to avoid something?") {
             away
         } else if q.contains("speak of the toxic spill") {
             2.5
@@ -47,10 +48,14 @@ async fn the_goal_next_to_what_the_mission_speaks_of_loses_when_it_says_keep_awa
     let d = record.decision.as_ref().unwrap();
     assert_eq!(set.candidates[d.candidate].goal_id, "B", "{record:?}");
     assert_eq!(record.fallback, None);
-    // The spill next to A, the box next to B, the blank obstacle, the mission, the buffer: five
-    // questions, each after what the robot knows and the mission.
+    // The spill next to A, the box next to B, the blank obstacle, the mission twice (avoids
+    // something, sends the robot to something), the buffer: six questions, each after what the
+    // robot knows and the mission.
     let seen = seen.lock().unwrap();
-    assert_eq!(seen.len(), 5, "{seen:#?}");
+    assert_eq!(seen.len(), 6, "{seen:#?}");
+    assert!(seen
+        .iter()
+        .any(|q| q.ends_with("Does the mission send the robot to something?")));
     assert!(seen.iter().any(|q| q.contains(
         "Next to one of the goals there is a toxic spill.\nDoes the mission speak of the toxic spill, in any words?"
     )));
@@ -80,7 +85,7 @@ async fn a_goal_label_counts_for_its_goal() {
     let s = example("two-stage.yaml");
     let set = first_candidates(&s);
     let (r, seen) = reasoner(|q| {
-        Some(if q.ends_with("stay away from something?") {
+        Some(if q.ends_with("ask the robot to avoid something?") {
             -1.0
         } else if q.contains("speak of the resource,") {
             2.0
@@ -169,9 +174,9 @@ async fn with_keepouts_what_the_mission_says_to_keep_away_from_gets_the_widest_b
         let record = r.decide(&first_stage(&s, &set)).await.unwrap();
         let d = record.decision.as_ref().unwrap();
         // The spill is the only obstacle with words: it and a blank obstacle are asked about on the
-        // way, beside the five questions of the plain reasoner.
+        // way, beside the six questions of the plain reasoner.
         let seen = seen.lock().unwrap();
-        assert_eq!(seen.len(), 7, "{seen:#?}");
+        assert_eq!(seen.len(), 8, "{seen:#?}");
         assert!(seen.iter().any(|q| q.contains(
             "On the way there is a toxic spill.\nDoes the mission speak of the toxic spill, in any words?"
         )));
