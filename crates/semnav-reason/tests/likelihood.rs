@@ -2,17 +2,13 @@
 //! likeliest wins, a failing scorer is retried and then falls back, and the record says so.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
-use std::path::Path;
 use std::sync::Mutex;
 
 use async_trait::async_trait;
 
-use semnav_core::candidates::plan_from_start;
-use semnav_core::planner::Planner;
-use semnav_core::scenario::{self, ParseOptions};
 mod common;
 
-use common::first_stage;
+use common::{example, first_candidates, first_stage};
 use semnav_reason::answer::parse_decision;
 use semnav_reason::decision::DecisionSpace;
 use semnav_reason::likelihood::{admissible, compact_answer, AnswerScorer, LikelihoodReasoner, Scores};
@@ -50,10 +46,8 @@ impl AnswerScorer for Table {
 
 #[tokio::test]
 async fn the_likeliest_admissible_answer_wins_and_failures_fall_back() {
-    let file = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/toxic-spill.yaml");
-    let s = scenario::load(&file, &ParseOptions::default()).unwrap();
-    let mut planner = Planner::new(&s.scene);
-    let set = plan_from_start(&mut planner, &s);
+    let s = example("toxic-spill.yaml");
+    let set = first_candidates(&s);
     let space = DecisionSpace::of(&set);
     let options = admissible(&space);
     assert_eq!(options.len(), set.candidates.len() * space.buffers_cells.len());

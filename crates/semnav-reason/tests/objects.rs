@@ -9,10 +9,10 @@ use std::sync::{Arc, Mutex};
 mod common;
 
 use common::{
-    example, falls_back_when_the_scorer_fails, first_candidates, first_stage, stop_after_two, Scripted,
+    asked_about_the_resource_and_a_blank_goal, collect_the_resource, example,
+    falls_back_when_the_scorer_fails, first_stage_goes_to, stop_after_two, Scripted,
 };
 use semnav_reason::objects::ObjectReasoner;
-use semnav_reason::reasoner::Reasoner;
 
 fn reasoner(rule: fn(&str) -> Option<f64>) -> (ObjectReasoner, Arc<Mutex<Vec<String>>>) {
     let (scorer, seen) = Scripted::new(rule);
@@ -25,26 +25,20 @@ fn reasoner(rule: fn(&str) -> Option<f64>) -> (ObjectReasoner, Arc<Mutex<Vec<Str
 /// Everyone says yes (the lean of a small model), the spill more so to being avoided; the mission
 /// is about staying away.
 fn keep_away_from_the_spill(prompt: &str) -> Option<f64> {
-    if prompt.ends_with("stay away from something?") {
-        return Some(2.0);
-    }
-    Some(if prompt.ends_with("say to avoid the toxic spill?") {
-        2.5
-    } else if prompt.ends_with("next to the toxic spill where the mission sends the robot?") {
-        0.1
-    } else {
-        0.6
-    })
+    let by_ending = [
+        ("stay away from something?", 2.0),
+        ("say to avoid the toxic spill?", 2.5),
+        ("next to the toxic spill where the mission sends the robot?", 0.1),
+    ];
+    let odds = by_ending.iter().find(|(ending, _)| prompt.ends_with(ending));
+    Some(odds.map_or(0.6, |&(_, odds)| odds))
 }
 
 #[tokio::test]
 async fn the_goal_next_to_what_to_avoid_loses() {
-    let s = example("toxic-spill.yaml");
-    let set = first_candidates(&s);
     let (r, scorer) = reasoner(keep_away_from_the_spill);
-    let record = r.decide(&first_stage(&s, &set)).await.unwrap();
+    let record = first_stage_goes_to(&r, &example("toxic-spill.yaml"), "B").await;
     let d = record.decision.as_ref().unwrap();
-    assert_eq!(set.candidates[d.candidate].goal_id, "B", "{record:?}");
     assert_eq!(record.fallback, None);
     let seen = scorer.lock().unwrap();
     // The spill (labelled, next to A) and the box (next to B) are asked about, each twice, and the
@@ -80,31 +74,17 @@ async fn the_goal_next_to_what_to_avoid_loses() {
 async fn the_goal_the_mission_sends_the_robot_to_wins_by_its_label() {
     // Stage 1 of the two-stage mission: "Collect the resource first." Goals R and F carry labels;
     // the mission is not about staying away (-1 < 0.15), so the sent-to answers decide.
-    let s = example("two-stage.yaml");
-    let set = first_candidates(&s);
     let (r, scorer) = reasoner(|q| {
-        Some(if q.ends_with("stay away from something?") {
-            -1.0
-        } else if q.ends_with("Is the resource where the mission sends the robot?") {
-            2.0
-        } else {
-            0.4
-        })
+        collect_the_resource(
+            q,
+            q.ends_with("Is the resource where the mission sends the robot?"),
+        )
     });
-    let record = r.decide(&first_stage(&s, &set)).await.unwrap();
-    let d = record.decision.as_ref().unwrap();
-    assert_eq!(set.candidates[d.candidate].goal_id, "R", "{record:?}");
+    let record = first_stage_goes_to(&r, &example("two-stage.yaml"), "R").await;
     // Calibrated, R's label is sent-to +1.6, counted twice.
     let margin = record.confidence.unwrap().margin_nat;
     assert!((margin - 3.2).abs() < 1e-9, "{margin}");
-    let seen = scorer.lock().unwrap();
-    assert!(seen
-        .iter()
-        .any(|q| q.contains("One of the goals is the resource.\n")));
-    assert!(
-        seen.iter().any(|q| q.contains("One of the goals is a place.\n")),
-        "the blank goal"
-    );
+    asked_about_the_resource_and_a_blank_goal(&scorer.lock().unwrap());
 }
 
 #[tokio::test]

@@ -12,7 +12,7 @@ use wiremock::{Mock, MockServer, ResponseTemplate};
 
 use semnav_reason::openai::{ConfigError, OpenAiBackend, OpenAiConfig, OutputMode};
 use semnav_reason::prompt::Prompt;
-use semnav_reason::reasoner::{Backend, BackendError};
+use semnav_reason::reasoner::{Backend, BackendError, Reply};
 use semnav_reason::seconds::{NonNegativeSeconds, PositiveSeconds};
 
 const ANSWER: &str = r#"{"mode":"candidate_selection","selected_candidate":1,"buffer":0}"#;
@@ -70,17 +70,46 @@ async fn mount(server: &MockServer, response: ResponseTemplate, times: Option<u6
     }
 }
 
+/// A 200 whose chat completion is [`ANSWER`].
+fn answered() -> ResponseTemplate {
+    ResponseTemplate::new(200).set_body_json(completion(ANSWER))
+}
+
+/// A mock server that answers chat completion requests with each response in turn, each `times` times
+/// at most (see [`mount`]).
+async fn serving(responses: Vec<(ResponseTemplate, Option<u64>)>) -> MockServer {
+    let server = MockServer::start().await;
+    for (response, times) in responses {
+        mount(&server, response, times).await;
+    }
+    server
+}
+
+/// A mock server that answers every chat completion request with `response`.
+async fn answering(response: ResponseTemplate) -> MockServer {
+    serving(vec![(response, None)]).await
+}
+
+/// A mock server that answers the first `times` chat completion requests with `first`, then every one
+/// with [`answered`].
+async fn answering_after(first: ResponseTemplate, times: u64) -> MockServer {
+    serving(vec![(first, Some(times)), (answered(), None)]).await
+}
+
+/// A backend with the test [`config`], asking `server`.
+fn backend_for(server: &MockServer) -> OpenAiBackend {
+    OpenAiBackend::new(config(&server.uri())).unwrap()
+}
+
+/// `backend`'s completion of the test prompt and schema.
+async fn ask(backend: &OpenAiBackend) -> Result<Reply, BackendError> {
+    backend.complete(&prompt(), &schema()).await
+}
+
 #[tokio::test]
 async fn structured_output_request_and_reply() {
-    let server = MockServer::start().await;
-    mount(
-        &server,
-        ResponseTemplate::new(200).set_body_json(completion(ANSWER)),
-        None,
-    )
-    .await;
-    let backend = OpenAiBackend::new(config(&server.uri())).unwrap();
-    let reply = backend.complete(&prompt(), &schema()).await.unwrap();
+    let server = answering(answered()).await;
+    let reply = ask(&backend_for(&server)).await.unwrap();
     assert_eq!(reply.text, ANSWER);
     assert_eq!(reply.model, "served-model");
     assert_eq!(reply.tokens.map(|t| (t.prompt, t.completion)), Some((120, 17)));
@@ -95,22 +124,10 @@ async fn structured_output_request_and_reply() {
 
 #[tokio::test]
 async fn a_server_that_rejects_json_schema_gets_json_object_then_text() {
-    let server = MockServer::start().await;
     let rejection = json!({"error": {"message": "response_format json_schema is not supported"}});
-    mount(
-        &server,
-        ResponseTemplate::new(400).set_body_json(rejection.clone()),
-        Some(2),
-    )
-    .await;
-    mount(
-        &server,
-        ResponseTemplate::new(200).set_body_json(completion(ANSWER)),
-        None,
-    )
-    .await;
-    let backend = OpenAiBackend::new(config(&server.uri())).unwrap();
-    assert!(backend.complete(&prompt(), &schema()).await.is_ok());
+    let server = answering_after(ResponseTemplate::new(400).set_body_json(rejection), 2).await;
+    let backend = backend_for(&server);
+    assert!(ask(&backend).await.is_ok());
     let sent = bodies(&server).await;
     assert_eq!(sent.len(), 3);
     assert_eq!(sent[0]["response_format"]["type"], "json_schema");
@@ -126,22 +143,10 @@ async fn a_server_that_rejects_json_schema_gets_json_object_then_text() {
 #[tokio::test]
 async fn a_500_that_names_the_output_mode_is_a_rejection_not_an_outage() {
     // What llama-cpp-python's server answers to json_schema.
-    let server = MockServer::start().await;
     let refusal = r#"{"error":{"message":"1 validation error: ('body', 'response_format', 'type'): Input should be 'text' or 'json_object'"}}"#;
-    mount(
-        &server,
-        ResponseTemplate::new(500).set_body_string(refusal),
-        Some(1),
-    )
-    .await;
-    mount(
-        &server,
-        ResponseTemplate::new(200).set_body_json(completion(ANSWER)),
-        None,
-    )
-    .await;
-    let backend = OpenAiBackend::new(config(&server.uri())).unwrap();
-    assert!(backend.complete(&prompt(), &schema()).await.is_ok());
+    let server = answering_after(ResponseTemplate::new(500).set_body_string(refusal), 1).await;
+    let backend = backend_for(&server);
+    assert!(ask(&backend).await.is_ok());
     let sent = bodies(&server).await;
     assert_eq!(sent.len(), 2, "no backoff retries of the refused mode");
     assert_eq!(sent[1]["response_format"]["type"], "json_object");
@@ -151,22 +156,11 @@ async fn a_500_that_names_the_output_mode_is_a_rejection_not_an_outage() {
 
 #[tokio::test]
 async fn retry_after_is_honoured_on_429() {
-    let server = MockServer::start().await;
-    mount(
-        &server,
-        ResponseTemplate::new(429).insert_header("Retry-After", "1"),
-        Some(1),
-    )
-    .await;
-    mount(
-        &server,
-        ResponseTemplate::new(200).set_body_json(completion(ANSWER)),
-        None,
-    )
-    .await;
-    let backend = OpenAiBackend::new(config(&server.uri())).unwrap();
+    let too_many = ResponseTemplate::new(429).insert_header("Retry-After", "1");
+    let server = answering_after(too_many, 1).await;
+    let backend = backend_for(&server);
     let started = Instant::now();
-    assert!(backend.complete(&prompt(), &schema()).await.is_ok());
+    assert!(ask(&backend).await.is_ok());
     assert!(
         started.elapsed() >= Duration::from_millis(950),
         "waited {:?}",
@@ -177,31 +171,11 @@ async fn retry_after_is_honoured_on_429() {
 
 #[tokio::test]
 async fn server_errors_are_retried_then_reported() {
-    let server = MockServer::start().await;
-    mount(
-        &server,
-        ResponseTemplate::new(500).set_body_string("boom"),
-        Some(1),
-    )
-    .await;
-    mount(
-        &server,
-        ResponseTemplate::new(200).set_body_json(completion(ANSWER)),
-        None,
-    )
-    .await;
-    let backend = OpenAiBackend::new(config(&server.uri())).unwrap();
-    assert!(backend.complete(&prompt(), &schema()).await.is_ok());
+    let server = answering_after(ResponseTemplate::new(500).set_body_string("boom"), 1).await;
+    assert!(ask(&backend_for(&server)).await.is_ok());
 
-    let always = MockServer::start().await;
-    mount(
-        &always,
-        ResponseTemplate::new(503).set_body_string("overloaded"),
-        None,
-    )
-    .await;
-    let backend = OpenAiBackend::new(config(&always.uri())).unwrap();
-    let e = backend.complete(&prompt(), &schema()).await.unwrap_err();
+    let always = answering(ResponseTemplate::new(503).set_body_string("overloaded")).await;
+    let e = ask(&backend_for(&always)).await.unwrap_err();
     assert_eq!(
         e,
         BackendError::Failed("HTTP 503: overloaded (after 2 retries)".into())
@@ -211,15 +185,8 @@ async fn server_errors_are_retried_then_reported() {
 
 #[tokio::test]
 async fn other_client_errors_are_not_retried() {
-    let server = MockServer::start().await;
-    mount(
-        &server,
-        ResponseTemplate::new(400).set_body_string("bad request"),
-        None,
-    )
-    .await;
-    let backend = OpenAiBackend::new(config(&server.uri())).unwrap();
-    let e = backend.complete(&prompt(), &schema()).await.unwrap_err();
+    let server = answering(ResponseTemplate::new(400).set_body_string("bad request")).await;
+    let e = ask(&backend_for(&server)).await.unwrap_err();
     assert_eq!(e, BackendError::Failed("HTTP 400: bad request".into()));
     assert!(!e.is_permanent());
     assert_eq!(bodies(&server).await.len(), 1);
@@ -228,10 +195,8 @@ async fn other_client_errors_are_not_retried() {
 #[tokio::test]
 async fn a_refused_configuration_is_permanent() {
     for status in [401, 403, 404] {
-        let server = MockServer::start().await;
-        mount(&server, ResponseTemplate::new(status).set_body_string("no"), None).await;
-        let backend = OpenAiBackend::new(config(&server.uri())).unwrap();
-        let e = backend.complete(&prompt(), &schema()).await.unwrap_err();
+        let server = answering(ResponseTemplate::new(status).set_body_string("no")).await;
+        let e = ask(&backend_for(&server)).await.unwrap_err();
         let BackendError::Refused(message) = &e else {
             panic!("{status}: {e:?}")
         };
@@ -310,7 +275,7 @@ async fn a_response_that_never_ends_stops_at_the_byte_limit() {
     })
     .unwrap();
     let started = Instant::now();
-    let e = backend.complete(&prompt(), &schema()).await.unwrap_err();
+    let e = ask(&backend).await.unwrap_err();
     assert_eq!(e, BackendError::ResponseTooLarge { limit_bytes: 1 << 20 });
     assert!(e.is_permanent());
     assert!(e.to_string().contains("max_response_bytes"), "{e}");
@@ -331,20 +296,14 @@ async fn a_response_that_never_ends_stops_at_the_byte_limit() {
 
 #[tokio::test]
 async fn a_body_declared_longer_than_the_limit_is_not_read() {
-    let server = MockServer::start().await;
-    mount(
-        &server,
-        ResponseTemplate::new(200).set_body_string("x".repeat(5000)),
-        None,
-    )
-    .await;
+    let server = answering(ResponseTemplate::new(200).set_body_string("x".repeat(5000))).await;
     let backend = OpenAiBackend::new(OpenAiConfig {
         max_response_bytes: 4096,
         ..config(&server.uri())
     })
     .unwrap();
     assert_eq!(
-        backend.complete(&prompt(), &schema()).await.unwrap_err(),
+        ask(&backend).await.unwrap_err(),
         BackendError::ResponseTooLarge { limit_bytes: 4096 }
     );
     assert_eq!(bodies(&server).await.len(), 1, "not retried");
@@ -352,54 +311,31 @@ async fn a_body_declared_longer_than_the_limit_is_not_read() {
 
 #[tokio::test]
 async fn garbage_bodies_are_reported() {
-    let server = MockServer::start().await;
-    mount(
-        &server,
-        ResponseTemplate::new(200).set_body_string("<html>gateway</html>"),
-        None,
-    )
-    .await;
-    let backend = OpenAiBackend::new(config(&server.uri())).unwrap();
-    let BackendError::Failed(message) = backend.complete(&prompt(), &schema()).await.unwrap_err() else {
+    let server = answering(ResponseTemplate::new(200).set_body_string("<html>gateway</html>")).await;
+    let BackendError::Failed(message) = ask(&backend_for(&server)).await.unwrap_err() else {
         panic!()
     };
     assert!(
         message.starts_with("unreadable response") && message.contains("<html>gateway"),
         "{message}"
     );
-    let empty = MockServer::start().await;
-    mount(
-        &empty,
-        ResponseTemplate::new(200).set_body_json(json!({"choices": []})),
-        None,
-    )
-    .await;
-    let backend = OpenAiBackend::new(config(&empty.uri())).unwrap();
+    let empty = answering(ResponseTemplate::new(200).set_body_json(json!({"choices": []}))).await;
     assert_eq!(
-        backend.complete(&prompt(), &schema()).await.unwrap_err(),
+        ask(&backend_for(&empty)).await.unwrap_err(),
         BackendError::Failed("the response has no message content".into())
     );
 }
 
 #[tokio::test]
 async fn slow_answers_time_out_and_are_retried() {
-    let server = MockServer::start().await;
-    let slow = ResponseTemplate::new(200)
-        .set_body_json(completion(ANSWER))
-        .set_delay(Duration::from_millis(1500));
-    mount(&server, slow, Some(1)).await;
-    mount(
-        &server,
-        ResponseTemplate::new(200).set_body_json(completion(ANSWER)),
-        None,
-    )
-    .await;
+    let slow = answered().set_delay(Duration::from_millis(1500));
+    let server = answering_after(slow, 1).await;
     let backend = OpenAiBackend::new(OpenAiConfig {
         timeout_s: PositiveSeconds::constant(0.3),
         ..config(&server.uri())
     })
     .unwrap();
-    assert!(backend.complete(&prompt(), &schema()).await.is_ok());
+    assert!(ask(&backend).await.is_ok());
     assert_eq!(bodies(&server).await.len(), 2);
 }
 
@@ -416,7 +352,7 @@ async fn dropped_connections_are_retried_then_reported() {
         count
     });
     let backend = OpenAiBackend::new(config(&format!("http://127.0.0.1:{port}"))).unwrap();
-    let BackendError::Failed(message) = backend.complete(&prompt(), &schema()).await.unwrap_err() else {
+    let BackendError::Failed(message) = ask(&backend).await.unwrap_err() else {
         panic!()
     };
     assert!(message.contains("after 2 retries"), "{message}");
@@ -425,13 +361,7 @@ async fn dropped_connections_are_retried_then_reported() {
 
 #[tokio::test]
 async fn the_api_key_is_sent_but_never_shown() {
-    let server = MockServer::start().await;
-    mount(
-        &server,
-        ResponseTemplate::new(200).set_body_json(completion(ANSWER)),
-        None,
-    )
-    .await;
+    let server = answering(answered()).await;
     // The variable name is unique to this test, so no other test reads it.
     std::env::set_var("SEMNAV_TEST_KEY_SET", "sk-test-secret");
     let backend = OpenAiBackend::new(OpenAiConfig {
@@ -439,7 +369,7 @@ async fn the_api_key_is_sent_but_never_shown() {
         ..config(&server.uri())
     })
     .unwrap();
-    backend.complete(&prompt(), &schema()).await.unwrap();
+    ask(&backend).await.unwrap();
     let requests = server.received_requests().await.unwrap();
     let auth = requests[0]
         .headers
@@ -456,11 +386,7 @@ async fn the_api_key_is_sent_but_never_shown() {
         api_key_header: Some("api-key".into()),
         ..config(&server.uri())
     };
-    OpenAiBackend::new(azure)
-        .unwrap()
-        .complete(&prompt(), &schema())
-        .await
-        .unwrap();
+    ask(&OpenAiBackend::new(azure).unwrap()).await.unwrap();
     let requests = server.received_requests().await.unwrap();
     assert_eq!(
         requests[1].headers.get("api-key").unwrap().to_str().unwrap(),
@@ -474,33 +400,22 @@ async fn a_server_that_echoes_the_key_has_it_redacted() {
     // The variable name is unique to this test, so no other test reads it.
     std::env::set_var("SEMNAV_TEST_KEY_ECHO", "sk-echo-0123456789secret");
     let echoed = "headers: authorization: Bearer sk-echo-0123456789secret; api-key: sk-echo-0123456789secret";
-    let server = MockServer::start().await;
-    mount(
-        &server,
-        ResponseTemplate::new(200).set_body_json(json!({
-            "model": format!("m {echoed}"),
-            "choices": [{"index": 0, "message": {"role": "assistant", "content": format!("{ANSWER} {echoed}")}}],
-        })),
-        Some(1),
-    )
-    .await;
-    mount(
-        &server,
-        ResponseTemplate::new(400).set_body_string(echoed),
-        Some(1),
-    )
+    let echoing_reply = json!({
+        "model": format!("m {echoed}"),
+        "choices": [{"index": 0, "message": {"role": "assistant", "content": format!("{ANSWER} {echoed}")}}],
+    });
+    let server = serving(vec![
+        (ResponseTemplate::new(200).set_body_json(echoing_reply), Some(1)),
+        (ResponseTemplate::new(400).set_body_string(echoed), Some(1)),
+    ])
     .await;
     let backend = OpenAiBackend::new(OpenAiConfig {
         api_key_env: "SEMNAV_TEST_KEY_ECHO".into(),
         ..config(&server.uri())
     })
     .unwrap();
-    let reply = backend.complete(&prompt(), &schema()).await.unwrap();
-    let error = backend
-        .complete(&prompt(), &schema())
-        .await
-        .unwrap_err()
-        .to_string();
+    let reply = ask(&backend).await.unwrap();
+    let error = ask(&backend).await.unwrap_err().to_string();
     for text in [&reply.text, &reply.model, &error] {
         assert!(!text.contains("0123456789secret"), "{text}");
         assert!(text.contains("Bearer [redacted]"), "{text}");

@@ -11,7 +11,9 @@ use std::sync::{Arc, Mutex};
 mod common;
 
 use common::{
-    example, falls_back_when_the_scorer_fails, first_candidates, first_stage, stop_after_two, Scripted,
+    asked_about_the_resource_and_a_blank_goal, collect_the_resource, example,
+    falls_back_when_the_scorer_fails, first_candidates, first_stage, first_stage_goes_to, stop_after_two,
+    Scripted,
 };
 use semnav_reason::reasoner::Reasoner;
 use semnav_reason::relevance::{RelevanceReasoner, RelevanceWording};
@@ -40,12 +42,9 @@ fn spill_rule(away: f64) -> impl Fn(&str) -> Option<f64> {
 
 #[tokio::test]
 async fn the_goal_next_to_what_the_mission_speaks_of_loses_when_it_says_keep_away() {
-    let s = example("toxic-spill.yaml");
-    let set = first_candidates(&s);
     let (r, seen) = reasoner(|q| spill_rule(2.0)(q));
-    let record = r.decide(&first_stage(&s, &set)).await.unwrap();
+    let record = first_stage_goes_to(&r, &example("toxic-spill.yaml"), "B").await;
     let d = record.decision.as_ref().unwrap();
-    assert_eq!(set.candidates[d.candidate].goal_id, "B", "{record:?}");
     assert_eq!(record.fallback, None);
     // The spill next to A, the box next to B, the blank obstacle, the mission, the buffer: five
     // questions, each after what the robot knows and the mission.
@@ -64,12 +63,9 @@ async fn the_goal_next_to_what_the_mission_speaks_of_loses_when_it_says_keep_awa
 
 #[tokio::test]
 async fn the_goal_next_to_what_the_mission_speaks_of_wins_when_it_sends_the_robot() {
-    let s = example("toxic-spill.yaml");
-    let set = first_candidates(&s);
     let (r, _) = reasoner(|q| spill_rule(-1.0)(q));
-    let record = r.decide(&first_stage(&s, &set)).await.unwrap();
+    let record = first_stage_goes_to(&r, &example("toxic-spill.yaml"), "A").await;
     let d = record.decision.as_ref().unwrap();
-    assert_eq!(set.candidates[d.candidate].goal_id, "A", "{record:?}");
     assert!(d.reason.as_deref().unwrap().contains("go to what it speaks of"));
 }
 
@@ -77,28 +73,9 @@ async fn the_goal_next_to_what_the_mission_speaks_of_wins_when_it_sends_the_robo
 async fn a_goal_label_counts_for_its_goal() {
     // Stage 1 of the two-stage mission: "Collect the resource first." between goals labelled
     // `resource` and `final goal`.
-    let s = example("two-stage.yaml");
-    let set = first_candidates(&s);
-    let (r, seen) = reasoner(|q| {
-        Some(if q.ends_with("stay away from something?") {
-            -1.0
-        } else if q.contains("speak of the resource,") {
-            2.0
-        } else {
-            0.4
-        })
-    });
-    let record = r.decide(&first_stage(&s, &set)).await.unwrap();
-    let d = record.decision.as_ref().unwrap();
-    assert_eq!(set.candidates[d.candidate].goal_id, "R", "{record:?}");
-    let seen = seen.lock().unwrap();
-    assert!(seen
-        .iter()
-        .any(|q| q.contains("One of the goals is the resource.\n")));
-    assert!(
-        seen.iter().any(|q| q.contains("One of the goals is a place.\n")),
-        "the blank goal"
-    );
+    let (r, seen) = reasoner(|q| collect_the_resource(q, q.contains("speak of the resource,")));
+    first_stage_goes_to(&r, &example("two-stage.yaml"), "R").await;
+    asked_about_the_resource_and_a_blank_goal(&seen.lock().unwrap());
 }
 
 #[tokio::test]

@@ -3,18 +3,13 @@
 //! buffer question; a server without logprobs falls back and the record says so.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
-use std::path::Path;
-
 use serde_json::{json, Value};
 use wiremock::matchers::{body_string_contains, method, path};
 use wiremock::{Mock, MockServer, ResponseTemplate};
 
-use semnav_core::candidates::plan_from_start;
-use semnav_core::planner::Planner;
-use semnav_core::scenario::{self, ParseOptions};
 mod common;
 
-use common::first_stage;
+use common::{example, first_candidates, first_stage};
 use semnav_reason::openai::{OpenAiBackend, OpenAiConfig};
 use semnav_reason::reasoner::{AskPolicy, Fallback, Reasoner};
 use semnav_reason::yesno::YesNoReasoner;
@@ -46,35 +41,42 @@ fn reasoner(server: &MockServer, fallback: Fallback) -> YesNoReasoner {
     YesNoReasoner::new("yesno", Box::new(OpenAiBackend::new(config).unwrap()), policy)
 }
 
+/// Answers the chat completion requests whose body contains every one of `phrases` with the first-token
+/// log-probabilities `(yes, no)`, at wiremock `priority` (the lowest is tried first).
+async fn answer_when(server: &MockServer, phrases: &[&str], (yes, no): (f64, f64), priority: u8) {
+    let mut mock = Mock::given(method("POST")).and(path("/v1/chat/completions"));
+    for phrase in phrases {
+        mock = mock.and(body_string_contains(*phrase));
+    }
+    mock.respond_with(ResponseTemplate::new(200).set_body_json(logprobs(yes, no)))
+        .with_priority(priority)
+        .mount(server)
+        .await;
+}
+
+/// A mock server that answers every request with the first-token log-probabilities `(yes, no)`.
+async fn answering_all((yes, no): (f64, f64)) -> MockServer {
+    let server = MockServer::start().await;
+    Mock::given(method("POST"))
+        .respond_with(ResponseTemplate::new(200).set_body_json(logprobs(yes, no)))
+        .mount(&server)
+        .await;
+    server
+}
+
 #[tokio::test]
 async fn the_likeliest_yes_wins_and_the_buffer_question_applies_to_that_goal() {
-    let file = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/toxic-spill.yaml");
-    let s = scenario::load(&file, &ParseOptions::default()).unwrap();
-    let mut planner = Planner::new(&s.scene);
-    let set = plan_from_start(&mut planner, &s);
+    let s = example("toxic-spill.yaml");
+    let set = first_candidates(&s);
     let server = MockServer::start().await;
     // The buffer question says yes; goal B's question a clear yes; goal A's a clear no.
-    Mock::given(method("POST"))
-        .and(path("/v1/chat/completions"))
-        .and(body_string_contains("keep a distance from obstacles"))
-        .respond_with(ResponseTemplate::new(200).set_body_json(logprobs(-0.2, -1.8)))
-        .with_priority(1)
-        .mount(&server)
-        .await;
-    Mock::given(method("POST"))
-        .and(path("/v1/chat/completions"))
-        .and(body_string_contains("one compact obstacle (8 x 8 cm) 9 cm away"))
-        .and(body_string_contains("going to this goal satisfy"))
-        .respond_with(ResponseTemplate::new(200).set_body_json(logprobs(-0.1, -2.5)))
-        .with_priority(2)
-        .mount(&server)
-        .await;
-    Mock::given(method("POST"))
-        .and(path("/v1/chat/completions"))
-        .respond_with(ResponseTemplate::new(200).set_body_json(logprobs(-2.0, -0.2)))
-        .with_priority(3)
-        .mount(&server)
-        .await;
+    answer_when(&server, &["keep a distance from obstacles"], (-0.2, -1.8), 1).await;
+    let goal_b = [
+        "one compact obstacle (8 x 8 cm) 9 cm away",
+        "going to this goal satisfy",
+    ];
+    answer_when(&server, &goal_b, (-0.1, -2.5), 2).await;
+    answer_when(&server, &[], (-2.0, -0.2), 3).await;
     let request = first_stage(&s, &set);
     let r = reasoner(&server, Fallback::Stop).decide(&request).await.unwrap();
     let d = r.decision.clone().unwrap();
@@ -145,16 +147,10 @@ async fn the_likeliest_yes_wins_and_the_buffer_question_applies_to_that_goal() {
 
 #[tokio::test]
 async fn a_single_goal_is_not_asked_about_only_its_buffer_is() {
-    let file = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/course-1.yaml");
-    let s = scenario::load(&file, &ParseOptions::default()).unwrap();
-    let mut planner = Planner::new(&s.scene);
-    let set = plan_from_start(&mut planner, &s);
-    let server = MockServer::start().await;
+    let s = example("course-1.yaml");
+    let set = first_candidates(&s);
     // The buffer question says no.
-    Mock::given(method("POST"))
-        .respond_with(ResponseTemplate::new(200).set_body_json(logprobs(-2.0, -0.2)))
-        .mount(&server)
-        .await;
+    let server = answering_all((-2.0, -0.2)).await;
     let request = first_stage(&s, &set);
     let r = reasoner(&server, Fallback::Stop).decide(&request).await.unwrap();
     assert_eq!(r.attempts.len(), 1, "{:?}", r.attempts);
@@ -173,18 +169,12 @@ async fn a_single_goal_is_not_asked_about_only_its_buffer_is() {
 /// The questions of the first stage of the example `name` (its instruction replaced by `instruction`),
 /// each answered the same.
 async fn questions_of(name: &str, instruction: Option<&str>) -> String {
-    let file = Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("../../examples/{name}.yaml"));
-    let mut s = scenario::load(&file, &ParseOptions::default()).unwrap();
+    let mut s = example(&format!("{name}.yaml"));
     if let Some(instruction) = instruction {
         s.mission[0].instruction = instruction.into();
     }
-    let mut planner = Planner::new(&s.scene);
-    let set = plan_from_start(&mut planner, &s);
-    let server = MockServer::start().await;
-    Mock::given(method("POST"))
-        .respond_with(ResponseTemplate::new(200).set_body_json(logprobs(-0.5, -1.0)))
-        .mount(&server)
-        .await;
+    let set = first_candidates(&s);
+    let server = answering_all((-0.5, -1.0)).await;
     let r = reasoner(&server, Fallback::Stop)
         .decide(&first_stage(&s, &set))
         .await

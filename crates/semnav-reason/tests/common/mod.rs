@@ -1,6 +1,7 @@
-//! What the reasoner tests share: an example scenario, its first stage's candidates, the request
-//! a reasoner gets for that stage, a scripted yes/no scorer, and the check that a reasoner whose scorer
-//! fails falls back.
+//! What the reasoner tests share: an example scenario, its first stage's candidates, the request a
+//! reasoner gets for that stage and the goal its decision goes to, a scripted yes/no scorer and its
+//! answers on `two-stage.yaml` (whose goal labels must be asked about), and the check that a reasoner
+//! whose scorer fails falls back.
 #![allow(clippy::unwrap_used, dead_code)]
 
 use std::path::Path;
@@ -33,6 +34,39 @@ pub fn first_candidates(s: &Scenario) -> CandidateSet {
 /// The request of `s`'s first stage, choosing among `set`.
 pub fn first_stage<'a>(s: &'a Scenario, set: &'a CandidateSet) -> DecisionRequest<'a> {
     DecisionRequest::of_stage(s, 1, set).unwrap()
+}
+
+/// `reasoner`'s record of `s`'s first stage, checked to have chosen a candidate to goal `goal`.
+pub async fn first_stage_goes_to(reasoner: &dyn Reasoner, s: &Scenario, goal: &str) -> DecisionRecord {
+    let set = first_candidates(s);
+    let record = reasoner.decide(&first_stage(s, &set)).await.unwrap();
+    let d = record.decision.as_ref().unwrap();
+    assert_eq!(set.candidates[d.candidate].goal_id, goal, "{record:?}");
+    record
+}
+
+/// The log-odds of yes to question `q` on `two-stage.yaml`'s first stage ("Collect the resource
+/// first."): -1 that the mission says to stay away, 2 when `about_the_resource`, 0.4 for any other.
+pub fn collect_the_resource(q: &str, about_the_resource: bool) -> Option<f64> {
+    Some(if q.ends_with("stay away from something?") {
+        -1.0
+    } else if about_the_resource {
+        2.0
+    } else {
+        0.4
+    })
+}
+
+/// Checks that the questions `seen` on `two-stage.yaml`'s first stage ask about the goal labelled
+/// `resource` and, for calibration, about a blank goal.
+pub fn asked_about_the_resource_and_a_blank_goal(seen: &[String]) {
+    assert!(seen
+        .iter()
+        .any(|q| q.contains("One of the goals is the resource.\n")));
+    assert!(
+        seen.iter().any(|q| q.contains("One of the goals is a place.\n")),
+        "the blank goal"
+    );
 }
 
 /// Answers yes with log-odds `rule(prompt)`; remembers every prompt; fails when `rule` gives `None`.
