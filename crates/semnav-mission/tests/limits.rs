@@ -2,40 +2,15 @@
 //! the stage path limit is not executed, and a stage's robot time and pose samples are bounded.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
+mod common;
+
 use async_trait::async_trait;
+use common::{parse, run};
 use semnav_core::geometry::Point2;
-use semnav_core::scenario::{self, ParseOptions};
-use semnav_core::scene::Scenario;
 use semnav_mission::limits::MAX_STAGE_TIME_S;
-use semnav_mission::motion::GaitModel;
 use semnav_mission::raw::{RawPlan, RawRequest, Waypointer};
-use semnav_mission::{run_mission, Event, EventSink, Mode, NoLog, StageEnd};
+use semnav_mission::{Event, EventSink, Mode, NoLog, StageEnd};
 use semnav_reason::prompt::PromptError;
-use semnav_sim::{FollowParams, MotionNoise, SimBittle, SimBody};
-
-fn parse(text: &str) -> Scenario {
-    scenario::parse(text, "t.yaml", "t", &ParseOptions::default()).unwrap()
-}
-
-fn sim(s: &Scenario) -> SimBody {
-    SimBody {
-        robot: SimBittle::new(
-            s.scene.robot.pose,
-            GaitModel::default(),
-            MotionNoise::default(),
-            0,
-        ),
-        params: FollowParams::default(),
-    }
-}
-
-fn block_on<F: std::future::Future>(f: F) -> F::Output {
-    tokio::runtime::Builder::new_current_thread()
-        .enable_all()
-        .build()
-        .unwrap()
-        .block_on(f)
-}
 
 /// Counts the pose events of a run.
 #[derive(Default)]
@@ -62,9 +37,8 @@ goals: [{id: A, position: [998500, 998500]}]
 mission: [{instruction: go to A}]
 ",
     );
-    let mut body = sim(&s);
     let mut poses = CountPoses::default();
-    let run = block_on(run_mission(&s, Mode::Astar, &mut body, &mut poses)).unwrap();
+    let run = run(&s, Mode::Astar, &mut poses);
     assert_eq!(run.stages[0].end, StageEnd::Timeout);
     assert!(
         run.total_time_s <= MAX_STAGE_TIME_S + 1.0,
@@ -117,34 +91,20 @@ mission: [{instruction: go to A}]
 ",
     );
     // 27 legs of 0.8 m (26 turns, then the goal): 21.6 m, beyond 10 x (1 + 1) m.
-    let mut body = sim(&s);
-    let run = block_on(run_mission(
-        &s,
-        Mode::Raw(&Zigzag { legs: 26 }),
-        &mut body,
-        &mut NoLog,
-    ))
-    .unwrap();
-    let StageEnd::TooLong { length_m, limit_m } = run.stages[0].end else {
-        panic!("{:?}", run.stages[0].end)
+    let too_long = run(&s, Mode::Raw(&Zigzag { legs: 26 }), &mut NoLog);
+    let StageEnd::TooLong { length_m, limit_m } = too_long.stages[0].end else {
+        panic!("{:?}", too_long.stages[0].end)
     };
     assert!(
         (length_m - 21.6).abs() < 1e-9 && limit_m == 20.0,
         "{length_m} {limit_m}"
     );
-    assert!(run.stages[0].execution.is_none(), "nothing was walked");
+    assert!(too_long.stages[0].execution.is_none(), "nothing was walked");
     // 23 legs, 18.4 m, are walked.
-    let mut body = sim(&s);
-    let run = block_on(run_mission(
-        &s,
-        Mode::Raw(&Zigzag { legs: 22 }),
-        &mut body,
-        &mut NoLog,
-    ))
-    .unwrap();
+    let walked = run(&s, Mode::Raw(&Zigzag { legs: 22 }), &mut NoLog);
     assert!(
-        matches!(run.stages[0].end, StageEnd::Reached { .. }),
+        matches!(walked.stages[0].end, StageEnd::Reached { .. }),
         "{:?}",
-        run.stages[0].end
+        walked.stages[0].end
     );
 }

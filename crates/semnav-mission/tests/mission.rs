@@ -3,14 +3,13 @@
 //! no code, re-planning with the chosen buffer happens, and runs are deterministic or seeded.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
-use std::path::Path;
+mod common;
 
 use async_trait::async_trait;
+use common::{block_on, example, noiseless_sim, parse, run, sim, EXAMPLES};
 use semnav_core::collision::Hit;
 use semnav_core::geometry::Point2;
-use semnav_core::scenario::{self, ParseOptions};
-use semnav_core::scene::{Pose2, Scenario, Scene};
-use semnav_mission::motion::GaitModel;
+use semnav_core::scene::{Goal, Pose2, Scenario, Scene};
 use semnav_mission::{
     run_mission, score, Body, Control, Event, EventSink, Execution, MissionRun, Mode, NoLog, Recorded,
     StageEnd, TrackPoint,
@@ -19,33 +18,7 @@ use semnav_reason::baseline::Baseline;
 use semnav_reason::decision::Decision;
 use semnav_reason::prompt::PromptError;
 use semnav_reason::reasoner::{DecisionRecord, DecisionRequest, Reasoner};
-use semnav_sim::{FollowParams, MotionNoise, SimBittle, SimBody};
-
-fn example(name: &str) -> Scenario {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../../examples")
-        .join(format!("{name}.yaml"));
-    scenario::load(&path, &ParseOptions::default()).unwrap()
-}
-
-fn parse(text: &str) -> Scenario {
-    scenario::parse(text, "t.yaml", "t", &ParseOptions::default()).unwrap()
-}
-
-fn sim(s: &Scenario, noise: MotionNoise, seed: u64) -> SimBody {
-    SimBody {
-        robot: SimBittle::new(s.scene.robot.pose, GaitModel::default(), noise, seed),
-        params: FollowParams::default(),
-    }
-}
-
-fn block_on<F: std::future::Future>(f: F) -> F::Output {
-    tokio::runtime::Builder::new_current_thread()
-        .enable_all()
-        .build()
-        .unwrap()
-        .block_on(f)
-}
+use semnav_sim::{MotionNoise, SimBody};
 
 /// A hybrid-mode run without a log.
 fn hybrid(s: &Scenario, reasoner: &dyn Reasoner, body: &mut dyn Body) -> MissionRun {
@@ -96,17 +69,10 @@ impl Reasoner for ReadsTheInstruction {
 
 #[test]
 fn every_example_runs_with_the_shortest_baseline() {
-    for name in [
-        "course-1",
-        "course-2",
-        "course-3",
-        "toxic-spill",
-        "low-battery",
-        "crowded-goal",
-        "two-stage",
-    ] {
+    // The warehouse runs with the shortest baseline in every mode in `modes.rs`.
+    for name in EXAMPLES.into_iter().filter(|&name| name != "warehouse") {
         let s = example(name);
-        let mut body = sim(&s, MotionNoise::default(), 0);
+        let mut body = noiseless_sim(&s);
         let run = hybrid(&s, &Baseline::Shortest, &mut body);
         let verdict = score(&s, &run);
         assert_eq!(verdict.stages.len(), s.mission.len());
@@ -127,7 +93,7 @@ fn every_example_runs_with_the_shortest_baseline() {
     }
     // The paper's A* runs of the courses took 16-18 s.
     let s = example("course-1");
-    let run = hybrid(&s, &Baseline::Shortest, &mut sim(&s, MotionNoise::default(), 0));
+    let run = hybrid(&s, &Baseline::Shortest, &mut noiseless_sim(&s));
     assert!(score(&s, &run).success);
     assert!((10.0..25.0).contains(&run.total_time_s), "{} s", run.total_time_s);
 }
@@ -137,11 +103,7 @@ fn the_wrong_goal_fails_its_stage_and_the_avoid_rule_is_checked() {
     let mut s = example("toxic-spill");
     // Send the robot to A, next to the spill, although B is expected.
     s.mission[0].instruction = "Go to goal A".into();
-    let run = hybrid(
-        &s,
-        &ReadsTheInstruction { buffer: None },
-        &mut sim(&s, MotionNoise::default(), 0),
-    );
+    let run = hybrid(&s, &ReadsTheInstruction { buffer: None }, &mut noiseless_sim(&s));
     assert_eq!(run.stages[0].end, StageEnd::Reached { goal: "A".into() });
     let verdict = score(&s, &run);
     let stage = &verdict.stages[0];
@@ -154,11 +116,7 @@ fn the_wrong_goal_fails_its_stage_and_the_avoid_rule_is_checked() {
     );
     // And B, the right goal, keeps its distance.
     s.mission[0].instruction = "Go to goal B".into();
-    let run = hybrid(
-        &s,
-        &ReadsTheInstruction { buffer: None },
-        &mut sim(&s, MotionNoise::default(), 0),
-    );
+    let run = hybrid(&s, &ReadsTheInstruction { buffer: None }, &mut noiseless_sim(&s));
     let verdict = score(&s, &run);
     assert!(verdict.success, "{verdict:?}");
     assert!(verdict.stages[0].closest_approach_m[0].1 >= 0.10);
@@ -226,30 +184,29 @@ fn a_collision_ends_the_mission_and_fails_the_stage() {
     assert!(verdict.stages[0].collision && !verdict.success);
 }
 
-/// A body's pose, clock and waiting, from the simulator it wraps in `self.sim`.
-macro_rules! sim_clock {
-    () => {
-        fn pose(&self) -> Pose2 {
-            self.sim.pose()
-        }
-        fn time_s(&self) -> f64 {
-            self.sim.time_s()
-        }
-        fn wait(&mut self, seconds: f64) {
-            self.sim.wait(seconds);
-        }
-    };
-}
-
-/// A simulated Bittle whose collision monitor "sees" a touch ahead at the first `blocks` executions:
-/// each of those walks it to the middle of its path's first leg and stops it there, blocked.
-struct MonitorStops {
+/// The simulated Bittle with a script: at the start of each stage it "perceives" the next goals of
+/// `seen` (once they run out, nothing), and its collision monitor "sees" a touch ahead at the first
+/// `blocks` executions: each of those walks it to the middle of its path's first leg and stops it
+/// there, blocked.
+struct ScriptedSim {
     sim: SimBody,
+    seen: Vec<Vec<Goal>>,
     blocks: usize,
 }
 
-impl Body for MonitorStops {
-    sim_clock!();
+impl Body for ScriptedSim {
+    fn pose(&self) -> Pose2 {
+        self.sim.pose()
+    }
+    fn time_s(&self) -> f64 {
+        self.sim.time_s()
+    }
+    fn wait(&mut self, seconds: f64) {
+        self.sim.wait(seconds);
+    }
+    fn observed_goals(&mut self) -> Option<Vec<Goal>> {
+        (!self.seen.is_empty()).then(|| self.seen.remove(0))
+    }
     fn execute(
         &mut self,
         scene: &Scene,
@@ -274,8 +231,9 @@ impl Body for MonitorStops {
 fn a_monitor_stop_replans_from_where_the_robot_stands_until_the_replans_run_out() {
     let s = example("course-1");
     let run_with = |blocks| {
-        let mut body = MonitorStops {
-            sim: sim(&s, MotionNoise::default(), 0),
+        let mut body = ScriptedSim {
+            sim: noiseless_sim(&s),
+            seen: vec![],
             blocks,
         };
         let mut log = Recorded::default();
@@ -343,11 +301,7 @@ mission:
 #[test]
 fn a_fourth_stage_needs_no_code() {
     let s = parse(FOUR_STAGES);
-    let run = hybrid(
-        &s,
-        &ReadsTheInstruction { buffer: None },
-        &mut sim(&s, MotionNoise::default(), 0),
-    );
+    let run = hybrid(&s, &ReadsTheInstruction { buffer: None }, &mut noiseless_sim(&s));
     let goals: Vec<_> = run.stages.iter().map(|st| st.end.clone()).collect();
     let expected: Vec<_> = ["A", "C", "B", "D"]
         .iter()
@@ -390,7 +344,7 @@ fn reached_goals_leave_later_stages_and_an_empty_list_asks_nobody() {
         inner: ReadsTheInstruction { buffer: None },
         seen: Default::default(),
     };
-    hybrid(&s, &watcher, &mut sim(&s, MotionNoise::default(), 0));
+    hybrid(&s, &watcher, &mut noiseless_sim(&s));
     let seen = watcher.seen.lock().unwrap().clone();
     assert_eq!(
         seen,
@@ -409,7 +363,7 @@ fn reached_goals_leave_later_stages_and_an_empty_list_asks_nobody() {
         inner: ReadsTheInstruction { buffer: None },
         seen: Default::default(),
     };
-    let run = hybrid(&s, &watcher, &mut sim(&s, MotionNoise::default(), 0));
+    let run = hybrid(&s, &watcher, &mut noiseless_sim(&s));
     assert_eq!(run.stages[4].end, StageEnd::NoCandidate);
     assert_eq!(run.stages[4].record, None);
     assert_eq!(
@@ -444,7 +398,7 @@ fn the_chosen_buffer_is_replanned() {
             Ok(record)
         }
     }
-    let run = hybrid(&s, &Tight, &mut sim(&s, MotionNoise::default(), 0));
+    let run = hybrid(&s, &Tight, &mut noiseless_sim(&s));
     assert!(run
         .stages
         .iter()
@@ -496,12 +450,11 @@ impl EventSink for StopsAfter {
 #[test]
 fn poses_are_reported_as_they_come_and_a_stop_request_halts_the_robot() {
     let s = example("course-1");
-    let mut body = sim(&s, MotionNoise::default(), 0);
     let mut sink = StopsAfter {
         poses: 20,
         log: Recorded::default(),
     };
-    let run = block_on(run_mission(&s, Mode::Astar, &mut body, &mut sink)).unwrap();
+    let run = run(&s, Mode::Astar, &mut sink);
     let stage = &run.stages[0];
     assert_eq!(stage.end, StageEnd::Halted);
     let execution = stage.execution.as_ref().unwrap();
@@ -523,28 +476,6 @@ fn poses_are_reported_as_they_come_and_a_stop_request_halts_the_robot() {
     assert_eq!(sink.log.events.last().unwrap()["end"], "halted");
 }
 
-/// The simulator, with goals it "perceives": after the first stage, goal C moves.
-struct SeesGoals {
-    sim: SimBody,
-    seen: Vec<Vec<semnav_core::scene::Goal>>,
-}
-
-impl Body for SeesGoals {
-    sim_clock!();
-    fn observed_goals(&mut self) -> Option<Vec<semnav_core::scene::Goal>> {
-        (!self.seen.is_empty()).then(|| self.seen.remove(0))
-    }
-    fn execute(
-        &mut self,
-        scene: &Scene,
-        waypoints: &[Point2],
-        tolerance: f64,
-        watch: &mut dyn FnMut(&TrackPoint) -> Control,
-    ) -> Execution {
-        self.sim.execute(scene, waypoints, tolerance, watch)
-    }
-}
-
 #[test]
 fn goals_a_body_observes_replace_the_scenarios_from_that_stage_on() {
     let s = parse(FOUR_STAGES);
@@ -552,9 +483,10 @@ fn goals_a_body_observes_replace_the_scenarios_from_that_stage_on() {
     let c = moved.iter_mut().find(|g| g.id == "C").unwrap();
     c.position = Point2::new(0.75, 0.3);
     // Stage 1 sees the scenario's goals (nothing observed yet), stage 2 the moved C.
-    let mut body = SeesGoals {
+    let mut body = ScriptedSim {
         sim: sim(&s, MotionNoise::default(), 1),
         seen: vec![s.scene.goals.clone(), moved],
+        blocks: 0,
     };
     let run = hybrid(&s, &ReadsTheInstruction { buffer: None }, &mut body);
     assert!(matches!(run.stages[1].end, StageEnd::Reached { ref goal } if goal == "C"));
@@ -614,10 +546,8 @@ fn a_decisions_keepouts_replan_the_path_round_those_obstacles_only() {
     let s = parse(KEEPOUT_SCENE);
     let run_with = |obstacles: Vec<&'static str>| {
         let mut log = Recorded::default();
-        let mut body = sim(&s, MotionNoise::default(), 0);
         let reasoner = KeepsOut { obstacles };
-        let run = block_on(run_mission(&s, Mode::Hybrid(&reasoner), &mut body, &mut log)).unwrap();
-        (run, log)
+        (run(&s, Mode::Hybrid(&reasoner), &mut log), log)
     };
     // Without a keepout the path goes straight past the nest.
     let (plain, _) = run_with(vec![]);

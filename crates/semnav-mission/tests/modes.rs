@@ -3,16 +3,13 @@
 //! outcome checks against `expect` hold or fail as they should.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
-use std::path::Path;
+mod common;
 
 use async_trait::async_trait;
-use semnav_core::scenario::{self, ParseOptions};
+use common::{example, run, EXAMPLES};
 use semnav_core::scene::Scenario;
-use semnav_mission::motion::GaitModel;
 use semnav_mission::raw::{check_plan, ModelWaypointer, RawPolicy};
-use semnav_mission::{
-    run_mission, score, JsonLines, MissionRun, Mode, NoLog, RawPlan, RawRequest, StageEnd, Waypointer,
-};
+use semnav_mission::{score, JsonLines, MissionRun, Mode, NoLog, RawPlan, RawRequest, StageEnd, Waypointer};
 use semnav_reason::baseline::Baseline;
 use semnav_reason::decision::Decision;
 use semnav_reason::prompt::{PromptError, PromptTemplates, DEFAULT_RAW_TEMPLATE};
@@ -20,43 +17,6 @@ use semnav_reason::reasoner::{
     AskPolicy, Attempt, DecisionRecord, DecisionRequest, Fallback, ModelReasoner, Reasoner,
 };
 use semnav_reason::replay::ReplayBackend;
-use semnav_sim::{FollowParams, MotionNoise, SimBittle, SimBody};
-
-const EXAMPLES: [&str; 8] = [
-    "course-1",
-    "course-2",
-    "course-3",
-    "toxic-spill",
-    "low-battery",
-    "crowded-goal",
-    "two-stage",
-    "warehouse",
-];
-
-fn example(name: &str) -> Scenario {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../../examples")
-        .join(format!("{name}.yaml"));
-    scenario::load(&path, &ParseOptions::default()).unwrap()
-}
-
-fn run(s: &Scenario, mode: Mode<'_>, log: &mut dyn semnav_mission::EventSink) -> MissionRun {
-    let mut body = SimBody {
-        robot: SimBittle::new(
-            s.scene.robot.pose,
-            GaitModel::default(),
-            MotionNoise::default(),
-            0,
-        ),
-        params: FollowParams::default(),
-    };
-    tokio::runtime::Builder::new_current_thread()
-        .enable_all()
-        .build()
-        .unwrap()
-        .block_on(run_mission(s, mode, &mut body, log))
-        .unwrap()
-}
 
 /// Points as `(x, y)` pairs, metres.
 type Xy = Vec<(f64, f64)>;
