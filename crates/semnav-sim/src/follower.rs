@@ -200,25 +200,32 @@ mod tests {
         scenario::load(&path, &ParseOptions::default()).unwrap()
     }
 
-    #[test]
-    fn follows_a_planned_path_to_the_goal_in_paper_time() {
-        let s = example("course-1.yaml");
-        let mut planner = Planner::new(&s.scene);
-        let set = plan_from_start(&mut planner, &s);
-        let path = &set.candidates[0].waypoints_m;
+    /// The noiseless simulated Bittle at `s`'s start pose after following `waypoints` with `params`
+    /// (never asked to stop), and what the following did.
+    fn follow_from_the_start(
+        s: &semnav_core::scene::Scenario,
+        waypoints: &[Point2],
+        params: &FollowParams,
+    ) -> (SimBittle, FollowResult) {
         let mut robot = SimBittle::new(
             s.scene.robot.pose,
             GaitModel::default(),
             MotionNoise::default(),
             0,
         );
-        let result = follow(
-            &mut robot,
-            &s.scene,
-            &path[1..],
-            &FollowParams::default(),
-            &mut |_| Control::Continue,
-        );
+        let result = follow(&mut robot, &s.scene, waypoints, params, &mut |_| {
+            Control::Continue
+        });
+        (robot, result)
+    }
+
+    #[test]
+    fn follows_a_planned_path_to_the_goal_in_paper_time() {
+        let s = example("course-1.yaml");
+        let mut planner = Planner::new(&s.scene);
+        let set = plan_from_start(&mut planner, &s);
+        let path = &set.candidates[0].waypoints_m;
+        let (robot, result) = follow_from_the_start(&s, &path[1..], &FollowParams::default());
         assert_eq!(result.outcome, FollowOutcome::Reached, "{result:?}");
         let goal = s.scene.goals[0].position;
         assert!(robot.pose().position.distance(goal) <= s.planner.goal_tolerance_m);
@@ -257,24 +264,12 @@ mod tests {
 
     /// Straight through the block in the middle of course 1, with the monitor on or off.
     fn into_the_block(monitor: bool) -> FollowResult {
-        let s = example("course-1.yaml");
-        let mut robot = SimBittle::new(
-            s.scene.robot.pose,
-            GaitModel::default(),
-            MotionNoise::default(),
-            0,
-        );
         let params = FollowParams {
             monitor,
             ..FollowParams::default()
         };
-        follow(
-            &mut robot,
-            &s.scene,
-            &[Point2::new(0.9, 0.5)],
-            &params,
-            &mut |_| Control::Continue,
-        )
+        let (_, result) = follow_from_the_start(&example("course-1.yaml"), &[Point2::new(0.9, 0.5)], &params);
+        result
     }
 
     #[test]
@@ -311,24 +306,11 @@ mod tests {
 
     #[test]
     fn unreachable_waypoint_times_out() {
-        let s = example("course-1.yaml");
-        let mut robot = SimBittle::new(
-            s.scene.robot.pose,
-            GaitModel::default(),
-            MotionNoise::default(),
-            0,
-        );
         let params = FollowParams {
             timeout_s: 2.0,
             ..FollowParams::default()
         };
-        let result = follow(
-            &mut robot,
-            &s.scene,
-            &[Point2::new(0.3, 0.5)],
-            &params,
-            &mut |_| Control::Continue,
-        );
+        let (_, result) = follow_from_the_start(&example("course-1.yaml"), &[Point2::new(0.3, 0.5)], &params);
         assert_eq!(
             result.outcome,
             FollowOutcome::Timeout,
