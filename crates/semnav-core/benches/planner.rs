@@ -259,24 +259,23 @@ fn summary() {
         black_box(DistanceField::new(&grid, Border::Open));
     });
     println!("edt 1024x1024: {:.2} ms", edt.as_secs_f64() * 1e3);
-    let (paper, paper_config) = example("toxic-spill");
-    let t = median_of(101, || {
-        black_box(candidate_set(&paper, &paper_config));
-    });
-    println!(
-        "candidates paper arena (1 m at 1 cm, {} candidates): {:.3} ms",
-        candidate_set(&paper, &paper_config),
-        t.as_secs_f64() * 1e3
-    );
-    let (wh, wh_config) = example("warehouse");
-    let t = median_of(5, || {
-        black_box(candidate_set(&wh, &wh_config));
-    });
-    println!(
-        "candidates warehouse (20 m at 1 cm, {} candidates): {:.1} ms",
-        candidate_set(&wh, &wh_config),
-        t.as_secs_f64() * 1e3
-    );
+    // The paper's arena and a large one: the example, what it is, its side, how many runs, how many
+    // decimals.
+    for (name, arena, side, runs, decimals) in [
+        ("toxic-spill", "paper arena", "1 m", 101, 3),
+        ("warehouse", "warehouse", "20 m", 5, 1),
+    ] {
+        let (scenario, config) = example(name);
+        let t = median_of(runs, || {
+            black_box(candidate_set(&scenario, &config));
+        });
+        println!(
+            "candidates {arena} ({side} at 1 cm, {} candidates): {:.*} ms",
+            candidate_set(&scenario, &config),
+            decimals,
+            t.as_secs_f64() * 1e3
+        );
+    }
 }
 
 criterion_group!(benches, bench_astar, bench_edt, bench_candidates);

@@ -844,22 +844,27 @@ mod tests {
         assert!(matches!(err(b"P2 a 1 255\n0"), PgmProblem::BadHeader(m) if m.contains("width")));
         assert_eq!(err(b"P5 2 1 65535\n\x00\x00"), PgmProblem::MaxValue(65535));
         assert_eq!(err(b"P5 0 1 255\n"), PgmProblem::Empty { width: 0, height: 1 });
+        // Too few samples and too many, in the binary (P5) and the plain (P2) encoding.
         let truncated = PgmProblem::Truncated {
             width: 2,
             height: 2,
             expected: 4,
             found: 3,
         };
-        assert_eq!(err(b"P5 2 2 255\n\x00\x00\x00"), truncated);
-        assert_eq!(err(b"P2 2 2 255\n0 0 0"), truncated);
         let trailing = PgmProblem::TrailingData {
             width: 1,
             height: 1,
             expected: 1,
             found: 2,
         };
-        assert_eq!(err(b"P5 1 1 255\n\x00\x00"), trailing);
-        assert_eq!(err(b"P2 1 1 255\n0 0\n"), trailing);
+        for (bytes, problem) in [
+            (&b"P5 2 2 255\n\x00\x00\x00"[..], &truncated),
+            (b"P2 2 2 255\n0 0 0", &truncated),
+            (b"P5 1 1 255\n\x00\x00", &trailing),
+            (b"P2 1 1 255\n0 0\n", &trailing),
+        ] {
+            assert_eq!(&err(bytes), problem, "{:?}", String::from_utf8_lossy(bytes));
+        }
         assert_eq!(
             err(b"P2 2 1 255\n0 x"),
             PgmProblem::BadSample {

@@ -113,43 +113,36 @@ mod tests {
             .collect()
     }
 
+    /// The cells (x, y) that `shape` alone blocks in a 1 m arena of 0.1 m cells.
+    fn blocked_by(shape: Shape) -> Vec<(usize, usize)> {
+        occupied(&rasterize(&scene(1.0, 0.1, vec![shape])))
+    }
+
     #[test]
     fn aligned_rect_covers_exactly_its_cells() {
         // A 0.2 x 0.1 rect from (0.3, 0.4) to (0.5, 0.5) on a 0.1 grid: cells x 3..=4, y 4; edges touch only.
-        let s = scene(
-            1.0,
-            0.1,
-            vec![Shape::Rect {
-                center: Point2::new(0.4, 0.45),
-                size: [0.2, 0.1],
-                angle_rad: 0.0,
-            }],
-        );
-        assert_eq!(occupied(&rasterize(&s)), vec![(3, 4), (4, 4)]);
+        let rect = Shape::Rect {
+            center: Point2::new(0.4, 0.45),
+            size: [0.2, 0.1],
+            angle_rad: 0.0,
+        };
+        assert_eq!(blocked_by(rect), vec![(3, 4), (4, 4)]);
     }
 
     #[test]
     fn partly_covered_cells_count() {
-        let s = scene(
-            1.0,
-            0.1,
-            vec![Shape::Circle {
-                center: Point2::new(0.5, 0.5),
-                radius_m: 0.01,
-            }],
-        );
+        let dot = Shape::Circle {
+            center: Point2::new(0.5, 0.5),
+            radius_m: 0.01,
+        };
         // A tiny disc on a grid vertex touches the four cells around it.
-        assert_eq!(occupied(&rasterize(&s)), vec![(4, 4), (5, 4), (4, 5), (5, 5)]);
+        assert_eq!(blocked_by(dot), vec![(4, 4), (5, 4), (4, 5), (5, 5)]);
         let thin = Shape::Rect {
             center: Point2::new(0.55, 0.5),
             size: [0.001, 0.3],
             angle_rad: 0.0,
         };
-        assert_eq!(
-            occupied(&rasterize(&scene(1.0, 0.1, vec![thin]))).len(),
-            4,
-            "a 1 mm bar still blocks"
-        );
+        assert_eq!(blocked_by(thin).len(), 4, "a 1 mm bar still blocks");
     }
 
     #[test]
@@ -159,16 +152,17 @@ mod tests {
             size: [0.1, 0.1],
             angle_rad: std::f64::consts::FRAC_PI_4,
         };
-        let g = rasterize(&scene(1.0, 0.1, vec![diamond]));
-        assert_eq!(occupied(&g), vec![(5, 4), (4, 5), (5, 5), (6, 5), (5, 6)]);
+        assert_eq!(blocked_by(diamond), vec![(5, 4), (4, 5), (5, 5), (6, 5), (5, 6)]);
         let tri = Shape::Polygon(vec![
             Point2::new(0.0, 0.0),
             Point2::new(0.3, 0.0),
             Point2::new(0.0, 0.3),
         ]);
-        let g = rasterize(&scene(1.0, 0.1, vec![tri]));
         // The hypotenuse x + y = 0.3 passes through cell corners, so (0,2), (1,1), (2,0) are in and (1,2) not.
-        assert_eq!(occupied(&g), vec![(0, 0), (1, 0), (2, 0), (0, 1), (1, 1), (0, 2)]);
+        assert_eq!(
+            blocked_by(tri),
+            vec![(0, 0), (1, 0), (2, 0), (0, 1), (1, 1), (0, 2)]
+        );
     }
 
     #[test]

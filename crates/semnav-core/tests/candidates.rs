@@ -31,6 +31,13 @@ fn parse(text: &str) -> Scenario {
     scenario::parse(text, "t.yaml", "t", &ParseOptions::default()).unwrap()
 }
 
+/// The candidates of `s`'s first stage, checked by [`assert_sound`].
+fn sound_candidates(s: &Scenario) -> CandidateSet {
+    let (planner, set) = plan(s);
+    assert_sound(s, &planner, &set);
+    set
+}
+
 fn assert_sound(s: &Scenario, planner: &Planner, set: &CandidateSet) {
     let json = serde_json::to_string(set).unwrap();
     assert!(
@@ -75,8 +82,7 @@ fn every_example_plans_every_goal_and_is_collision_free() {
     assert!(files.len() >= 7, "examples: {files:?}");
     for file in files {
         let s = scenario::load(&file, &ParseOptions::default()).unwrap();
-        let (planner, set) = plan(&s);
-        assert_sound(&s, &planner, &set);
+        let set = sound_candidates(&s);
         for goal in &s.scene.goals {
             assert!(
                 set.candidates
@@ -124,8 +130,7 @@ goals:
 #[test]
 fn unreachable_goal_is_reported_and_the_others_still_plan() {
     let s = parse(WALLED);
-    let (planner, set) = plan(&s);
-    assert_sound(&s, &planner, &set);
+    let set = sound_candidates(&s);
     let inside: Vec<_> = set.unplanned.iter().filter(|u| u.goal_id == "inside").collect();
     assert_eq!(inside.len(), 2, "both buffers: {:?}", set.unplanned);
     assert!(inside.iter().all(|u| u.reason == "unreachable"));
@@ -165,8 +170,7 @@ goals:
 planner: {buffers_cells: [0, 4, 10]}
 ";
     let s = parse(text);
-    let (planner, set) = plan(&s);
-    assert_sound(&s, &planner, &set);
+    let set = sound_candidates(&s);
     let by_buffer = |b: u32| set.candidates.iter().find(|c| c.buffer_cells == b).unwrap();
     let tight = by_buffer(0);
     let gap = tight.metrics.narrowest_passage.unwrap();
@@ -196,8 +200,7 @@ fn empty_arena_has_finite_metrics() {
     let s = parse(
         "version: 1\narena: {size_m: [1.0, 1.0], resolution_m: 0.01}\nrobot: {pose: [0.2, 0.2, 0], footprint: {circle: {radius_m: 0.05}}}\ngoals: [{id: A, position: [0.8, 0.8]}]\n",
     );
-    let (planner, set) = plan(&s);
-    assert_sound(&s, &planner, &set);
+    let set = sound_candidates(&s);
     assert_eq!(set.candidates.len(), 2);
     assert_eq!(set.candidates[0].metrics.turns, 0, "a straight diagonal");
     assert!(set.candidates[0].descriptor.contains("no obstacle within 20 cm"));
@@ -209,8 +212,7 @@ fn a_goal_in_the_start_cell_plans_a_path_of_its_two_points() {
     let s = parse(
         "version: 1\narena: {size_m: [1.0, 1.0], resolution_m: 0.01}\nrobot: {pose: [0.502, 0.503, 0], footprint: {circle: {radius_m: 0.05}}}\ngoals: [{id: A, position: [0.505, 0.505]}, {id: B, position: [0.8, 0.8]}]\n",
     );
-    let (planner, set) = plan(&s);
-    assert_sound(&s, &planner, &set);
+    let set = sound_candidates(&s);
     let a = set.candidates.iter().find(|c| c.goal_id == "A").unwrap();
     assert_eq!(a.waypoints_m.len(), 2, "{:?}", a.waypoints_m);
     assert!(a.metrics.length_m < 0.01);
@@ -223,8 +225,7 @@ fn a_planned_path_the_robot_would_touch_something_on_is_not_offered() {
     let s = parse(
         "version: 1\narena: {size_m: [1.0, 1.0], resolution_m: 0.01}\nrobot: {pose: [0.2, 0.5, 0], footprint: {circle: {radius_m: 0.06}}}\nobstacles: [{id: box, rect: {center: [0.87, 0.5], size: [0.08, 0.08]}}]\ngoals: [{id: A, position: [0.5, 0.85]}, {id: B, position: [0.8, 0.5]}]\n",
     );
-    let (planner, set) = plan(&s);
-    assert_sound(&s, &planner, &set);
+    let set = sound_candidates(&s);
     assert!(
         set.candidates.iter().all(|c| c.goal_id == "A"),
         "{:?}",
@@ -259,8 +260,7 @@ fn candidates_report_their_clearance_from_each_kept_out_obstacle() {
         .find(|o| o.id == "spill")
         .unwrap()
         .keepout_m = Some(0.15);
-    let (planner, set) = plan(&s);
-    assert_sound(&s, &planner, &set);
+    let set = sound_candidates(&s);
     let to = |goal: &'static str| set.candidates.iter().filter(move |c| c.goal_id == goal);
     assert_eq!(to("B").count(), 2);
     for c in to("B") {

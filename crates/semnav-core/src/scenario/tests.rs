@@ -271,16 +271,13 @@ fn obstacle_and_vertex_counts_are_limited() {
     // Regression: one polygon of 100,000 vertices took 54 s. Its 300,000 YAML nodes are refused before
     // it is parsed; one of 5,000 vertices is parsed and refused before anything is built.
     let ring = |n: usize| {
-        let v: Vec<String> = (0..n)
-            .map(|i| {
-                let a = i as f64 / n as f64 * std::f64::consts::TAU;
-                format!("[{:.6}, {:.6}]", 0.5 + 0.2 * a.cos(), 0.5 + 0.2 * a.sin())
-            })
-            .collect();
-        GOOD.replace(
-            "polygon: [[0.20, 0.20], [0.30, 0.20], [0.25, 0.30]]",
-            &format!("polygon: [{}]", v.join(", ")),
-        )
+        let vertex = |i: usize| {
+            let a = i as f64 / n as f64 * std::f64::consts::TAU;
+            format!("[{:.6}, {:.6}]", 0.5 + 0.2 * a.cos(), 0.5 + 0.2 * a.sin())
+        };
+        let vertices: Vec<String> = (0..n).map(vertex).collect();
+        let triangle = "polygon: [[0.20, 0.20], [0.30, 0.20], [0.25, 0.30]]";
+        GOOD.replace(triangle, &format!("polygon: [{}]", vertices.join(", ")))
     };
     assert_eq!(problem(&ring(100_000)).kind, ProblemKind::TooManyNodes(200_000));
     let p = problem(&ring(5_000));
