@@ -113,22 +113,15 @@ fn size_follows_the_options() {
         assert_eq!(pixmap.width(), m + map_px + m + lw + m, "{options:?}");
         assert_eq!(pixmap.height(), m + map_px.max(lh) + m, "{options:?}");
     }
-    let bad = RenderOptions {
-        pixels_per_m: Some(0.0),
-        ..RenderOptions::default()
+    let at_scale = |pixels_per_m| {
+        let options = RenderOptions {
+            pixels_per_m: Some(pixels_per_m),
+            ..RenderOptions::default()
+        };
+        render_plan(scene, &f.planner, &f.set, &options)
     };
-    assert!(matches!(
-        render_plan(scene, &f.planner, &f.set, &bad),
-        Err(RenderError::InvalidOptions { .. })
-    ));
-    let huge = RenderOptions {
-        pixels_per_m: Some(1e6),
-        ..RenderOptions::default()
-    };
-    assert!(matches!(
-        render_plan(scene, &f.planner, &f.set, &huge),
-        Err(RenderError::TooLarge { .. })
-    ));
+    assert!(matches!(at_scale(0.0), Err(RenderError::InvalidOptions { .. })));
+    assert!(matches!(at_scale(1e6), Err(RenderError::TooLarge { .. })));
 }
 
 #[test]
