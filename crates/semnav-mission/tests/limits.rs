@@ -7,10 +7,24 @@ mod common;
 use async_trait::async_trait;
 use common::{parse, run};
 use semnav_core::geometry::Point2;
+use semnav_core::scene::Scenario;
 use semnav_mission::limits::MAX_STAGE_TIME_S;
 use semnav_mission::raw::{RawPlan, RawRequest, Waypointer};
 use semnav_mission::{Event, EventSink, Mode, NoLog, StageEnd};
 use semnav_reason::prompt::PromptError;
+
+/// A square arena `size_m` on a side in cells of `resolution_m`, the robot (6 cm in radius) at `[x, y]`
+/// facing +x, and one stage: go to the only goal, A, at `[goal_x, goal_y]`.
+fn go_to_a(size_m: f64, resolution_m: f64, [x, y]: [f64; 2], [goal_x, goal_y]: [f64; 2]) -> Scenario {
+    parse(&format!(
+        "version: 1
+arena: {{size_m: [{size_m}, {size_m}], resolution_m: {resolution_m}}}
+robot: {{pose: [{x}, {y}, 0.0], footprint: {{circle: {{radius_m: 0.06}}}}}}
+goals: [{{id: A, position: [{goal_x}, {goal_y}]}}]
+mission: [{{instruction: go to A}}]
+"
+    ))
+}
 
 /// Counts the pose events of a run.
 #[derive(Default)]
@@ -29,14 +43,7 @@ impl EventSink for CountPoses {
 fn a_1000_km_arena_times_out_within_the_stage_time_limit() {
     // Regression: 1 km cells over 1000 km; the walk was given three times 1414 km at 7 cm/s (490 days),
     // and its track ran the process to 2.3 GB before it aborted.
-    let s = parse(
-        "version: 1
-arena: {size_m: [1.0e6, 1.0e6], resolution_m: 1000}
-robot: {pose: [1500, 1500, 0.0], footprint: {circle: {radius_m: 0.06}}}
-goals: [{id: A, position: [998500, 998500]}]
-mission: [{instruction: go to A}]
-",
-    );
+    let s = go_to_a(1.0e6, 1000.0, [1500.0, 1500.0], [998500.0, 998500.0]);
     let mut poses = CountPoses::default();
     let run = run(&s, Mode::Astar, &mut poses);
     assert_eq!(run.stages[0].end, StageEnd::Timeout);
@@ -82,14 +89,7 @@ impl Waypointer for Zigzag {
 
 #[test]
 fn a_path_beyond_the_stage_path_limit_is_not_executed() {
-    let s = parse(
-        "version: 1
-arena: {size_m: [1.0, 1.0], resolution_m: 0.01}
-robot: {pose: [0.1, 0.5, 0.0], footprint: {circle: {radius_m: 0.06}}}
-goals: [{id: A, position: [0.9, 0.5]}]
-mission: [{instruction: go to A}]
-",
-    );
+    let s = go_to_a(1.0, 0.01, [0.1, 0.5], [0.9, 0.5]);
     // 27 legs of 0.8 m (26 turns, then the goal): 21.6 m, beyond 10 x (1 + 1) m.
     let too_long = run(&s, Mode::Raw(&Zigzag { legs: 26 }), &mut NoLog);
     let StageEnd::TooLong { length_m, limit_m } = too_long.stages[0].end else {

@@ -184,6 +184,21 @@ fn a_collision_ends_the_mission_and_fails_the_stage() {
     assert!(verdict.stages[0].collision && !verdict.success);
 }
 
+/// A body's pose, clock and waiting, from the simulator it wraps in `self.sim`.
+macro_rules! sim_clock {
+    () => {
+        fn pose(&self) -> Pose2 {
+            self.sim.pose()
+        }
+        fn time_s(&self) -> f64 {
+            self.sim.time_s()
+        }
+        fn wait(&mut self, seconds: f64) {
+            self.sim.wait(seconds);
+        }
+    };
+}
+
 /// The simulated Bittle with a script: at the start of each stage it "perceives" the next goals of
 /// `seen` (once they run out, nothing), and its collision monitor "sees" a touch ahead at the first
 /// `blocks` executions: each of those walks it to the middle of its path's first leg and stops it
@@ -195,15 +210,7 @@ struct ScriptedSim {
 }
 
 impl Body for ScriptedSim {
-    fn pose(&self) -> Pose2 {
-        self.sim.pose()
-    }
-    fn time_s(&self) -> f64 {
-        self.sim.time_s()
-    }
-    fn wait(&mut self, seconds: f64) {
-        self.sim.wait(seconds);
-    }
+    sim_clock!();
     fn observed_goals(&mut self) -> Option<Vec<Goal>> {
         (!self.seen.is_empty()).then(|| self.seen.remove(0))
     }
