@@ -26,13 +26,8 @@ impl Reasoner for Unsure {
     }
 
     async fn decide(&self, request: &DecisionRequest<'_>) -> Result<DecisionRecord, PromptError> {
-        let c = request
-            .input
-            .candidates
-            .candidates
-            .iter()
-            .find(|c| c.goal_id == "A")
-            .unwrap();
+        let candidates = &request.input.candidates.candidates;
+        let c = candidates.iter().find(|c| c.goal_id == "A").unwrap();
         Ok(DecisionRecord {
             scenario: request.context.scenario.into(),
             stage: request.context.stage,
