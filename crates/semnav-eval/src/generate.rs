@@ -272,6 +272,18 @@ pub(crate) fn start_left(rng: &mut SeededRng) -> Pose2 {
     }
 }
 
+/// A block of course 2: 8 to 12 by 20 to 30 cm, turned at most 0.2 rad either way, its centre drawn
+/// from the ranges `x` and `y`.
+fn course_2_block(rng: &mut SeededRng, id: &str, x: (f64, f64), y: (f64, f64)) -> Obstacle {
+    let center = p(uniform(rng, x.0, x.1), uniform(rng, y.0, y.1));
+    let (w, h, angle_rad) = (
+        uniform(rng, 0.08, 0.12),
+        uniform(rng, 0.20, 0.30),
+        uniform(rng, -0.2, 0.2),
+    );
+    obstacle(id, rect(center, w, h, angle_rad), None)
+}
+
 fn course(rng: &mut SeededRng, name: &str, variant: &str) -> Scenario {
     let start = start_left(rng);
     let g = goal("G", p(0.90, uniform(rng, 0.42, 0.58)), None);
@@ -287,26 +299,8 @@ fn course(rng: &mut SeededRng, name: &str, variant: &str) -> Scenario {
             None,
         )],
         "course-2" => vec![
-            obstacle(
-                "block-1",
-                rect(
-                    p(uniform(rng, 0.32, 0.38), uniform(rng, 0.38, 0.48)),
-                    uniform(rng, 0.08, 0.12),
-                    uniform(rng, 0.20, 0.30),
-                    uniform(rng, -0.2, 0.2),
-                ),
-                None,
-            ),
-            obstacle(
-                "block-2",
-                rect(
-                    p(uniform(rng, 0.62, 0.68), uniform(rng, 0.52, 0.62)),
-                    uniform(rng, 0.08, 0.12),
-                    uniform(rng, 0.20, 0.30),
-                    uniform(rng, -0.2, 0.2),
-                ),
-                None,
-            ),
+            course_2_block(rng, "block-1", (0.32, 0.38), (0.38, 0.48)),
+            course_2_block(rng, "block-2", (0.62, 0.68), (0.52, 0.62)),
         ],
         _ => {
             // Three walls from alternate edges: over the first, under the second, over the third.
