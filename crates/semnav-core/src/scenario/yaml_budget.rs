@@ -57,27 +57,24 @@ pub(super) fn check(text: &str, options: &ParseOptions) -> Result<(), Problem> {
 mod tests {
     use super::*;
 
-    fn kind(text: &str, options: &ParseOptions) -> Option<ProblemKind> {
-        check(text, options).err().map(|p| p.kind)
-    }
-
-    #[test]
-    fn depth_and_nodes_are_counted() {
-        let o = ParseOptions {
+    /// What [`check`] finds in `text` when at most 2 levels of nesting and 6 nodes are allowed.
+    fn kind(text: &str) -> Option<ProblemKind> {
+        let small = ParseOptions {
             max_yaml_depth: 2,
             max_yaml_nodes: 6,
             ..ParseOptions::default()
         };
-        assert_eq!(
-            kind("a: [1, 2]", &o),
-            None,
-            "a map holding a list: depth 2, 5 nodes"
-        );
-        assert_eq!(kind("a: [[1]]", &o), Some(ProblemKind::TooDeep(2)));
-        assert_eq!(kind("a: [1, 2, 3]", &o), None);
-        assert_eq!(kind("a: [1, 2, 3, 4]", &o), Some(ProblemKind::TooManyNodes(6)));
-        assert_eq!(kind("- - x\n", &o), None);
-        assert_eq!(kind("- - - x\n", &o), Some(ProblemKind::TooDeep(2)));
+        check(text, &small).err().map(|p| p.kind)
+    }
+
+    #[test]
+    fn depth_and_nodes_are_counted() {
+        assert_eq!(kind("a: [1, 2]"), None, "a map holding a list: depth 2, 5 nodes");
+        assert_eq!(kind("a: [[1]]"), Some(ProblemKind::TooDeep(2)));
+        assert_eq!(kind("a: [1, 2, 3]"), None);
+        assert_eq!(kind("a: [1, 2, 3, 4]"), Some(ProblemKind::TooManyNodes(6)));
+        assert_eq!(kind("- - x\n"), None);
+        assert_eq!(kind("- - - x\n"), Some(ProblemKind::TooDeep(2)));
     }
 
     #[test]
