@@ -9,6 +9,7 @@ mod common;
 use semnav_local::LocalModel;
 use semnav_reason::prompt::Prompt;
 use semnav_reason::yesno::FirstTokenScorer;
+use tokio::sync::MutexGuard;
 
 fn question(goal: &str) -> Prompt {
     Prompt {
@@ -19,11 +20,19 @@ fn question(goal: &str) -> Prompt {
     }
 }
 
+/// The model on two threads, with the guard that keeps this binary's other model tests waiting (hold
+/// it for the whole test); `None`, after saying how to get it, when the model file is missing.
+async fn the_model() -> Option<(MutexGuard<'static, ()>, LocalModel)> {
+    let cores = common::model_cores().await;
+    let file = common::model_file()?;
+    Some((cores, LocalModel::load(&file, 2).unwrap()))
+}
+
 #[tokio::test]
 async fn first_tokens_are_a_distribution_and_the_cache_changes_nothing() {
-    let _cores = common::model_cores().await;
-    let Some(file) = common::model_file() else { return };
-    let model = LocalModel::load(&file, 2).unwrap();
+    let Some((_cores, model)) = the_model().await else {
+        return;
+    };
     let a = model.first_tokens(&question("A")).await.unwrap();
     assert_eq!(a.top.len(), 10);
     assert!(a.top.windows(2).all(|w| w[0].1 >= w[1].1), "most likely first");
@@ -62,9 +71,9 @@ async fn first_tokens_are_a_distribution_and_the_cache_changes_nothing() {
 #[tokio::test]
 async fn whole_answers_are_scored_and_a_shared_start_changes_nothing() {
     use semnav_reason::likelihood::AnswerScorer;
-    let _cores = common::model_cores().await;
-    let Some(file) = common::model_file() else { return };
-    let model = LocalModel::load(&file, 2).unwrap();
+    let Some((_cores, model)) = the_model().await else {
+        return;
+    };
     let prompt = Prompt {
         system: "Answer with one JSON object.".into(),
         user: r#"Write {"colour": "blue"} exactly."#.into(),
@@ -95,9 +104,9 @@ async fn whole_answers_are_scored_and_a_shared_start_changes_nothing() {
 
 #[tokio::test]
 async fn prompts_decoded_together_answer_as_alone_and_do_not_depend_on_the_cache() {
-    let _cores = common::model_cores().await;
-    let Some(file) = common::model_file() else { return };
-    let model = LocalModel::load(&file, 2).unwrap();
+    let Some((_cores, model)) = the_model().await else {
+        return;
+    };
     // Three questions sharing the system message and most of the user message, one repeated.
     let prompts = [question("A"), question("B"), question("C"), question("A")];
     let together = model.first_tokens_of_all(&prompts).await.unwrap();
