@@ -42,7 +42,7 @@ fn reasoner(server: &MockServer, fallback: Fallback) -> YesNoReasoner {
 }
 
 /// Answers the chat completion requests whose body contains every one of `phrases` with the first-token
-/// log-probabilities `(yes, no)`, at wiremock `priority` (the lowest is tried first).
+/// log-probabilities `(yes, no)`, at wiremock `priority` (priority 1 is matched first).
 async fn answer_when(server: &MockServer, phrases: &[&str], (yes, no): (f64, f64), priority: u8) {
     let mut mock = Mock::given(method("POST")).and(path("/v1/chat/completions"));
     for phrase in phrases {
