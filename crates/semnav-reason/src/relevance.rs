@@ -547,4 +547,34 @@ mod tests {
         let j = Judgement::of(&subjects, &both, &[2.0, 0.2, 0.3, 0.9, -0.8], 2, 0.15);
         assert!(j.away() && j.scores()[1] > j.scores()[0], "{j:?}");
     }
+
+    /// A keepout needs less of the keep-away score than the goal choice: between the two thresholds
+    /// the robot goes to what the mission speaks of and still keeps it at a distance; at or below
+    /// the keepout threshold nothing gets one, and an obstacle spoken of no more than a plain one
+    /// never does.
+    #[test]
+    fn keepouts_follow_their_own_threshold_and_the_relevance() {
+        let worded = [
+            Worded {
+                id: "nest".into(),
+                name: "wasp nest".into(),
+            },
+            Worded {
+                id: "box".into(),
+                name: "box".into(),
+            },
+        ];
+        let asked = [Question::Worded(0), Question::Worded(1), Question::WordedBlank];
+        let odds = [1.5, 0.5, 0.6];
+        let w = RelevanceWording::DEFAULT;
+        let between = (w.keepout_away_above + w.keeps_away_above) / 2.0;
+        let kept = keepouts(&worded, &asked, &odds, (between, w.keepout_away_above), &[0, 20]);
+        assert_eq!(kept.len(), 1, "{kept:?}");
+        assert_eq!((kept[0].obstacle.as_str(), kept[0].keepout_cells), ("nest", 20));
+        assert!(kept[0].why.contains("relevance +0.90"), "{kept:?}");
+        let at = w.keepout_away_above;
+        assert!(keepouts(&worded, &asked, &odds, (at, at), &[0, 20]).is_empty());
+        // With one allowed buffer of 0 there is no distance to give.
+        assert!(keepouts(&worded, &asked, &odds, (1.0, at), &[0]).is_empty());
+    }
 }
