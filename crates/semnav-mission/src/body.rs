@@ -38,7 +38,7 @@ pub enum Control {
 }
 
 /// What executing a path did.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 pub struct Execution {
     /// Whether the last waypoint was reached (within the goal tolerance).
     pub reached: bool,

@@ -156,6 +156,22 @@ pub struct StageRun {
 }
 
 impl StageRun {
+    /// Stage `stage` before anything happened in it (its end is a placeholder until it has one).
+    pub fn new(stage: usize) -> StageRun {
+        StageRun {
+            stage,
+            record: None,
+            raw: None,
+            goal: None,
+            buffer_cells: None,
+            replanned: false,
+            path_m: Vec::new(),
+            monitor_paths_m: Vec::new(),
+            execution: None,
+            end: StageEnd::NoCandidate,
+        }
+    }
+
     /// The keepouts the decision gave obstacles, where its re-planned path is the one executed.
     pub fn executed_keepouts(&self) -> &[Keepout] {
         match (&self.record, self.replanned) {
@@ -404,18 +420,7 @@ pub async fn run_mission(
             stage: number,
             set: &set,
         })?;
-        let mut run = StageRun {
-            stage: number,
-            record: None,
-            raw: None,
-            goal: None,
-            buffer_cells: None,
-            replanned: false,
-            path_m: Vec::new(),
-            monitor_paths_m: Vec::new(),
-            execution: None,
-            end: StageEnd::NoCandidate,
-        };
+        let mut run = StageRun::new(number);
         let chosen = choose(
             mode,
             &mut planner,

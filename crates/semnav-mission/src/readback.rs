@@ -143,7 +143,13 @@ pub fn read_run(events: &[serde_json::Value]) -> Result<ReadRun, ReadError> {
                     return Err(bad(format!("stage {stage} starts before the last one ended")));
                 }
                 run.instructions.push(instruction);
-                open = Some((new_stage(stage), 0.0));
+                open = Some((
+                    StageRun {
+                        end: StageEnd::Halted,
+                        ..StageRun::new(stage)
+                    },
+                    0.0,
+                ));
             }
             Line::Summary { summary } => run.summary = Some(summary),
             Line::StageEnd { t_s, end } => {
@@ -175,7 +181,7 @@ pub fn read_run(events: &[serde_json::Value]) -> Result<ReadRun, ReadError> {
                     } => {
                         let execution = stage.execution.get_or_insert_with(|| {
                             *started_s = t_s;
-                            empty_execution()
+                            Execution::default()
                         });
                         execution.blocked = None;
                         if stage.path_m.is_empty() {
@@ -220,33 +226,6 @@ pub fn read_run(events: &[serde_json::Value]) -> Result<ReadRun, ReadError> {
         }
     }
     Ok(read)
-}
-
-fn new_stage(stage: usize) -> StageRun {
-    StageRun {
-        stage,
-        record: None,
-        raw: None,
-        goal: None,
-        buffer_cells: None,
-        replanned: false,
-        path_m: Vec::new(),
-        monitor_paths_m: Vec::new(),
-        execution: None,
-        end: StageEnd::Halted,
-    }
-}
-
-fn empty_execution() -> Execution {
-    Execution {
-        reached: false,
-        collision: None,
-        blocked: None,
-        stopped: false,
-        track: Vec::new(),
-        distance_m: 0.0,
-        time_s: 0.0,
-    }
 }
 
 /// The length of a track, metres.

@@ -2,24 +2,17 @@
 //! model-free reasoner, with noise, and a run with a monitor stop; events that are not a run's are named.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
-use std::path::Path;
-
 use semnav_core::candidates::CandidateSet;
-use semnav_core::scenario::{self, ParseOptions};
 use semnav_core::scene::Scenario;
-use semnav_mission::motion::GaitModel;
 use semnav_mission::{read_run, run_mission, score, Event, EventSink, Mode, ReadError, Recorded, RunSummary};
 use semnav_reason::baseline::Baseline;
-use semnav_sim::{FollowParams, MotionNoise, SimBittle, SimBody};
+use semnav_sim::MotionNoise;
 
-fn example(name: &str) -> Scenario {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../../examples")
-        .join(format!("{name}.yaml"));
-    scenario::load(&path, &ParseOptions::default()).unwrap()
-}
+mod common;
+use common::{block_on, example, sim};
 
-/// Runs `s` with `reasoner`, the events (summary last) and the candidate sets as the run made them.
+/// Runs `s` with `reasoner` on the noisy simulator: the run, its events (summary last), the candidate
+/// sets as the run made them, and the summary.
 fn run(
     s: &Scenario,
     reasoner: Baseline,
@@ -39,21 +32,9 @@ fn run(
             self.0.event(event)
         }
     }
-    let mut body = SimBody {
-        robot: SimBittle::new(
-            s.scene.robot.pose,
-            GaitModel::default(),
-            MotionNoise::typical(),
-            seed,
-        ),
-        params: FollowParams::default(),
-    };
+    let mut body = sim(s, MotionNoise::typical(), seed);
     let mut sink = Sets(Recorded::default(), Vec::new());
-    let mission = tokio::runtime::Builder::new_current_thread()
-        .build()
-        .unwrap()
-        .block_on(run_mission(s, Mode::Hybrid(&reasoner), &mut body, &mut sink))
-        .unwrap();
+    let mission = block_on(run_mission(s, Mode::Hybrid(&reasoner), &mut body, &mut sink)).unwrap();
     let summary = RunSummary::new(&mission, &score(s, &mission));
     sink.event(&Event::Summary { summary: &summary }).unwrap();
     (mission, sink.0, sink.1, summary)
