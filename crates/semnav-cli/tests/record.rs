@@ -40,15 +40,8 @@ fn text(bytes: &[u8]) -> String {
 
 /// `two-stage.yaml` run by the shortest-path baseline and recorded to `file`, with `more` flags.
 fn recorded(file: &Path, more: &[&str]) -> Output {
-    let file = file.display().to_string();
-    let mut args = vec![
-        "run",
-        &example("two-stage.yaml"),
-        "--reasoner",
-        "shortest",
-        "--record",
-        &file,
-    ];
+    let (file, scenario) = (file.display().to_string(), example("two-stage.yaml"));
+    let mut args = vec!["run", &scenario, "--reasoner", "shortest", "--record", &file];
     args.extend_from_slice(more);
     let o = semnav(&args);
     assert!(o.status.success(), "{}", text(&o.stderr));

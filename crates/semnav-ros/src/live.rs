@@ -62,13 +62,15 @@ pub struct LiveOptions {
 
 /// One message to viewers: channel id, log time (ns) and CDR bytes.
 type Outgoing = (u32, u64, Arc<[u8]>);
+/// A channel's latest message: log time (ns) and CDR bytes.
+type Latest = (u64, Arc<[u8]>);
 
 /// What the server's threads share with the sink.
 struct Shared {
     /// `serverInfo` and `advertise`, sent to each viewer on connection.
     greeting: [String; 2],
     /// Each channel's latest message.
-    latest: Mutex<HashMap<u32, (u64, Arc<[u8]>)>>,
+    latest: Mutex<HashMap<u32, Latest>>,
     /// Each connected viewer's queue.
     viewers: Mutex<Vec<Sender<Outgoing>>>,
     /// Subscriptions made so far, by every viewer.
