@@ -18,24 +18,13 @@ use semnav_ros::{convert, msg};
 use serde_json::Value;
 
 mod common;
+use common::{example, text};
 #[path = "../../semnav-ros/tests/record_peers/mod.rs"]
 mod record_peers;
 
 /// `semnav args`, failing on a panic or a crash, killed after 2 minutes.
 fn semnav(args: &[&str]) -> Output {
     common::semnav_within(args, std::time::Duration::from_secs(120))
-}
-
-fn example(name: &str) -> String {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../../examples")
-        .join(name)
-        .display()
-        .to_string()
-}
-
-fn text(bytes: &[u8]) -> String {
-    String::from_utf8_lossy(bytes).into_owned()
 }
 
 /// `two-stage.yaml` run by the shortest-path baseline and recorded to `file`, with `more` flags.

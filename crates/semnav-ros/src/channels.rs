@@ -86,8 +86,9 @@ impl Channels {
     /// The channels `config` names.
     pub fn new(config: &RosConfig) -> Channels {
         let t = &config.topics;
-        let grid = ("nav_msgs/msg/OccupancyGrid", occupancy_grid_schema());
-        let path = ("nav_msgs/msg/Path", path_schema());
+        let [grid, path, pose] = schemas();
+        let grid = ("nav_msgs/msg/OccupancyGrid", grid.as_str());
+        let path = ("nav_msgs/msg/Path", path.as_str());
         let string = ("std_msgs/msg/String", STRING);
         let mut all = vec![
             channel(Topic::Map, &t.map, &grid),
@@ -105,7 +106,7 @@ impl Channels {
         all.push(channel(
             Topic::Pose,
             &t.pose,
-            &("geometry_msgs/msg/PoseStamped", pose_stamped_schema()),
+            &("geometry_msgs/msg/PoseStamped", pose.as_str()),
         ));
         all.push(channel(Topic::Events, EVENTS_TOPIC, &string));
         all.push(channel(Topic::Scenario, SCENARIO_TOPIC, &string));
@@ -348,29 +349,22 @@ fn definition(own: &str, uses: &[(&str, &str)]) -> String {
     text
 }
 
-fn occupancy_grid_schema() -> &'static str {
-    static TEXT: OnceLock<String> = OnceLock::new();
-    TEXT.get_or_init(|| {
-        definition(
-            "std_msgs/Header header\nnav_msgs/MapMetaData info\nint8[] data",
-            &[HEADER, TIME, MAP_META_DATA, POSE, POINT, QUATERNION],
-        )
+/// The definitions of the map's, a path's and a pose's types, made once.
+fn schemas() -> &'static [String; 3] {
+    static TEXTS: OnceLock<[String; 3]> = OnceLock::new();
+    TEXTS.get_or_init(|| {
+        [
+            definition(
+                "std_msgs/Header header\nnav_msgs/MapMetaData info\nint8[] data",
+                &[HEADER, TIME, MAP_META_DATA, POSE, POINT, QUATERNION],
+            ),
+            definition(
+                "std_msgs/Header header\ngeometry_msgs/PoseStamped[] poses",
+                &[HEADER, TIME, POSE_STAMPED, POSE, POINT, QUATERNION],
+            ),
+            definition(POSE_STAMPED.1, &[HEADER, TIME, POSE, POINT, QUATERNION]),
+        ]
     })
-}
-
-fn path_schema() -> &'static str {
-    static TEXT: OnceLock<String> = OnceLock::new();
-    TEXT.get_or_init(|| {
-        definition(
-            "std_msgs/Header header\ngeometry_msgs/PoseStamped[] poses",
-            &[HEADER, TIME, POSE_STAMPED, POSE, POINT, QUATERNION],
-        )
-    })
-}
-
-fn pose_stamped_schema() -> &'static str {
-    static TEXT: OnceLock<String> = OnceLock::new();
-    TEXT.get_or_init(|| definition(POSE_STAMPED.1, &[HEADER, TIME, POSE, POINT, QUATERNION]))
 }
 
 #[cfg(test)]

@@ -1,8 +1,10 @@
-//! What the `semnav` binary's hostile-input tests share: running it with a time limit, reading its
-//! output as it runs, and failing on a panic (101), an abort (134) or a crash (139 or any signal).
+//! What the `semnav` binary's tests share: running it with a time limit, reading its output as it
+//! runs, and failing on a panic (101), an abort (134) or a crash (139 or any signal); the examples'
+//! paths; output as text.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic, dead_code)]
 
 use std::io::Read;
+use std::path::Path;
 use std::process::{Command, Output, Stdio};
 use std::time::{Duration, Instant};
 
@@ -66,4 +68,18 @@ pub fn semnav_env_within(args: &[&str], env: &[(&str, &str)], limit: Duration) -
         String::from_utf8_lossy(&o.stderr)
     );
     o
+}
+
+/// The path of `examples/NAME`.
+pub fn example(name: &str) -> String {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../examples")
+        .join(name)
+        .display()
+        .to_string()
+}
+
+/// Output bytes as text.
+pub fn text(bytes: &[u8]) -> String {
+    String::from_utf8_lossy(bytes).into_owned()
 }
