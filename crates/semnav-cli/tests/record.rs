@@ -88,9 +88,9 @@ fn a_truncated_or_malformed_recording_is_bad_input_not_a_panic() {
     let file = dir.path().join("run.mcap");
     recorded(&file, &[]);
     let bytes = std::fs::read(&file).unwrap();
+    // The first record's length (after the 8-byte magic and its opcode) made to run past the end.
     let mut damaged = bytes.clone();
-    let at = bytes.len() / 2;
-    damaged[at..at + 8].copy_from_slice(&u64::MAX.to_le_bytes());
+    damaged[9..17].copy_from_slice(&u64::MAX.to_le_bytes());
     let cases: [(&str, Vec<u8>); 4] = [
         ("truncated", bytes[..bytes.len() * 2 / 3].to_vec()),
         ("malformed", b"\x89MCAP0\r\nnot really".to_vec()),
