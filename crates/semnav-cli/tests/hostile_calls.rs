@@ -17,6 +17,8 @@ const KEY_TAIL: &str = "0123456789abcdefSECRET";
 
 mod common;
 
+use common::{assert_says, example, text};
+
 /// `semnav args` with `env`, none of this environment's server settings, killed after 2 minutes.
 fn semnav_env(args: &[&str], env: &[(&str, &str)]) -> Output {
     common::semnav_env_within(args, env, Duration::from_secs(120))
@@ -24,18 +26,6 @@ fn semnav_env(args: &[&str], env: &[(&str, &str)]) -> Output {
 
 fn semnav(args: &[&str]) -> Output {
     semnav_env(args, &[])
-}
-
-fn example(name: &str) -> String {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../../examples")
-        .join(name)
-        .display()
-        .to_string()
-}
-
-fn text(bytes: &[u8]) -> String {
-    String::from_utf8_lossy(bytes).into_owned()
 }
 
 /// A model server on 127.0.0.1: `answer` gets each request's number (from 0) and its `authorization`
@@ -265,11 +255,7 @@ fn durations_out_of_range_exit_2_naming_their_source() {
         &[("SEMNAV_TIMEOUT_S", "nan")],
     );
     assert_eq!(o.status.code(), Some(2));
-    assert!(
-        text(&o.stderr).contains("SEMNAV_TIMEOUT_S"),
-        "{}",
-        text(&o.stderr)
-    );
+    assert_says(&o.stderr, "SEMNAV_TIMEOUT_S");
 
     let dir = tempfile::tempdir().unwrap();
     for (key, value) in [
@@ -314,35 +300,20 @@ fn invalid_log(dir: &Path, scenario: &str) -> PathBuf {
 fn a_fallback_decision_exits_3_and_says_so() {
     let dir = tempfile::tempdir().unwrap();
     let log = invalid_log(dir.path(), "toxic-spill");
-    let o = semnav(&[
-        "decide",
-        &example("toxic-spill.yaml"),
-        "--reasoner",
-        "replay",
-        "--replay",
-        log.to_str().unwrap(),
-        "--json",
-    ]);
+    let scenario = example("toxic-spill.yaml");
+    let replayed = |more: &[&str]| {
+        let mut args = vec!["decide", scenario.as_str(), "--reasoner", "replay", "--replay"];
+        args.push(log.to_str().unwrap());
+        args.extend(more);
+        semnav(&args)
+    };
+    let o = replayed(&["--json"]);
     assert_eq!(o.status.code(), Some(3), "{}", text(&o.stderr));
-    assert!(
-        text(&o.stderr).contains("the fallback `Safest` decided"),
-        "{}",
-        text(&o.stderr)
-    );
+    assert_says(&o.stderr, "the fallback `Safest` decided");
     let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     assert_eq!(v["record"]["fallback"], "safest");
     // With the `stop` fallback there is no decision: still exit 3, the record still printed.
-    let o = semnav(&[
-        "decide",
-        &example("toxic-spill.yaml"),
-        "--reasoner",
-        "replay",
-        "--replay",
-        log.to_str().unwrap(),
-        "--fallback",
-        "stop",
-        "--json",
-    ]);
+    let o = replayed(&["--fallback", "stop", "--json"]);
     assert_eq!(o.status.code(), Some(3), "{}", text(&o.stderr));
     let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     assert_eq!(v["record"]["fallback"], "stop");
@@ -360,11 +331,7 @@ fn a_fallback_decision_exits_3_and_says_so() {
     ]);
     assert_eq!(o.status.code(), Some(3), "{}{}", text(&o.stdout), text(&o.stderr));
     assert!(text(&o.stdout).contains("(fallback)"), "{}", text(&o.stdout));
-    assert!(
-        text(&o.stderr).contains("decided stage(s) [1]"),
-        "{}",
-        text(&o.stderr)
-    );
+    assert_says(&o.stderr, "decided stage(s) [1]");
 }
 
 #[test]

@@ -1,26 +1,18 @@
 //! `semnav render-frame`, `semnav perceive` and `semnav run` on the result, end to end.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::process::{Command, Output};
+
+mod common;
+
+use common::{assert_says, example, text};
 
 fn semnav(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_semnav"))
         .args(args)
         .output()
         .unwrap()
-}
-
-fn example(name: &str) -> String {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../../examples")
-        .join(name)
-        .display()
-        .to_string()
-}
-
-fn text(bytes: &[u8]) -> String {
-    String::from_utf8_lossy(bytes).into_owned()
 }
 
 #[test]
@@ -41,11 +33,7 @@ fn render_perceive_then_run() {
         "3",
     ]);
     assert!(o.status.success(), "{}", text(&o.stderr));
-    assert!(
-        text(&o.stdout).contains(&format!("wrote {frame_s}")),
-        "{}",
-        text(&o.stdout)
-    );
+    assert_says(&o.stdout, &format!("wrote {frame_s}"));
     assert_eq!(&std::fs::read(&frame).unwrap()[..8], b"\x89PNG\r\n\x1a\n");
 
     let o = semnav(&[
@@ -102,11 +90,7 @@ fn render_perceive_then_run() {
     assert!(v["reprojection_rms_px"].as_f64().unwrap() < 1.0);
     let o = semnav(&["run", alone.to_str().unwrap(), "--reasoner", "shortest"]);
     assert!(o.status.success(), "{}", text(&o.stderr));
-    assert!(
-        text(&o.stdout).contains("mission: success"),
-        "{}",
-        text(&o.stdout)
-    );
+    assert_says(&o.stdout, "mission: success");
 }
 
 #[test]
@@ -115,11 +99,7 @@ fn perceive_names_a_missing_file() {
     let out = dir.path().join("s.yaml");
     let o = semnav(&["perceive", "no-such-frame.png", "-o", out.to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(2), "{}", text(&o.stderr));
-    assert!(
-        text(&o.stderr).contains("no-such-frame.png"),
-        "{}",
-        text(&o.stderr)
-    );
+    assert_says(&o.stderr, "no-such-frame.png");
 }
 
 #[test]
@@ -139,27 +119,23 @@ fn perceive_reads_a_vision_config() {
     let config = dir.path().join("vision.yaml");
     std::fs::write(&config, "segment: {dark_ratio: 0.5}\nrobot: {id: 10, size_m: 0.05, height_m: 0.08, body_m: [0.2, 0.11], footprint_radius_m: 0.07}\n").unwrap();
     let out = dir.path().join("scene.yaml");
-    let o = semnav(&[
-        "perceive",
-        frame.to_str().unwrap(),
-        "-o",
-        out.to_str().unwrap(),
-        "--config",
-        config.to_str().unwrap(),
-    ]);
+    let perceive = || {
+        semnav(&[
+            "perceive",
+            frame.to_str().unwrap(),
+            "-o",
+            out.to_str().unwrap(),
+            "--config",
+            config.to_str().unwrap(),
+        ])
+    };
+    let o = perceive();
     assert!(o.status.success(), "{}", text(&o.stderr));
     let written = std::fs::read_to_string(&out).unwrap();
     assert!(written.contains("radius_m: 0.07"), "{written}");
 
     std::fs::write(&config, "segment: {dark_ration: 0.5}\n").unwrap();
-    let o = semnav(&[
-        "perceive",
-        frame.to_str().unwrap(),
-        "-o",
-        out.to_str().unwrap(),
-        "--config",
-        config.to_str().unwrap(),
-    ]);
+    let o = perceive();
     assert_eq!(o.status.code(), Some(2), "{}", text(&o.stderr));
     let err = text(&o.stderr);
     assert!(

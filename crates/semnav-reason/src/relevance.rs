@@ -21,16 +21,17 @@
 //!
 //! Then the best goal is the most relevant one when the mission sends the robot somewhere, the least
 //! relevant one when it says to keep away (the keep-away score above
-//! [`RelevanceWording::keeps_away_above`]). The decision is the best goal's tightest candidate, widened
-//! when the buffer question ([`crate::yesno`]'s) says the mission asks for distance; its confidence is
-//! the margin to the runner-up through a logistic fitted on development scenarios ([`CALIBRATION`]).
+//! [`RelevanceWording::keeps_away_above`]). The decision is the best goal's tightest candidate,
+//! widened when the buffer question ([`crate::yesno`]'s) says the mission asks for distance; its
+//! confidence is the margin to the runner-up through a logistic fitted on development scenarios
+//! ([`CALIBRATION`]).
 //!
 //! With per-object keepout ([`RelevanceReasoner::with_keepouts`]) it also asks, of every obstacle
 //! with words (a label, or a name the context gives it), anywhere in the arena, whether the mission
 //! speaks of it; when the keep-away score is above [`RelevanceWording::keepout_away_above`], each one
-//! spoken of by more than
-//! [`KEEPOUT_RELEVANCE`] gets the widest allowed buffer as a keepout of its own, and the path keeps
-//! the tightest buffer from everything else (instead of the widest from everything).
+//! spoken of by more than [`KEEPOUT_RELEVANCE`] gets the widest allowed buffer as a keepout of its
+//! own, and the path keeps the tightest buffer from everything else (instead of the widest from
+//! everything).
 
 use std::time::Instant;
 

@@ -14,6 +14,8 @@
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
+
+mod record_peers;
 use std::time::{Duration, Instant};
 
 use serde_json::Value;
@@ -38,19 +40,11 @@ use semnav_ros::{convert, BodyError, PosePublisher, RobotLink, RosBody, RosConfi
 use semnav_sim::{FollowParams, MotionNoise, SimBittle};
 
 fn peers_python() -> Option<PathBuf> {
-    match std::env::var_os("SEMNAV_ROS_PEERS_PYTHON") {
-        Some(p) => Some(PathBuf::from(p)),
-        None => {
-            assert!(
-                std::env::var("SEMNAV_REQUIRE_ROS_PEERS").as_deref() != Ok("1"),
-                "SEMNAV_REQUIRE_ROS_PEERS=1 but SEMNAV_ROS_PEERS_PYTHON is not set: run scripts/ros-interop"
-            );
-            eprintln!(
-                "skipped: the ROS2 interop tests run in their own network namespace: scripts/ros-interop"
-            );
-            None
-        }
-    }
+    record_peers::python_from(
+        "SEMNAV_ROS_PEERS_PYTHON",
+        "SEMNAV_REQUIRE_ROS_PEERS",
+        "the ROS2 interop tests run in their own network namespace: scripts/ros-interop",
+    )
 }
 
 fn peers_dir() -> PathBuf {

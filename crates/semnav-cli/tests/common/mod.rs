@@ -1,6 +1,6 @@
 //! What the `semnav` binary's tests share: running it with a time limit, reading its output as it
 //! runs, and failing on a panic (101), an abort (134) or a crash (139 or any signal); the examples'
-//! paths; output as text.
+//! paths; output as text, and what it must say.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic, dead_code)]
 
 use std::io::Read;
@@ -82,4 +82,10 @@ pub fn example(name: &str) -> String {
 /// Output bytes as text.
 pub fn text(bytes: &[u8]) -> String {
     String::from_utf8_lossy(bytes).into_owned()
+}
+
+/// Asserts that the output `bytes` say `needle`, showing them all where they do not.
+pub fn assert_says(bytes: &[u8], needle: &str) {
+    let said = text(bytes);
+    assert!(said.contains(needle), "expected {needle:?} in:\n{said}");
 }
