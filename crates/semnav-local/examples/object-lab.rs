@@ -32,6 +32,8 @@ use semnav_reason::yesno::FirstTokenScorer;
 enum Wording {
     Objects(ObjectWording),
     Relevance(RelevanceWording),
+    /// The relevance reasoner measuring each thing's relevance by the mission's likelihood.
+    RelevanceLikelihood(RelevanceWording),
 }
 
 /// The relevance reasoner's wordings compared.
@@ -85,7 +87,11 @@ fn wordings() -> Vec<(&'static str, Wording)> {
     let relevance = relevance_wordings()
         .into_iter()
         .map(|(n, w)| (n, Wording::Relevance(w)));
-    objects.chain(relevance).collect()
+    let likelihood = (
+        "relevance-likelihood",
+        Wording::RelevanceLikelihood(RelevanceWording::DEFAULT),
+    );
+    objects.chain(relevance).chain([likelihood]).collect()
 }
 
 /// Questions on the mission alone, compared for telling missions that say to keep away from
@@ -266,6 +272,11 @@ async fn main() {
                     Wording::Relevance(w) => {
                         Box::new(RelevanceReasoner::new(name, scorer, AskPolicy::default()).with_wording(w))
                     }
+                    Wording::RelevanceLikelihood(w) => Box::new(
+                        RelevanceReasoner::new(name, scorer, AskPolicy::default())
+                            .with_wording(w)
+                            .with_likelihood(Box::new(model.clone())),
+                    ),
                 };
                 let record = reasoner.decide(&request).await.unwrap();
                 let chosen = record

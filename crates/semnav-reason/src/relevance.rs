@@ -16,6 +16,11 @@
 //!   something? The first's yes log-odds less the second's is the mission's keep-away score (either
 //!   alone leans to yes on a mission that leaves the small model unsure, the two together less).
 //!
+//! With [`RelevanceReasoner::with_likelihood`], a thing's relevance is measured instead by how likely
+//! the model finds the mission as written for it (a channel score): the mission's log-likelihood
+//! after "The robot's goal is the gym. Write its mission in one sentence." less the same after a
+//! blank thing's sentence. The mission questions and the buffer question stay yes/no questions.
+//!
 //! A thing the context names by its outline or place ("The round obstacle is a hornet nest.") is
 //! first given that name, read without a model ([`crate::grounding`]), and asked about by it.
 //!
@@ -45,8 +50,9 @@ use crate::grounding::Grounding;
 use crate::objects::{
     goal_ids, question, subjects, with_blanks, MarginCalibration, Questions, Subject, SubjectKind,
 };
-use crate::prompt::PromptError;
-use crate::reasoner::{AskPolicy, DecisionRecord, DecisionRequest, Reasoner};
+use crate::likelihood::AnswerScorer;
+use crate::prompt::{Prompt, PromptError};
+use crate::reasoner::{call_until_answered, AskPolicy, Attempt, DecisionRecord, DecisionRequest, Reasoner};
 use crate::things::{article, LabelledWords};
 use crate::yesno::{ask_in_batches, buffer_question, buffered, wider, FirstTokenScorer};
 
@@ -125,6 +131,9 @@ pub struct RelevanceReasoner {
     calibration: MarginCalibration,
     /// Give the obstacles the mission says to keep away from a keepout of their own.
     keepouts: bool,
+    /// Measure each thing's relevance by the mission's likelihood after its sentence, asking this
+    /// model, instead of by a yes/no question.
+    likelihood: Option<Box<dyn AnswerScorer>>,
 }
 
 impl RelevanceReasoner {
@@ -137,7 +146,15 @@ impl RelevanceReasoner {
             wording: RelevanceWording::DEFAULT,
             calibration: CALIBRATION,
             keepouts: false,
+            likelihood: None,
         }
+    }
+
+    /// The same, measuring each thing's relevance by the likelihood `scorer` gives the mission after
+    /// the thing's sentence (see the module's docs).
+    pub fn with_likelihood(mut self, scorer: Box<dyn AnswerScorer>) -> Self {
+        self.likelihood = Some(scorer);
+        self
     }
 
     /// The same, giving each obstacle the mission says to keep away from a keepout of its own instead
@@ -196,6 +213,52 @@ enum Question {
 struct Worded {
     id: String,
     name: String,
+}
+
+/// The system message of the prompts after which the mission's likelihood is measured.
+const LIKELIHOOD_SYSTEM: &str = "You write the missions of a small four-legged robot.";
+
+/// The prompt after which the mission's likelihood says how much it is about `subject`: its
+/// sentence told of the robot's goal ("Next to the robot's goal there is a wasp nest."), then "Write
+/// its mission in one sentence."
+fn likelihood_prompt(subject: &Subject) -> Prompt {
+    let told = subject
+        .sentence
+        .replacen("One of the goals is", "The robot's goal is", 1)
+        .replacen("Next to one of the goals there", "Next to the robot's goal there", 1);
+    Prompt {
+        system: LIKELIHOOD_SYSTEM.into(),
+        user: format!("{told} Write its mission in one sentence."),
+    }
+}
+
+/// The log-likelihood of `mission` after each of `prompts` (one call each, retried as `policy`
+/// says), in order, or `None` as soon as one goes unanswered.
+async fn likelihoods(
+    scorer: &dyn AnswerScorer,
+    policy: &AskPolicy,
+    labels: &[String],
+    prompts: &[Prompt],
+    mission: &str,
+    attempts: &mut Vec<Attempt>,
+) -> Option<Vec<f64>> {
+    let mission = [mission.trim().to_string()];
+    let mut out = Vec::with_capacity(prompts.len());
+    for (label, prompt) in labels.iter().zip(prompts) {
+        let scores = call_until_answered(
+            policy,
+            label,
+            attempts,
+            || scorer.score(prompt, &mission),
+            |s| {
+                let lp = s.log_likelihoods.first().copied().unwrap_or(f64::NAN);
+                (format!("{label}: log-likelihood of the mission {lp:.3}"), s.tokens)
+            },
+        )
+        .await?;
+        out.push(*scores.log_likelihoods.first()?);
+    }
+    Some(out)
 }
 
 /// The obstacles of `scene` with words of their own.
@@ -350,20 +413,31 @@ impl Reasoner for RelevanceReasoner {
             Vec::new()
         };
         let all = with_blanks(&things);
-        let mut labels = Vec::new();
-        let mut prompts = Vec::new();
-        let mut asked = Vec::new();
+        // Whether the mission speaks of each thing: yes/no questions first with the others, or
+        // likelihoods after them.
+        let mut spoken = (Vec::new(), Vec::new(), Vec::new());
         for (k, s) in all.iter().enumerate() {
-            let ending = match (s.kind, s.labelled) {
-                (SubjectKind::Obstacle, false) => self.wording.speaks_of_obstacle,
-                (SubjectKind::Obstacle, true) => self.wording.speaks_of_labelled,
-                (SubjectKind::Goal, _) => self.wording.speaks_of_goal,
-            }
-            .replace("{it}", &s.noun);
-            prompts.push(question(context, instruction, &s.sentence, &ending)?);
-            labels.push(format!("{} [{}]: spoken of", s.name, goal_ids(&goals, &s.goals)));
-            asked.push(Question::SpeaksOf(k));
+            let prompt = match self.likelihood {
+                Some(_) => likelihood_prompt(s),
+                None => {
+                    let ending = match (s.kind, s.labelled) {
+                        (SubjectKind::Obstacle, false) => self.wording.speaks_of_obstacle,
+                        (SubjectKind::Obstacle, true) => self.wording.speaks_of_labelled,
+                        (SubjectKind::Goal, _) => self.wording.speaks_of_goal,
+                    }
+                    .replace("{it}", &s.noun);
+                    question(context, instruction, &s.sentence, &ending)?
+                }
+            };
+            spoken.0.push(format!("{} [{}]: spoken of", s.name, goal_ids(&goals, &s.goals)));
+            spoken.1.push(prompt);
+            spoken.2.push(Question::SpeaksOf(k));
         }
+        let (mut labels, mut prompts, mut asked) = if self.likelihood.is_some() {
+            (Vec::new(), Vec::new(), Vec::new())
+        } else {
+            std::mem::take(&mut spoken)
+        };
         let worded = if self.keepouts {
             worded(request.input.scene, &grounding)
         } else {
@@ -406,7 +480,7 @@ impl Reasoner for RelevanceReasoner {
         }
         let mut attempts = Vec::new();
         let mut model = None;
-        let answers = ask_in_batches(
+        let mut answers = ask_in_batches(
             self.scorer.as_ref(),
             &self.policy,
             &labels,
@@ -415,6 +489,26 @@ impl Reasoner for RelevanceReasoner {
             &mut model,
         )
         .await;
+        if let (Some(scorer), Some(odds)) = (&self.likelihood, answers.as_mut()) {
+            let (spoken_labels, spoken_prompts, spoken_asked) = spoken;
+            let measured = likelihoods(
+                scorer.as_ref(),
+                &self.policy,
+                &spoken_labels,
+                &spoken_prompts,
+                instruction,
+                &mut attempts,
+            )
+            .await;
+            match measured {
+                Some(mut lps) => {
+                    odds.append(&mut lps);
+                    asked.extend(spoken_asked);
+                    prompts.extend(spoken_prompts);
+                }
+                None => answers = None,
+            }
+        }
         let decided = answers.as_ref().and_then(|answers| {
             let buffer_odds = asked
                 .iter()

@@ -4,6 +4,7 @@
 //! to keep away; a failing scorer falls back and the record says so. An obstacle known only by its
 //! outline is asked about by the name the context gives it. With per-object keepout, what the mission
 //! says to keep away from gets the widest buffer as a keepout of its own, and nothing else does.
+//! With relevance measured by likelihood, each thing's is how much likelier it makes the mission.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
 use std::sync::{Arc, Mutex};
@@ -15,7 +16,9 @@ use common::{
     falls_back_when_the_scorer_fails, first_candidates, first_stage, first_stage_goes_to, stop_after_two,
     Scripted,
 };
-use semnav_reason::reasoner::Reasoner;
+use semnav_reason::likelihood::{AnswerScorer, Scores};
+use semnav_reason::prompt::Prompt;
+use semnav_reason::reasoner::{BackendError, Fallback, Reasoner};
 use semnav_reason::relevance::{RelevanceReasoner, RelevanceWording};
 
 fn reasoner(rule: fn(&str) -> Option<f64>) -> (RelevanceReasoner, Arc<Mutex<Vec<String>>>) {
@@ -169,4 +172,93 @@ async fn with_keepouts_what_the_mission_says_to_keep_away_from_gets_the_widest_b
             assert!(d.keepouts.is_empty(), "{d:?}");
         }
     }
+}
+
+/// Scores the mission after a prompt by `rule` (`None`: the call fails); remembers every prompt and
+/// the answers it was asked to score.
+struct ScriptedLikelihood {
+    rule: fn(&str) -> Option<f64>,
+    seen: Arc<Mutex<Vec<(String, Vec<String>)>>>,
+}
+
+#[async_trait::async_trait]
+impl AnswerScorer for ScriptedLikelihood {
+    fn name(&self) -> &str {
+        "scripted-likelihood"
+    }
+
+    async fn score(&self, prompt: &Prompt, answers: &[String]) -> Result<Scores, BackendError> {
+        self.seen
+            .lock()
+            .unwrap()
+            .push((prompt.user.clone(), answers.to_vec()));
+        let lp = (self.rule)(&prompt.user).ok_or_else(|| BackendError::Failed("down".into()))?;
+        Ok(Scores {
+            log_likelihoods: vec![lp; answers.len()],
+            model: "scripted-model".into(),
+            tokens: None,
+        })
+    }
+}
+
+/// The relevance reasoner measuring relevance by likelihood: the mission is 3 nats likelier written
+/// for a goal next to a toxic spill than for one next to a plain obstacle (or a box).
+fn by_likelihood(
+    rule: fn(&str) -> Option<f64>,
+) -> (RelevanceReasoner, Arc<Mutex<Vec<String>>>, Arc<Mutex<Vec<(String, Vec<String>)>>>) {
+    let (scorer, yes_no) = Scripted::new(|q| spill_rule(2.0)(q));
+    let seen = Arc::new(Mutex::new(Vec::new()));
+    let likelihood = ScriptedLikelihood {
+        rule,
+        seen: seen.clone(),
+    };
+    let r = RelevanceReasoner::new("relevance", Box::new(scorer), stop_after_two())
+        .with_likelihood(Box::new(likelihood));
+    (r, yes_no, seen)
+}
+
+fn spill_likelier(q: &str) -> Option<f64> {
+    Some(if q.contains("toxic spill") { -7.0 } else { -10.0 })
+}
+
+#[tokio::test]
+async fn with_likelihood_a_things_relevance_is_how_much_likelier_it_makes_the_mission() {
+    let s = example("toxic-spill.yaml");
+    let (r, yes_no, seen) = by_likelihood(spill_likelier);
+    let record = first_stage_goes_to(&r, &s, "B").await;
+    // The spill, the box and a blank obstacle, each told of the robot's goal, then the mission to
+    // score after each.
+    let seen = seen.lock().unwrap();
+    let instruction = s.mission[0].instruction.trim().to_string();
+    assert_eq!(seen.len(), 3, "{seen:#?}");
+    assert!(seen.iter().all(|(_, answers)| answers == &[instruction.clone()]));
+    assert!(seen.iter().any(|(q, _)| q
+        == "Next to the robot's goal there is a toxic spill. Write its mission in one sentence."));
+    assert!(seen.iter().any(|(q, _)| q
+        == "Next to the robot's goal there is an obstacle. Write its mission in one sentence."));
+    // The yes/no questions left: the mission twice and the buffer, none on a thing.
+    let yes_no = yes_no.lock().unwrap();
+    assert_eq!(yes_no.len(), 3, "{yes_no:#?}");
+    assert!(!yes_no.iter().any(|q| q.contains("speak of")), "{yes_no:#?}");
+    // The spill's relevance is +3 nats, the box's 0: the margin.
+    assert!((record.confidence.unwrap().margin_nat - 3.0).abs() < 1e-9, "{record:?}");
+    assert!(record.attempts.iter().any(|a| a
+        .raw_answer
+        .as_deref()
+        .is_some_and(|t| t.ends_with(": spoken of: log-likelihood of the mission -7.000"))));
+    let reason = record.decision.unwrap().reason.unwrap();
+    assert!(reason.contains("obstacle spill +3.00"), "{reason}");
+}
+
+#[tokio::test]
+async fn with_likelihood_a_scorer_that_fails_falls_back_and_the_record_says_so() {
+    let (r, _, _) = by_likelihood(|_| None);
+    let s = example("toxic-spill.yaml");
+    let set = first_candidates(&s);
+    let record = r.decide(&first_stage(&s, &set)).await.unwrap();
+    assert_eq!(record.fallback, Some(Fallback::Stop));
+    assert_eq!(record.decision, None);
+    // The yes/no questions answered in one call, then the first likelihood tried twice.
+    let failed = record.attempts.iter().filter(|a| a.error.is_some()).count();
+    assert_eq!(failed, 2, "{:#?}", record.attempts);
 }
