@@ -252,7 +252,7 @@ async fn likelihoods(
             || scorer.score(prompt, &mission),
             |s| {
                 let lp = s.log_likelihoods.first().copied().unwrap_or(f64::NAN);
-                (format!("{label}: log-likelihood of the mission {lp:.3}"), s.tokens)
+                (format!("log-likelihood of the mission {lp:.3}"), s.tokens)
             },
         )
         .await?;

@@ -245,7 +245,7 @@ async fn with_likelihood_a_things_relevance_is_how_much_likelier_it_makes_the_mi
     assert!(record.attempts.iter().any(|a| a
         .raw_answer
         .as_deref()
-        .is_some_and(|t| t.ends_with(": spoken of: log-likelihood of the mission -7.000"))));
+        == Some("obstacle spill [A]: spoken of: log-likelihood of the mission -7.000")));
     let reason = record.decision.unwrap().reason.unwrap();
     assert!(reason.contains("obstacle spill +3.00"), "{reason}");
 }
