@@ -33,7 +33,9 @@ pub enum Method {
     YesNo,
     /// Questions about the things next to the goals ([`ObjectReasoner`]).
     Objects,
-    /// Which thing the mission speaks of, and whether to go to it or away ([`RelevanceReasoner`]).
+    /// Which thing the mission speaks of, and whether to go to it or away ([`RelevanceReasoner`]);
+    /// with the embedded model, which thing by the mission's likelihood
+    /// ([`RelevanceReasoner::with_likelihood`]).
     Relevance,
     /// The relevance reasoner giving the obstacles the mission says to keep away from a keepout of
     /// their own ([`RelevanceReasoner::with_keepouts`]).
@@ -141,7 +143,15 @@ pub fn build<M: Models>(named: Named, models: &M, policy: AskPolicy) -> Result<B
         )),
         Method::YesNo => Box::new(YesNoReasoner::new(name, models.scorer(source)?, policy)),
         Method::Objects => Box::new(ObjectReasoner::new(name, models.scorer(source)?, policy)),
-        Method::Relevance => Box::new(RelevanceReasoner::new(name, models.scorer(source)?, policy)),
+        Method::Relevance => {
+            let reasoner = RelevanceReasoner::new(name, models.scorer(source)?, policy);
+            // The embedded model also measures each thing's relevance by the mission's likelihood
+            // (chosen on the concept benchmark's development half); a server answers yes/no only.
+            Box::new(match source {
+                Source::Embedded => reasoner.with_likelihood(models.answer_scorer(source)?),
+                Source::Server | Source::Replay => reasoner,
+            })
+        }
         Method::Keepout => {
             Box::new(RelevanceReasoner::new(name, models.scorer(source)?, policy).with_keepouts())
         }

@@ -29,7 +29,8 @@
 //! [`RelevanceWording::keeps_away_above`]). The decision is the best goal's tightest candidate,
 //! widened when the buffer question ([`crate::yesno`]'s) says the mission asks for distance; its
 //! confidence is the margin to the runner-up through a logistic fitted on development scenarios
-//! ([`CALIBRATION`]).
+//! ([`CALIBRATION`]); with relevance measured by likelihood, the keep-away score's distance to its
+//! threshold through another ([`LIKELIHOOD_CALIBRATION`]).
 //!
 //! With per-object keepout ([`RelevanceReasoner::with_keepouts`]) it also asks, of every obstacle
 //! with words (a label, or a name the context gives it), anywhere in the arena, whether the mission
@@ -47,12 +48,14 @@ use semnav_core::scene::Scene;
 
 use crate::decision::{Decision, Keepout};
 use crate::grounding::Grounding;
+use crate::likelihood::AnswerScorer;
 use crate::objects::{
     goal_ids, question, subjects, with_blanks, MarginCalibration, Questions, Subject, SubjectKind,
 };
-use crate::likelihood::AnswerScorer;
 use crate::prompt::{Prompt, PromptError};
-use crate::reasoner::{call_until_answered, AskPolicy, Attempt, DecisionRecord, DecisionRequest, Reasoner};
+use crate::reasoner::{
+    call_until_answered, AskPolicy, Attempt, Confidence, DecisionRecord, DecisionRequest, Reasoner,
+};
 use crate::things::{article, LabelledWords};
 use crate::yesno::{ask_in_batches, buffer_question, buffered, wider, FirstTokenScorer};
 
@@ -61,6 +64,15 @@ use crate::yesno::{ask_in_batches, buffer_question, buffered, wider, FirstTokenS
 pub const CALIBRATION: MarginCalibration = MarginCalibration {
     intercept: 0.192,
     slope: 3.488,
+};
+
+/// The confidence's calibration when relevance is measured by likelihood: the probability of being
+/// right from how far the mission's keep-away score is from its threshold, fitted on the concept
+/// benchmark's development half (`object-lab`, `docs/reasoning.md`). The relevance margin, in nats of
+/// likelihood, did not predict the wrong choices there: they came from the mission's kind.
+pub const LIKELIHOOD_CALIBRATION: MarginCalibration = MarginCalibration {
+    intercept: -1.654,
+    slope: 8.239,
 };
 
 /// The relevance (yes log-odds over the blank obstacle's) above which an obstacle the mission says to
@@ -171,6 +183,21 @@ impl RelevanceReasoner {
     }
 }
 
+impl RelevanceReasoner {
+    /// The confidence of a decision whose best goal leads by `margin_nat`: from the margin, or with
+    /// relevance measured by likelihood, from the keep-away score's distance to its threshold.
+    fn confidence(&self, margin_nat: f64, judgement: &Judgement) -> Confidence {
+        match self.likelihood {
+            None => self.calibration.confidence(margin_nat),
+            Some(_) => Confidence {
+                margin_nat,
+                probability: LIKELIHOOD_CALIBRATION
+                    .probability((judgement.away_score - judgement.away_above).abs()),
+            },
+        }
+    }
+}
+
 /// The obstacles next to each goal taken together, for each goal with several: "Next to one of the
 /// goals there are 4 obstacles close together."
 fn groups(things: &[Subject], goals: &[&Candidate]) -> Vec<Subject> {
@@ -225,7 +252,11 @@ fn likelihood_prompt(subject: &Subject) -> Prompt {
     let told = subject
         .sentence
         .replacen("One of the goals is", "The robot's goal is", 1)
-        .replacen("Next to one of the goals there", "Next to the robot's goal there", 1);
+        .replacen(
+            "Next to one of the goals there",
+            "Next to the robot's goal there",
+            1,
+        );
     Prompt {
         system: LIKELIHOOD_SYSTEM.into(),
         user: format!("{told} Write its mission in one sentence."),
@@ -429,7 +460,9 @@ impl Reasoner for RelevanceReasoner {
                     question(context, instruction, &s.sentence, &ending)?
                 }
             };
-            spoken.0.push(format!("{} [{}]: spoken of", s.name, goal_ids(&goals, &s.goals)));
+            spoken
+                .0
+                .push(format!("{} [{}]: spoken of", s.name, goal_ids(&goals, &s.goals)));
             spoken.1.push(prompt);
             spoken.2.push(Question::SpeaksOf(k));
         }
@@ -535,7 +568,7 @@ impl Reasoner for RelevanceReasoner {
                         ..Decision::new(c.index, c.buffer_cells, Some(why))
                     }
                 };
-                (decision, margin.map(|m| self.calibration.confidence(m)))
+                (decision, margin.map(|m| self.confidence(m, &judgement)))
             })
         });
         let asked = Questions {

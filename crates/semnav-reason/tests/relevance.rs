@@ -19,7 +19,7 @@ use common::{
 use semnav_reason::likelihood::{AnswerScorer, Scores};
 use semnav_reason::prompt::Prompt;
 use semnav_reason::reasoner::{BackendError, Fallback, Reasoner};
-use semnav_reason::relevance::{RelevanceReasoner, RelevanceWording};
+use semnav_reason::relevance::{RelevanceReasoner, RelevanceWording, LIKELIHOOD_CALIBRATION};
 
 fn reasoner(rule: fn(&str) -> Option<f64>) -> (RelevanceReasoner, Arc<Mutex<Vec<String>>>) {
     let (scorer, seen) = Scripted::new(rule);
@@ -205,7 +205,11 @@ impl AnswerScorer for ScriptedLikelihood {
 /// for a goal next to a toxic spill than for one next to a plain obstacle (or a box).
 fn by_likelihood(
     rule: fn(&str) -> Option<f64>,
-) -> (RelevanceReasoner, Arc<Mutex<Vec<String>>>, Arc<Mutex<Vec<(String, Vec<String>)>>>) {
+) -> (
+    RelevanceReasoner,
+    Arc<Mutex<Vec<String>>>,
+    Arc<Mutex<Vec<(String, Vec<String>)>>>,
+) {
     let (scorer, yes_no) = Scripted::new(|q| spill_rule(2.0)(q));
     let seen = Arc::new(Mutex::new(Vec::new()));
     let likelihood = ScriptedLikelihood {
@@ -232,19 +236,24 @@ async fn with_likelihood_a_things_relevance_is_how_much_likelier_it_makes_the_mi
     let instruction = s.mission[0].instruction.trim().to_string();
     assert_eq!(seen.len(), 3, "{seen:#?}");
     assert!(seen.iter().all(|(_, answers)| answers == &[instruction.clone()]));
-    assert!(seen.iter().any(|(q, _)| q
-        == "Next to the robot's goal there is a toxic spill. Write its mission in one sentence."));
-    assert!(seen.iter().any(|(q, _)| q
-        == "Next to the robot's goal there is an obstacle. Write its mission in one sentence."));
+    assert!(seen
+        .iter()
+        .any(|(q, _)| q
+            == "Next to the robot's goal there is a toxic spill. Write its mission in one sentence."));
+    assert!(seen.iter().any(
+        |(q, _)| q == "Next to the robot's goal there is an obstacle. Write its mission in one sentence."
+    ));
     // The yes/no questions left: the mission twice and the buffer, none on a thing.
     let yes_no = yes_no.lock().unwrap();
     assert_eq!(yes_no.len(), 3, "{yes_no:#?}");
     assert!(!yes_no.iter().any(|q| q.contains("speak of")), "{yes_no:#?}");
-    // The spill's relevance is +3 nats, the box's 0: the margin.
-    assert!((record.confidence.unwrap().margin_nat - 3.0).abs() < 1e-9, "{record:?}");
-    assert!(record.attempts.iter().any(|a| a
-        .raw_answer
-        .as_deref()
+    // The spill's relevance is +3 nats, the box's 0: the margin. The probability comes from the
+    // keep-away score (2.0 less the sends-to question's 0.6) and its distance to the threshold.
+    let confidence = record.confidence.unwrap();
+    assert!((confidence.margin_nat - 3.0).abs() < 1e-9, "{record:?}");
+    let distance = (1.4 - RelevanceWording::DEFAULT.keeps_away_above).abs();
+    assert!((confidence.probability - LIKELIHOOD_CALIBRATION.probability(distance)).abs() < 1e-9);
+    assert!(record.attempts.iter().any(|a| a.raw_answer.as_deref()
         == Some("obstacle spill [A]: spoken of: log-likelihood of the mission -7.000")));
     let reason = record.decision.unwrap().reason.unwrap();
     assert!(reason.contains("obstacle spill +3.00"), "{reason}");
