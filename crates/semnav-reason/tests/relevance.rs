@@ -174,11 +174,13 @@ async fn with_keepouts_what_the_mission_says_to_keep_away_from_gets_the_widest_b
     }
 }
 
-/// Scores the mission after a prompt by `rule` (`None`: the call fails); remembers every prompt and
-/// the answers it was asked to score.
+/// Each prompt a likelihood scorer was asked with, and the answers it was asked to score after it.
+type Scored = Arc<Mutex<Vec<(String, Vec<String>)>>>;
+
+/// Scores the mission after a prompt by `rule` (`None`: the call fails); remembers what it scored.
 struct ScriptedLikelihood {
     rule: fn(&str) -> Option<f64>,
-    seen: Arc<Mutex<Vec<(String, Vec<String>)>>>,
+    seen: Scored,
 }
 
 #[async_trait::async_trait]
@@ -203,13 +205,7 @@ impl AnswerScorer for ScriptedLikelihood {
 
 /// The relevance reasoner measuring relevance by likelihood: the mission is 3 nats likelier written
 /// for a goal next to a toxic spill than for one next to a plain obstacle (or a box).
-fn by_likelihood(
-    rule: fn(&str) -> Option<f64>,
-) -> (
-    RelevanceReasoner,
-    Arc<Mutex<Vec<String>>>,
-    Arc<Mutex<Vec<(String, Vec<String>)>>>,
-) {
+fn by_likelihood(rule: fn(&str) -> Option<f64>) -> (RelevanceReasoner, Arc<Mutex<Vec<String>>>, Scored) {
     let (scorer, yes_no) = Scripted::new(|q| spill_rule(2.0)(q));
     let seen = Arc::new(Mutex::new(Vec::new()));
     let likelihood = ScriptedLikelihood {
@@ -235,7 +231,9 @@ async fn with_likelihood_a_things_relevance_is_how_much_likelier_it_makes_the_mi
     let seen = seen.lock().unwrap();
     let instruction = s.mission[0].instruction.trim().to_string();
     assert_eq!(seen.len(), 3, "{seen:#?}");
-    assert!(seen.iter().all(|(_, answers)| answers == &[instruction.clone()]));
+    assert!(seen
+        .iter()
+        .all(|(_, answers)| answers == std::slice::from_ref(&instruction)));
     assert!(seen
         .iter()
         .any(|(q, _)| q
