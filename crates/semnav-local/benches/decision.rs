@@ -10,8 +10,8 @@
 //!   in a process that has decided before: only the system message, common to every question, is
 //!   cached.
 //! - `toxic-spill/stage-1-running/relevance`: the same with the relevance reasoner (`local-relevance`:
-//!   the mission's likelihood after each thing next to a goal, two questions on the mission, one on
-//!   the buffer), for the ratio to the per-goal reasoner in the same run.
+//!   one question per thing next to a goal, two on the mission, one on the buffer), for the ratio to
+//!   the per-goal reasoner in the same run.
 //! - `two-stage/stage-2-warm`: the second stage's decision right after the first stage's (as in a
 //!   mission: the shared prefix is cached) against `two-stage/stage-2-cold`: the same decision after an
 //!   unrelated prompt. Their ratio is what prefix reuse saves.
@@ -76,8 +76,7 @@ fn bench(c: &mut Criterion) {
     let threads = std::thread::available_parallelism().map_or(1, usize::from);
     let model = LocalModel::load(&file, threads).unwrap();
     let reasoner = YesNoReasoner::new("local", Box::new(model.clone()), AskPolicy::default());
-    let relevance = RelevanceReasoner::new("local-relevance", Box::new(model.clone()), AskPolicy::default())
-        .with_likelihood(Box::new(model.clone()));
+    let relevance = RelevanceReasoner::new("local-relevance", Box::new(model.clone()), AskPolicy::default());
     let runtime = tokio::runtime::Builder::new_current_thread()
         .enable_all()
         .build()

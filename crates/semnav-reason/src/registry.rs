@@ -33,9 +33,7 @@ pub enum Method {
     YesNo,
     /// Questions about the things next to the goals ([`ObjectReasoner`]).
     Objects,
-    /// Which thing the mission speaks of, and whether to go to it or away ([`RelevanceReasoner`]);
-    /// with the embedded model, which thing by the mission's likelihood
-    /// ([`RelevanceReasoner::with_likelihood`]).
+    /// Which thing the mission speaks of, and whether to go to it or away ([`RelevanceReasoner`]).
     Relevance,
     /// The relevance reasoner giving the obstacles the mission says to keep away from a keepout of
     /// their own ([`RelevanceReasoner::with_keepouts`]).
@@ -143,15 +141,7 @@ pub fn build<M: Models>(named: Named, models: &M, policy: AskPolicy) -> Result<B
         )),
         Method::YesNo => Box::new(YesNoReasoner::new(name, models.scorer(source)?, policy)),
         Method::Objects => Box::new(ObjectReasoner::new(name, models.scorer(source)?, policy)),
-        Method::Relevance => {
-            let reasoner = RelevanceReasoner::new(name, models.scorer(source)?, policy);
-            // The embedded model also measures each thing's relevance by the mission's likelihood
-            // (chosen on the concept benchmark's development half); a server answers yes/no only.
-            Box::new(match source {
-                Source::Embedded => reasoner.with_likelihood(models.answer_scorer(source)?),
-                Source::Server | Source::Replay => reasoner,
-            })
-        }
+        Method::Relevance => Box::new(RelevanceReasoner::new(name, models.scorer(source)?, policy)),
         Method::Keepout => {
             Box::new(RelevanceReasoner::new(name, models.scorer(source)?, policy).with_keepouts())
         }
@@ -167,69 +157,6 @@ pub fn build<M: Models>(named: Named, models: &M, policy: AskPolicy) -> Result<B
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::likelihood::Scores;
-    use crate::prompt::Prompt;
-    use crate::reasoner::BackendError;
-    use crate::yesno::FirstTokens;
-
-    /// A model that answers nothing, made for any source; says which kinds of model were asked for.
-    #[derive(Default)]
-    struct Silent {
-        asked: std::sync::Mutex<Vec<&'static str>>,
-    }
-
-    #[async_trait::async_trait]
-    impl FirstTokenScorer for Silent {
-        fn name(&self) -> &str {
-            "silent"
-        }
-        async fn first_tokens(&self, _prompt: &Prompt) -> Result<FirstTokens, BackendError> {
-            Err(BackendError::Failed("silent".into()))
-        }
-    }
-
-    #[async_trait::async_trait]
-    impl AnswerScorer for Silent {
-        fn name(&self) -> &str {
-            "silent"
-        }
-        async fn score(&self, _prompt: &Prompt, _answers: &[String]) -> Result<Scores, BackendError> {
-            Err(BackendError::Failed("silent".into()))
-        }
-    }
-
-    impl Models for Silent {
-        type Error = String;
-        fn backend(&self, _source: Source) -> Result<Box<dyn Backend>, String> {
-            Err("no backend here".into())
-        }
-        fn scorer(&self, _source: Source) -> Result<Box<dyn FirstTokenScorer>, String> {
-            self.asked.lock().unwrap().push("yes/no");
-            Ok(Box::new(Silent::default()))
-        }
-        fn answer_scorer(&self, _source: Source) -> Result<Box<dyn AnswerScorer>, String> {
-            self.asked.lock().unwrap().push("likelihood");
-            Ok(Box::new(Silent::default()))
-        }
-        fn templates(&self) -> Result<PromptTemplates, String> {
-            Ok(PromptTemplates::default())
-        }
-    }
-
-    /// The embedded relevance reasoner also asks for likelihoods; a server's, and the keepout
-    /// reasoner, ask yes/no questions only.
-    #[test]
-    fn only_the_embedded_relevance_reasoner_measures_relevance_by_likelihood() {
-        for (name, kinds) in [
-            ("local-relevance", vec!["yes/no", "likelihood"]),
-            ("relevance", vec!["yes/no"]),
-            ("local-keepout", vec!["yes/no"]),
-        ] {
-            let models = Silent::default();
-            build(lookup(name, 0).unwrap(), &models, AskPolicy::default()).unwrap();
-            assert_eq!(*models.asked.lock().unwrap(), kinds, "{name}");
-        }
-    }
 
     #[test]
     fn every_name_is_found_and_unknown_ones_are_refused_with_the_list() {

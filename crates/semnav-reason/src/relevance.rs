@@ -69,7 +69,8 @@ pub const CALIBRATION: MarginCalibration = MarginCalibration {
 /// The confidence's calibration when relevance is measured by likelihood: the probability of being
 /// right from how far the mission's keep-away score is from its threshold, fitted on the concept
 /// benchmark's development half (`object-lab`, `docs/reasoning.md`). The relevance margin, in nats of
-/// likelihood, did not predict the wrong choices there: they came from the mission's kind.
+/// likelihood, did not predict the wrong choices there: they came from the mission's kind. On the
+/// test half it did not hold (at 0.99, 58 of 62 decisions taken were right).
 pub const LIKELIHOOD_CALIBRATION: MarginCalibration = MarginCalibration {
     intercept: -1.654,
     slope: 8.239,
