@@ -182,9 +182,7 @@ impl RelevanceReasoner {
         self.wording = wording;
         self
     }
-}
 
-impl RelevanceReasoner {
     /// The confidence of a decision whose best goal leads by `margin_nat`: from the margin, or with
     /// relevance measured by likelihood, from the keep-away score's distance to its threshold.
     fn confidence(&self, margin_nat: f64, judgement: &Judgement) -> Confidence {
