@@ -5,12 +5,14 @@
 
 use std::net::{IpAddr, Ipv4Addr, SocketAddr};
 use std::path::PathBuf;
+use std::sync::{Mutex, PoisonError};
 
 use anyhow::Context as _;
 use clap::Args;
 use semnav_core::scene::Scenario;
 use semnav_eval::{TrialLog, TrialLogs};
 use semnav_mission::{Event, EventSink};
+use semnav_ros::channels::Channels;
 use semnav_ros::{McapRecorder, RosConfig};
 
 use crate::terminal::shown_line;
@@ -109,25 +111,35 @@ impl Watchers<'_> {
 /// `semnav eval --record DIR`: each trial recorded to a file of its own in a directory.
 pub struct TrialRecordings {
     dir: PathBuf,
-    config: RosConfig,
+    /// The default topics' channels and frame.
+    channels: Channels,
+    frame_id: String,
+    /// Buffers of finished recordings, for the next trials (one per job at most).
+    buffers: Mutex<Vec<Vec<u8>>>,
 }
 
 impl TrialRecordings {
     /// Recordings in `dir` (created), with the default topic names.
     pub fn new(dir: &std::path::Path) -> anyhow::Result<TrialRecordings> {
         std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
+        let config = RosConfig::default();
         Ok(TrialRecordings {
             dir: dir.to_path_buf(),
-            config: RosConfig::default(),
+            channels: Channels::new(&config),
+            frame_id: config.frame_id,
+            buffers: Mutex::new(Vec::new()),
         })
     }
 }
 
 /// One trial's recording, kept in memory until the trial ends (a trial is short, and one write of the
-/// whole file is cheaper than a buffered file that the MCAP writer seeks in), then written to `path`.
+/// whole file is cheaper than a buffered file that the MCAP writer seeks in), then written to `path`;
+/// the buffer goes back to `buffers`, so a trial's recording grows a buffer only as far as no earlier
+/// one did.
 struct TrialRecording<'s> {
     recorder: McapRecorder<'s, std::io::Cursor<Vec<u8>>>,
     path: PathBuf,
+    buffers: &'s Mutex<Vec<Vec<u8>>>,
 }
 
 impl EventSink for TrialRecording<'_> {
@@ -138,13 +150,19 @@ impl EventSink for TrialRecording<'_> {
 
 impl TrialLog for TrialRecording<'_> {
     fn close(self: Box<Self>) -> std::io::Result<()> {
-        let bytes = self
+        let mut bytes = self
             .recorder
             .finish()
             .map_err(std::io::Error::other)?
             .into_inner();
-        std::fs::write(&self.path, bytes)
-            .map_err(|e| std::io::Error::new(e.kind(), format!("{}: {e}", self.path.display())))
+        std::fs::write(&self.path, &bytes)
+            .map_err(|e| std::io::Error::new(e.kind(), format!("{}: {e}", self.path.display())))?;
+        bytes.clear();
+        self.buffers
+            .lock()
+            .unwrap_or_else(PoisonError::into_inner)
+            .push(bytes);
+        Ok(())
     }
 }
 
@@ -166,11 +184,23 @@ impl TrialLogs for TrialRecordings {
                 }
             })
             .collect();
-        let recorder = McapRecorder::new(std::io::Cursor::new(Vec::new()), scenario, &self.config)
-            .map_err(std::io::Error::other)?;
+        let buffer = self
+            .buffers
+            .lock()
+            .unwrap_or_else(PoisonError::into_inner)
+            .pop()
+            .unwrap_or_default();
+        let recorder = McapRecorder::sharing(
+            std::io::Cursor::new(buffer),
+            scenario,
+            &self.channels,
+            &self.frame_id,
+        )
+        .map_err(std::io::Error::other)?;
         Ok(Box::new(TrialRecording {
             recorder,
             path: self.dir.join(name),
+            buffers: &self.buffers,
         }))
     }
 }

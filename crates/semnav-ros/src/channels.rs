@@ -1,15 +1,19 @@
 //! The graph's topics as channels of bytes, for a recording and the live view: each topic's ROS type
 //! with its `ros2msg` schema (the definitions as rosbag2 stores them), and each [`Shown`] thing as the
-//! CDR bytes the ROS nodes send (little-endian, with the 4-byte encapsulation header). Besides the ROS
-//! graph's topics there are two of semnav's own: every event of the run log, and the scenario.
+//! CDR bytes the ROS nodes send (little-endian, with the 4-byte encapsulation header), written field by
+//! field into a reused buffer rather than through the [`msg`] structs, for a recording must stay cheap.
+//! Besides the ROS graph's topics there are two of semnav's own: every event of the run log, and the
+//! scenario.
 
+use std::borrow::Cow;
 use std::sync::OnceLock;
 
 use byteorder::LittleEndian;
 use ros2_client::builtin_interfaces::Time;
 use serde::{Deserialize, Serialize};
 
-use semnav_core::grid::CellState;
+use semnav_core::geometry::Point2;
+use semnav_core::grid::{CellState, OccupancyGrid};
 use semnav_core::scenario::file_form;
 use semnav_core::scene::{Scenario, Scene};
 use semnav_mission::Event;
@@ -65,15 +69,6 @@ pub struct Channel {
     pub schema: &'static str,
 }
 
-/// One message for a channel.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Encoded {
-    /// Its topic.
-    pub topic: Topic,
-    /// Its CDR bytes, encapsulation header first.
-    pub data: Vec<u8>,
-}
-
 /// The channels of a run with `config`'s topic names and candidate topics, in [`Channels::slot`] order.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Channels {
@@ -90,10 +85,9 @@ impl Channels {
         let grid = ("nav_msgs/msg/OccupancyGrid", grid.as_str());
         let path = ("nav_msgs/msg/Path", path.as_str());
         let string = ("std_msgs/msg/String", STRING);
-        let mut all = vec![
-            channel(Topic::Map, &t.map, &grid),
-            channel(Topic::Keepout, &t.keepout, &grid),
-        ];
+        let mut all = Vec::with_capacity(config.max_candidate_topics + 7);
+        all.push(channel(Topic::Map, &t.map, &grid));
+        all.push(channel(Topic::Keepout, &t.keepout, &grid));
         for k in 0..config.max_candidate_topics {
             all.push(channel(
                 Topic::Candidate(k),
@@ -130,67 +124,53 @@ impl Channels {
             Topic::Scenario => Some(6 + n),
         }
     }
-
-    /// The messages of `shown` at `stamp`, in `frame_id`: the candidates one per candidate topic, on
-    /// the first `candidate_topics` (at most all of them), those beyond the set an empty path.
-    pub fn encode(
-        &self,
-        shown: &Shown<'_>,
-        frame_id: &str,
-        stamp: Time,
-        candidate_topics: usize,
-    ) -> Result<Vec<Encoded>, CdrError> {
-        let one = |topic, data| Ok(vec![Encoded { topic, data }]);
-        match shown {
-            Shown::Map(grid) => one(Topic::Map, cdr(&convert::map(grid, frame_id, stamp))?),
-            Shown::Keepout(grid) => one(Topic::Keepout, cdr(&convert::map(grid, frame_id, stamp))?),
-            Shown::Candidates(paths) => (0..candidate_topics.min(self.candidates))
-                .map(|k| {
-                    let points = paths.get(k).copied().unwrap_or(&[]);
-                    Ok(Encoded {
-                        topic: Topic::Candidate(k),
-                        data: cdr(&convert::path(points, frame_id, stamp))?,
-                    })
-                })
-                .collect(),
-            Shown::Plan(points) => one(Topic::Plan, cdr(&convert::path(points, frame_id, stamp))?),
-            Shown::Decision(json) => one(Topic::Decision, string(json)?),
-            Shown::Pose(pose) => one(
-                Topic::Pose,
-                cdr(&msg::PoseStamped {
-                    header: convert::header(frame_id, stamp),
-                    pose: convert::pose(*pose),
-                })?,
-            ),
-        }
-    }
 }
 
 /// A run's events as channel messages: what [`GraphView`] shows of each, in CDR, and the event itself
 /// on [`EVENTS_TOPIC`], stamped in robot time that never goes back (whole nanoseconds); the keepout
 /// layer only from the first one with a keepout in it on; the candidates on as many topics as the set
-/// has, and an empty path on each topic beyond that held one.
+/// has, and an empty path on each topic beyond that held one. The messages are written straight into
+/// one buffer that every event reuses ([`Encoder::messages`]).
 #[derive(Debug)]
 pub struct Encoder<'s> {
-    channels: Channels,
+    channels: Cow<'s, Channels>,
     view: GraphView<'s>,
-    frame_id: String,
+    frame_id: Cow<'s, str>,
     last_ns: u64,
     keepout_seen: bool,
     /// Candidate topics that hold a path.
     candidates_held: usize,
+    /// The latest messages' bytes, one after the other.
+    buf: Vec<u8>,
+    /// Each of the latest messages' topic and where its bytes end in `buf`.
+    ends: Vec<(Topic, usize)>,
 }
 
 impl<'s> Encoder<'s> {
     /// The encoder of a run on `scene` with `config`'s topics and frame.
     pub fn new(scene: &'s Scene, config: &RosConfig) -> Encoder<'s> {
+        Encoder::on(
+            scene,
+            Cow::Owned(Channels::new(config)),
+            Cow::Owned(config.frame_id.clone()),
+        )
+    }
+
+    /// The encoder of a run on `scene` with `channels` and `frame_id` made once for many runs.
+    pub fn sharing(scene: &'s Scene, channels: &'s Channels, frame_id: &'s str) -> Encoder<'s> {
+        Encoder::on(scene, Cow::Borrowed(channels), Cow::Borrowed(frame_id))
+    }
+
+    fn on(scene: &'s Scene, channels: Cow<'s, Channels>, frame_id: Cow<'s, str>) -> Encoder<'s> {
         Encoder {
-            channels: Channels::new(config),
+            channels,
             view: GraphView::new(scene),
-            frame_id: config.frame_id.clone(),
+            frame_id,
             last_ns: 0,
             keepout_seen: false,
             candidates_held: 0,
+            buf: Vec::new(),
+            ends: Vec::new(),
         }
     }
 
@@ -199,8 +179,32 @@ impl<'s> Encoder<'s> {
         &self.channels
     }
 
-    /// The messages of `event` and their stamp, nanoseconds of robot time.
-    pub fn event(&mut self, event: &Event<'_>) -> Result<(u64, Vec<Encoded>), CdrError> {
+    /// The messages of the latest [`Encoder::event`] or [`Encoder::scenario`], each with its topic.
+    pub fn messages(&self) -> impl Iterator<Item = (Topic, &[u8])> {
+        let mut start = 0;
+        self.ends.iter().map(move |&(topic, end)| {
+            let data = &self.buf[start..end];
+            start = end;
+            (topic, data)
+        })
+    }
+
+    /// Encode the scenario's message on [`SCENARIO_TOPIC`] (stamp 0, the run's first), the one of
+    /// [`Encoder::messages`] afterwards: the scenario file's text, as JSON (YAML too; written many
+    /// times faster than YAML, which counts for a short trial).
+    pub fn scenario(&mut self, scenario: &Scenario) -> Result<(), CdrError> {
+        self.clear();
+        let mut m = Cdr::begin(&mut self.buf);
+        m.json(&file_form(scenario))
+            .map_err(|e| CdrError::Encode(format!("the scenario as JSON: {e}")))?;
+        self.ends.push((Topic::Scenario, self.buf.len()));
+        Ok(())
+    }
+
+    /// Encode the messages of `event` ([`Encoder::messages`] afterwards); their stamp, nanoseconds of
+    /// robot time.
+    pub fn event(&mut self, event: &Event<'_>) -> Result<u64, CdrError> {
+        self.clear();
         let shown = self
             .view
             .shown(event)
@@ -208,42 +212,160 @@ impl<'s> Encoder<'s> {
         let stamp_ns = ((self.view.now_s().max(0.0) * 1e9).round() as u64).max(self.last_ns);
         self.last_ns = stamp_ns;
         let stamp = Time::from_nanos(i64::try_from(stamp_ns).unwrap_or(i64::MAX));
-        let mut out = Vec::new();
         for s in &shown {
-            let mut topics = 0;
             match s {
+                Shown::Map(grid) => self.push(Topic::Map, |m, frame| m.map(grid, frame, stamp)),
                 Shown::Keepout(mask) => {
                     self.keepout_seen = self.keepout_seen || mask.cells().contains(&CellState::Occupied);
-                    if !self.keepout_seen {
-                        continue;
+                    if self.keepout_seen {
+                        self.push(Topic::Keepout, |m, frame| m.map(mask, frame, stamp));
                     }
                 }
                 Shown::Candidates(paths) => {
-                    topics = paths.len().max(self.candidates_held);
+                    let topics = paths.len().max(self.candidates_held);
                     self.candidates_held = paths.len();
+                    for k in 0..topics.min(self.channels.candidates) {
+                        let points = paths.get(k).copied().unwrap_or(&[]);
+                        self.push(Topic::Candidate(k), |m, frame| m.path(points, frame, stamp));
+                    }
                 }
-                _ => {}
+                Shown::Plan(points) => self.push(Topic::Plan, |m, frame| m.path(points, frame, stamp)),
+                Shown::Decision(json) => self.push(Topic::Decision, |m, _| m.string(json)),
+                Shown::Pose(pose) => self.push(Topic::Pose, |m, frame| {
+                    m.header(frame, stamp);
+                    m.pose(&convert::pose(*pose));
+                }),
             }
-            out.extend(self.channels.encode(s, &self.frame_id, stamp, topics)?);
         }
-        let json = serde_json::to_string(event).map_err(|e| CdrError::Encode(e.to_string()))?;
-        out.push(Encoded {
-            topic: Topic::Events,
-            data: string(&json)?,
-        });
-        Ok((stamp_ns, out))
+        let mut m = Cdr::begin(&mut self.buf);
+        m.json(event).map_err(|e| CdrError::Encode(e.to_string()))?;
+        self.ends.push((Topic::Events, self.buf.len()));
+        Ok(stamp_ns)
+    }
+
+    fn clear(&mut self) {
+        self.buf.clear();
+        self.ends.clear();
+    }
+
+    /// A message on `topic`, its body written by `body` (given the frame).
+    fn push(&mut self, topic: Topic, body: impl FnOnce(&mut Cdr<'_>, &str)) {
+        body(&mut Cdr::begin(&mut self.buf), &self.frame_id);
+        self.ends.push((topic, self.buf.len()));
     }
 }
 
-/// The scenario's message on [`SCENARIO_TOPIC`]: the scenario file's text, as JSON (YAML too; written
-/// many times faster than YAML, which counts for a short trial).
-pub fn scenario_message(scenario: &Scenario) -> Result<Encoded, CdrError> {
-    let text = serde_json::to_string(&file_form(scenario))
-        .map_err(|e| CdrError::Encode(format!("the scenario as JSON: {e}")))?;
-    Ok(Encoded {
-        topic: Topic::Scenario,
-        data: string(&text)?,
-    })
+/// A message appended to a buffer in little-endian CDR as RustDDS writes it: the encapsulation
+/// header, then each field aligned to its size counted from the end of that header; strings with
+/// their length (the terminating NUL included) and the NUL, sequences with their length.
+struct Cdr<'b> {
+    buf: &'b mut Vec<u8>,
+    /// Where the message's body starts in `buf`.
+    origin: usize,
+}
+
+impl<'b> Cdr<'b> {
+    fn begin(buf: &'b mut Vec<u8>) -> Cdr<'b> {
+        buf.extend_from_slice(&CDR_LE);
+        let origin = buf.len();
+        Cdr { buf, origin }
+    }
+
+    fn align(&mut self, size: usize) {
+        let pad = (size - (self.buf.len() - self.origin) % size) % size;
+        self.buf.resize(self.buf.len() + pad, 0);
+    }
+
+    fn u32(&mut self, v: u32) {
+        self.align(4);
+        self.buf.extend_from_slice(&v.to_le_bytes());
+    }
+
+    fn i32(&mut self, v: i32) {
+        self.align(4);
+        self.buf.extend_from_slice(&v.to_le_bytes());
+    }
+
+    fn f32(&mut self, v: f32) {
+        self.align(4);
+        self.buf.extend_from_slice(&v.to_le_bytes());
+    }
+
+    fn f64(&mut self, v: f64) {
+        self.align(8);
+        self.buf.extend_from_slice(&v.to_le_bytes());
+    }
+
+    fn string(&mut self, text: &str) {
+        self.u32(text.len() as u32 + 1);
+        self.buf.extend_from_slice(text.as_bytes());
+        self.buf.push(0);
+    }
+
+    /// A string of `value` as JSON, written in place.
+    fn json<T: Serialize + ?Sized>(&mut self, value: &T) -> Result<(), serde_json::Error> {
+        self.u32(0);
+        let at = self.buf.len();
+        serde_json::to_writer(&mut *self.buf, value)?;
+        self.buf.push(0);
+        let len = (self.buf.len() - at) as u32;
+        self.buf[at - 4..at].copy_from_slice(&len.to_le_bytes());
+        Ok(())
+    }
+
+    /// `builtin_interfaces/Time` as rclcpp splits it: whole seconds (saturated) and the nanoseconds
+    /// past them.
+    fn time(&mut self, t: Time) {
+        let ns = t.to_nanos();
+        let sec = ns.div_euclid(1_000_000_000);
+        self.i32(sec.clamp(i32::MIN.into(), i32::MAX.into()) as i32);
+        self.u32(ns.rem_euclid(1_000_000_000) as u32);
+    }
+
+    /// `std_msgs/Header`.
+    fn header(&mut self, frame_id: &str, stamp: Time) {
+        self.time(stamp);
+        self.string(frame_id);
+    }
+
+    /// `geometry_msgs/Pose`.
+    fn pose(&mut self, p: &msg::Pose) {
+        for v in [p.position.x, p.position.y, p.position.z] {
+            self.f64(v);
+        }
+        let q = &p.orientation;
+        for v in [q.x, q.y, q.z, q.w] {
+            self.f64(v);
+        }
+    }
+
+    /// `nav_msgs/OccupancyGrid` of `grid` ([`convert::map`]).
+    fn map(&mut self, grid: &OccupancyGrid, frame_id: &str, stamp: Time) {
+        let info = convert::map_info(grid, stamp);
+        self.header(frame_id, stamp);
+        self.time(info.map_load_time);
+        self.f32(info.resolution);
+        self.u32(info.width);
+        self.u32(info.height);
+        self.pose(&info.origin);
+        let cells = grid.cells();
+        self.u32(cells.len() as u32);
+        let at = self.buf.len();
+        self.buf.resize(at + cells.len(), 0);
+        for (b, &c) in self.buf[at..].iter_mut().zip(cells) {
+            *b = convert::occupancy_value(c);
+        }
+    }
+
+    /// `nav_msgs/Path` of `points_m` ([`convert::path`]).
+    fn path(&mut self, points_m: &[Point2], frame_id: &str, stamp: Time) {
+        self.header(frame_id, stamp);
+        self.u32(points_m.len() as u32);
+        for pose in convert::path_poses(points_m) {
+            self.header(frame_id, stamp);
+            self.pose(&pose);
+        }
+    }
 }
 
 fn channel(topic: Topic, name: &str, &(schema_name, schema): &(&'static str, &'static str)) -> Channel {
@@ -275,21 +397,6 @@ impl From<CdrError> for std::io::Error {
     fn from(e: CdrError) -> Self {
         std::io::Error::other(e.to_string())
     }
-}
-
-/// `message` in little-endian CDR, encapsulation header first: the bytes a ROS node sends.
-pub fn cdr<M: Serialize>(message: &M) -> Result<Vec<u8>, CdrError> {
-    let mut data = CDR_LE.to_vec();
-    cdr_encoding::to_writer::<M, LittleEndian, _>(&mut data, message)
-        .map_err(|e| CdrError::Encode(e.to_string()))?;
-    Ok(data)
-}
-
-/// A `std_msgs/String` of `text` in CDR.
-pub fn string(text: &str) -> Result<Vec<u8>, CdrError> {
-    cdr(&msg::StringMsg {
-        data: text.to_string(),
-    })
 }
 
 /// A message of type `M` (`what` names it in errors) from CDR bytes with their encapsulation header
@@ -370,7 +477,7 @@ fn schemas() -> &'static [String; 3] {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use semnav_core::geometry::Point2;
+    use semnav_core::scene::Pose2;
 
     #[test]
     fn slots_follow_the_channel_list() {
@@ -382,25 +489,102 @@ mod tests {
         assert_eq!(channels.all[2].name, "/candidates/c0");
     }
 
+    /// `message` in CDR through serde, as RustDDS sends it: what [`Cdr`] must write.
+    fn serde_cdr<M: Serialize>(message: &M) -> Vec<u8> {
+        let mut data = CDR_LE.to_vec();
+        cdr_encoding::to_writer::<M, LittleEndian, _>(&mut data, message).unwrap();
+        data
+    }
+
+    /// The bytes `body` writes as one message.
+    fn written(body: impl FnOnce(&mut Cdr<'_>)) -> Vec<u8> {
+        let mut buf = vec![9; 3];
+        body(&mut Cdr::begin(&mut buf));
+        buf.split_off(3)
+    }
+
     #[test]
-    fn messages_survive_the_cdr_round_trip() {
-        let channels = Channels::new(&RosConfig::default());
+    fn messages_are_the_bytes_serde_and_cdr_encoding_make() {
+        let mut grid = OccupancyGrid::new(3, 2, 0.01, Point2::new(0.5, -0.25), CellState::Free);
+        grid.set(1, CellState::Occupied);
+        grid.set(5, CellState::Unknown);
+        let paths: [&[Point2]; 3] = [
+            &[],
+            &[Point2::new(0.1, 0.2)],
+            &[
+                Point2::new(0.1, 0.2),
+                Point2::new(0.5, 0.2),
+                Point2::new(0.5, -0.7),
+            ],
+        ];
+        let pose = Pose2 {
+            position: Point2::new(-1.5, 2.25),
+            heading_rad: 2.0,
+        };
+        // Frames of every length modulo 8 shift what follows them against the 8-byte alignment.
+        for frame in ["", "m", "map", "odom", "base_lin", "a_longer_frame"] {
+            for stamp in [Time::ZERO, Time::new(3, 5), Time::from_nanos(i64::MAX)] {
+                assert_eq!(
+                    written(|m| m.map(&grid, frame, stamp)),
+                    serde_cdr(&convert::map(&grid, frame, stamp)),
+                    "{frame}"
+                );
+                for points in paths {
+                    assert_eq!(
+                        written(|m| m.path(points, frame, stamp)),
+                        serde_cdr(&convert::path(points, frame, stamp)),
+                        "{frame} {points:?}"
+                    );
+                }
+                let stamped = msg::PoseStamped {
+                    header: convert::header(frame, stamp),
+                    pose: convert::pose(pose),
+                };
+                let pose_bytes = written(|m| {
+                    m.header(frame, stamp);
+                    m.pose(&convert::pose(pose));
+                });
+                assert_eq!(pose_bytes, serde_cdr(&stamped), "{frame}");
+            }
+            let text = msg::StringMsg { data: frame.into() };
+            assert_eq!(written(|m| m.string(frame)), serde_cdr(&text));
+            let json = msg::StringMsg {
+                data: serde_json::to_string(&[frame]).unwrap(),
+            };
+            assert_eq!(written(|m| m.json(&[frame]).unwrap()), serde_cdr(&json));
+        }
+    }
+
+    #[test]
+    fn an_event_is_encoded_as_what_it_shows_and_its_log_line() {
+        let scene: Scene = semnav_core::scenario::parse(
+            include_str!("../../../examples/two-stage.yaml"),
+            "two-stage.yaml",
+            "example",
+            &Default::default(),
+        )
+        .unwrap()
+        .scene;
+        let mut encoder = Encoder::new(&scene, &RosConfig::default());
         let points = [Point2::new(0.1, 0.2), Point2::new(0.5, 0.2)];
-        let encoded = channels
-            .encode(&Shown::Plan(&points), "map", Time::new(3, 5), 0)
-            .unwrap_or_default();
-        assert_eq!(encoded.len(), 1);
-        assert_eq!(&encoded[0].data[..4], &CDR_LE);
-        let path: Result<msg::Path, _> = from_cdr(&encoded[0].data, "nav_msgs/Path");
+        let event = Event::Execute {
+            stage: 1,
+            goal: "R",
+            buffer_cells: Some(0),
+            t_s: 2.5,
+            path_m: &points,
+        };
+        assert_eq!(encoder.event(&event).ok(), Some(2_500_000_000));
+        let messages: Vec<(Topic, &[u8])> = encoder.messages().collect();
         assert_eq!(
-            path.ok().map(|p| convert::path_points_m(&p)),
-            Some(points.to_vec())
+            messages.iter().map(|m| m.0).collect::<Vec<_>>(),
+            [Topic::Plan, Topic::Events]
         );
+        let path: msg::Path = from_cdr(messages[0].1, "nav_msgs/Path").unwrap();
+        assert_eq!(convert::path_points_m(&path), points.to_vec());
         assert_eq!(
-            string_from_cdr(&string("{\"a\": 1}").unwrap_or_default())
-                .ok()
-                .as_deref(),
-            Some("{\"a\": 1}")
+            string_from_cdr(messages[1].1).ok(),
+            serde_json::to_string(&event).ok()
         );
         assert!(string_from_cdr(&[0, 1]).is_err());
         assert!(string_from_cdr(&[0, 1, 0, 0, 200, 0, 0, 0, 1]).is_err());

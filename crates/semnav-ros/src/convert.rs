@@ -68,44 +68,51 @@ pub fn pose2(pose: &msg::Pose) -> Pose2 {
 pub fn map(grid: &OccupancyGrid, frame_id: &str, stamp: Time) -> msg::OccupancyGrid {
     msg::OccupancyGrid {
         header: header(frame_id, stamp),
-        info: msg::MapMetaData {
-            map_load_time: stamp,
-            resolution: grid.resolution_m() as f32,
-            width: grid.width() as u32,
-            height: grid.height() as u32,
-            origin: pose(Pose2 {
-                position: grid.origin_m(),
-                heading_rad: 0.0,
-            }),
-        },
+        info: map_info(grid, stamp),
         data: grid.cells().iter().map(|&c| occupancy_value(c)).collect(),
     }
 }
 
-/// The path message of `points_m`: each pose faces the next point (the last keeps the last segment's
-/// heading; a single point faces +x).
+/// The size, resolution and origin of `grid`, loaded at `stamp`.
+pub fn map_info(grid: &OccupancyGrid, stamp: Time) -> msg::MapMetaData {
+    msg::MapMetaData {
+        map_load_time: stamp,
+        resolution: grid.resolution_m() as f32,
+        width: grid.width() as u32,
+        height: grid.height() as u32,
+        origin: pose(Pose2 {
+            position: grid.origin_m(),
+            heading_rad: 0.0,
+        }),
+    }
+}
+
+/// The path message of `points_m` ([`path_poses`]).
 pub fn path(points_m: &[Point2], frame_id: &str, stamp: Time) -> msg::Path {
-    let mut heading_rad = 0.0;
-    let poses = points_m
-        .iter()
-        .enumerate()
-        .map(|(k, &p)| {
-            if let Some(next) = points_m.get(k + 1) {
-                heading_rad = (next.y - p.y).atan2(next.x - p.x);
-            }
-            msg::PoseStamped {
-                header: header(frame_id, stamp),
-                pose: pose(Pose2 {
-                    position: p,
-                    heading_rad,
-                }),
-            }
-        })
-        .collect();
     msg::Path {
         header: header(frame_id, stamp),
-        poses,
+        poses: path_poses(points_m)
+            .map(|pose| msg::PoseStamped {
+                header: header(frame_id, stamp),
+                pose,
+            })
+            .collect(),
     }
+}
+
+/// The poses of a path through `points_m`: each faces the next point (the last keeps the last
+/// segment's heading; a single point faces +x).
+pub fn path_poses(points_m: &[Point2]) -> impl Iterator<Item = msg::Pose> + '_ {
+    let mut heading_rad = 0.0;
+    points_m.iter().enumerate().map(move |(k, &p)| {
+        if let Some(next) = points_m.get(k + 1) {
+            heading_rad = (next.y - p.y).atan2(next.x - p.x);
+        }
+        pose(Pose2 {
+            position: p,
+            heading_rad,
+        })
+    })
 }
 
 /// The points of a path message, metres.

@@ -22,6 +22,7 @@ pub mod convert;
 pub mod goals;
 #[cfg(feature = "live")]
 pub mod live;
+mod mcap_write;
 pub mod msg;
 pub mod node;
 pub mod record;

@@ -26,7 +26,7 @@ use tungstenite::handshake::server::{ErrorResponse, Request, Response};
 use tungstenite::http::{HeaderValue, StatusCode};
 use tungstenite::Message;
 
-use crate::channels::{scenario_message, Encoded, Encoder, MESSAGE_ENCODING, SCHEMA_ENCODING};
+use crate::channels::{Encoder, Topic, MESSAGE_ENCODING, SCHEMA_ENCODING};
 use crate::config::RosConfig;
 
 /// The subprotocol of the Foxglove WebSocket protocol.
@@ -123,7 +123,8 @@ impl<'s> LiveView<'s> {
             started: None,
             listener: Some(listener),
         };
-        view.send(&scenario_message(scenario)?, 0);
+        view.encoder.scenario(scenario)?;
+        view.send_all(0);
         Ok(view)
     }
 
@@ -156,12 +157,19 @@ impl<'s> LiveView<'s> {
         }
     }
 
-    fn send(&mut self, message: &Encoded, stamp_ns: u64) {
-        let Some(slot) = self.encoder.channels().slot(message.topic) else {
+    /// Send the encoder's latest messages, at `stamp_ns`.
+    fn send_all(&self, stamp_ns: u64) {
+        for (topic, data) in self.encoder.messages() {
+            self.send(topic, data, stamp_ns);
+        }
+    }
+
+    fn send(&self, topic: Topic, data: &[u8], stamp_ns: u64) {
+        let Some(slot) = self.encoder.channels().slot(topic) else {
             return;
         };
         let id = channel_id(slot);
-        let data: Arc<[u8]> = message.data.as_slice().into();
+        let data: Arc<[u8]> = data.into();
         lock(&self.shared.latest).insert(id, (stamp_ns, data.clone()));
         lock(&self.shared.viewers).retain(|viewer| viewer.send((id, stamp_ns, data.clone())).is_ok());
     }
@@ -181,11 +189,9 @@ impl<'s> LiveView<'s> {
 
 impl EventSink for LiveView<'_> {
     fn event(&mut self, event: &Event<'_>) -> std::io::Result<()> {
-        let (stamp_ns, messages) = self.encoder.event(event)?;
+        let stamp_ns = self.encoder.event(event)?;
         self.pace(stamp_ns as f64 / 1e9);
-        for m in &messages {
-            self.send(m, stamp_ns);
-        }
+        self.send_all(stamp_ns);
         Ok(())
     }
 }

@@ -1,12 +1,12 @@
 //! A run recorded as a ROS2 bag in MCAP, and read back. The recorder is an event sink that writes what
 //! the channels' [`Encoder`] makes of each event: the graph's topics as the ROS nodes send them (CDR,
 //! `ros2msg` schemas), every event also as JSON on [`EVENTS_TOPIC`] and the scenario on
-//! [`SCENARIO_TOPIC`], each stamped in robot time; the keepout layer only where there is one. Reading
-//! gives back the scenario and the events ([`read_recording`]), with a typed error for a file that is
-//! not such a recording, truncated or malformed (checked record by record, and by the chunks'
+//! [`SCENARIO_TOPIC`], each stamped in robot time; the keepout layer only where there is one. The
+//! records are the ones the `mcap` crate's writer makes, written straight from the encoded bytes.
+//! Reading gives back the scenario and the events ([`read_recording`]), with a typed error for a file
+//! that is not such a recording, truncated or malformed (checked record by record, and by the chunks'
 //! checksums where a file has them: semnav writes none).
 
-use std::collections::BTreeMap;
 use std::io::{Seek, Write};
 use std::path::Path;
 
@@ -14,10 +14,11 @@ use semnav_core::scene::Scenario;
 use semnav_mission::{Event, EventSink};
 
 use crate::channels::{
-    scenario_message, string_from_cdr, Encoded, Encoder, EVENTS_TOPIC, MESSAGE_ENCODING, SCENARIO_TOPIC,
+    string_from_cdr, Channels, Encoder, Topic, EVENTS_TOPIC, MESSAGE_ENCODING, SCENARIO_TOPIC,
     SCHEMA_ENCODING,
 };
 use crate::config::RosConfig;
+use crate::mcap_write::{op, McapWriter, MAGIC};
 
 /// A recording that could not be written.
 #[derive(Debug, thiserror::Error)]
@@ -30,9 +31,9 @@ pub enum RecordError {
         /// The cause.
         source: std::io::Error,
     },
-    /// The MCAP writer refused.
+    /// The output refused a record.
     #[error("writing MCAP: {0}")]
-    Mcap(#[from] mcap::McapError),
+    Write(#[from] std::io::Error),
     /// A message could not be encoded.
     #[error(transparent)]
     Cdr(#[from] crate::channels::CdrError),
@@ -40,10 +41,14 @@ pub enum RecordError {
 
 /// Writes a run's events to an MCAP file as they come.
 pub struct McapRecorder<'s, W: Write + Seek> {
-    writer: mcap::Writer<W>,
     encoder: Encoder<'s>,
-    /// MCAP channel ids, by [`Channels::slot`](crate::channels::Channels::slot), each added with
-    /// its first message.
+    bag: Bag<W>,
+}
+
+/// The MCAP file and its channels.
+struct Bag<W: Write + Seek> {
+    writer: McapWriter<W>,
+    /// MCAP channel ids, by [`Channels::slot`], each added with its first message.
     ids: Vec<Option<u16>>,
     sequence: u32,
 }
@@ -61,69 +66,81 @@ impl<'s> McapRecorder<'s, std::io::BufWriter<std::fs::File>> {
 
 impl<'s, W: Write + Seek> McapRecorder<'s, W> {
     /// Record the run of `scenario` to `out`, with `config`'s topic names; the scenario is the first
-    /// message.
+    /// message. The chunks are uncompressed and without checksums: computed a few bytes at a time as
+    /// each record was written, checksums were a fifth of the recording's cost.
     pub fn new(out: W, scenario: &'s Scenario, config: &RosConfig) -> Result<Self, RecordError> {
-        // No checksums over the chunks and the data section: computed a few bytes at a time as each
-        // record is written, they were a fifth of the recording's cost.
-        let writer = mcap::WriteOptions::new()
-            .profile("ros2")
-            .library(concat!("semnav ", env!("CARGO_PKG_VERSION")))
-            .compression(None)
-            .calculate_chunk_crcs(false)
-            .calculate_data_section_crc(false)
-            .create(out)?;
-        let encoder = Encoder::new(&scenario.scene, config);
-        let ids = vec![None; encoder.channels().all.len()];
-        let mut recorder = McapRecorder {
+        McapRecorder::start(out, scenario, Encoder::new(&scenario.scene, config))
+    }
+
+    /// Record the run of `scenario` to `out` on `channels` (made once for many recordings) in
+    /// `frame_id`.
+    pub fn sharing(
+        out: W,
+        scenario: &'s Scenario,
+        channels: &'s Channels,
+        frame_id: &'s str,
+    ) -> Result<Self, RecordError> {
+        McapRecorder::start(
+            out,
+            scenario,
+            Encoder::sharing(&scenario.scene, channels, frame_id),
+        )
+    }
+
+    fn start(out: W, scenario: &'s Scenario, mut encoder: Encoder<'s>) -> Result<Self, RecordError> {
+        let writer = McapWriter::new(out, "ros2", concat!("semnav ", env!("CARGO_PKG_VERSION")))?;
+        let mut bag = Bag {
             writer,
-            encoder,
-            ids,
+            ids: vec![None; encoder.channels().all.len()],
             sequence: 0,
         };
-        recorder.write(&scenario_message(scenario)?, 0)?;
-        Ok(recorder)
+        encoder.scenario(scenario)?;
+        bag.write_all(&encoder, 0)?;
+        Ok(McapRecorder { encoder, bag })
     }
 
     /// Write the summary and the footer: the file is complete. Returns the output.
-    pub fn finish(mut self) -> Result<W, RecordError> {
-        self.writer.finish()?;
-        Ok(self.writer.into_inner())
+    pub fn finish(self) -> Result<W, RecordError> {
+        Ok(self.bag.writer.finish()?)
     }
 
-    fn write(&mut self, message: &Encoded, stamp_ns: u64) -> Result<(), mcap::McapError> {
-        let Some(slot) = self.encoder.channels().slot(message.topic) else {
+    fn record(&mut self, event: &Event<'_>) -> Result<(), RecordError> {
+        let stamp_ns = self.encoder.event(event)?;
+        Ok(self.bag.write_all(&self.encoder, stamp_ns)?)
+    }
+}
+
+impl<W: Write + Seek> Bag<W> {
+    /// The encoder's latest messages, at `stamp_ns`.
+    fn write_all(&mut self, encoder: &Encoder<'_>, stamp_ns: u64) -> std::io::Result<()> {
+        for (topic, data) in encoder.messages() {
+            self.write(encoder.channels(), topic, data, stamp_ns)?;
+        }
+        Ok(())
+    }
+
+    fn write(
+        &mut self,
+        channels: &Channels,
+        topic: Topic,
+        data: &[u8],
+        stamp_ns: u64,
+    ) -> std::io::Result<()> {
+        let Some(slot) = channels.slot(topic) else {
             return Ok(());
         };
         let channel_id = match self.ids[slot] {
             Some(id) => id,
             None => {
-                let c = &self.encoder.channels().all[slot];
-                let schema = self
-                    .writer
-                    .add_schema(c.schema_name, SCHEMA_ENCODING, c.schema.as_bytes())?;
-                let id = self
-                    .writer
-                    .add_channel(schema, &c.name, MESSAGE_ENCODING, &BTreeMap::new())?;
+                let c = &channels.all[slot];
+                let schema = self.writer.schema(c.schema_name, SCHEMA_ENCODING, c.schema)?;
+                let id = self.writer.channel(&c.name, schema, MESSAGE_ENCODING)?;
                 self.ids[slot] = Some(id);
                 id
             }
         };
         self.sequence += 1;
-        let header = mcap::records::MessageHeader {
-            channel_id,
-            sequence: self.sequence,
-            log_time: stamp_ns,
-            publish_time: stamp_ns,
-        };
-        self.writer.write_to_known_channel(&header, &message.data)
-    }
-
-    fn record(&mut self, event: &Event<'_>) -> Result<(), RecordError> {
-        let (stamp_ns, messages) = self.encoder.event(event)?;
-        for m in &messages {
-            self.write(m, stamp_ns)?;
-        }
-        Ok(())
+        self.writer.message(channel_id, self.sequence, stamp_ns, data)
     }
 }
 
@@ -213,12 +230,6 @@ pub fn read_recording(bytes: &[u8]) -> Result<Recording, ReadError> {
     })
 }
 
-/// The MCAP magic, at both ends of a file.
-const MAGIC: &[u8] = b"\x89MCAP0\r\n";
-/// The opcodes of the records whose framing is checked.
-const OP_FOOTER: u8 = 0x02;
-const OP_CHUNK: u8 = 0x06;
-
 /// Every record's length within the file and, inside each chunk, within the chunk, ending with the
 /// footer and the magic; chunks uncompressed (semnav writes no other).
 fn check_framing(bytes: &[u8]) -> Result<(), ReadError> {
@@ -236,13 +247,13 @@ fn check_framing(bytes: &[u8]) -> Result<(), ReadError> {
             Ok(r) => r,
             Err(e) => return bad(format!("the record at byte {}: {e}", at + MAGIC.len())),
         };
-        if opcode == OP_CHUNK {
+        if opcode == op::CHUNK {
             if let Err(e) = check_chunk(record) {
                 return bad(format!("the chunk at byte {}: {e}", at + MAGIC.len()));
             }
         }
         at += 9 + record.len();
-        if opcode == OP_FOOTER {
+        if opcode == op::FOOTER {
             return if at == body.len() {
                 Ok(())
             } else {

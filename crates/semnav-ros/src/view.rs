@@ -4,7 +4,7 @@
 //! send it all.
 
 use semnav_core::geometry::Point2;
-use semnav_core::grid::OccupancyGrid;
+use semnav_core::grid::{CellState, OccupancyGrid};
 use semnav_core::planner::keepout_mask;
 use semnav_core::raster::rasterize;
 use semnav_core::scene::{Pose2, Scene};
@@ -60,10 +60,9 @@ impl<'s> GraphView<'s> {
     pub fn shown<'e>(&mut self, event: &Event<'e>) -> Result<Vec<Shown<'e>>, serde_json::Error> {
         Ok(match event {
             Event::RunStart { .. } => {
-                vec![
-                    Shown::Map(rasterize(self.scene)),
-                    Shown::Keepout(keepout_mask(self.scene)),
-                ]
+                let map = rasterize(self.scene);
+                let keepout = self.scene_keepout(&map);
+                vec![Shown::Map(map), Shown::Keepout(keepout)]
             }
             Event::StageStart { pose, .. } => {
                 self.now_s = pose.t_s;
@@ -105,6 +104,21 @@ impl<'s> GraphView<'s> {
 }
 
 impl GraphView<'_> {
+    /// The scene's keepout layer, [`keepout_mask`]: with no obstacle that has a keepout, a free grid
+    /// like `map` (the scene's occupancy grid) without rasterising the scene again.
+    fn scene_keepout(&self, map: &OccupancyGrid) -> OccupancyGrid {
+        if self.scene.obstacles.iter().any(|o| o.keepout_m.is_some()) {
+            return keepout_mask(self.scene);
+        }
+        OccupancyGrid::new(
+            map.width(),
+            map.height(),
+            map.resolution_m(),
+            map.origin_m(),
+            CellState::Free,
+        )
+    }
+
     /// The pose of `p`, unless one as late was shown already.
     fn pose<'e>(&mut self, p: &TrackPoint) -> Option<Shown<'e>> {
         if self.pose_s.is_some_and(|s| p.t_s <= s) {
@@ -115,5 +129,31 @@ impl GraphView<'_> {
             position: p.position(),
             heading_rad: p.heading_rad,
         }))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_scene_keepout_layer_is_the_keepout_mask_with_a_keepout_or_without() {
+        let mut scene = semnav_core::scenario::parse(
+            include_str!("../../../examples/two-stage.yaml"),
+            "two-stage.yaml",
+            "example",
+            &Default::default(),
+        )
+        .unwrap()
+        .scene;
+        for keepout_m in [None, Some(0.1)] {
+            scene.obstacles[0].keepout_m = keepout_m;
+            let view = GraphView::new(&scene);
+            assert_eq!(
+                view.scene_keepout(&rasterize(&scene)),
+                keepout_mask(&scene),
+                "{keepout_m:?}"
+            );
+        }
     }
 }

@@ -15,8 +15,9 @@ use semnav_core::raster::rasterize;
 use semnav_core::scenario::{self, ParseOptions};
 use semnav_core::scene::Scenario;
 use semnav_mission::motion::GaitModel;
-use semnav_mission::{run_mission, Event, EventSink, Mode, Recorded};
+use semnav_mission::{run_mission, Event, EventSink, Mode, Recorded, TrackPoint};
 use semnav_reason::baseline::Baseline;
+use semnav_ros::channels::Encoder;
 use semnav_ros::{convert, read_recording, McapRecorder, ReadError, RosConfig};
 use semnav_sim::{FollowParams, MotionNoise, SimBittle, SimBody};
 use serde_json::Value;
@@ -29,7 +30,7 @@ fn example(name: &str) -> Scenario {
 }
 
 /// Both sinks.
-struct Tee<'a, 'b>(&'a mut dyn EventSink, &'b mut Recorded);
+struct Tee<'a, 'b>(&'a mut dyn EventSink, &'b mut dyn EventSink);
 
 impl EventSink for Tee<'_, '_> {
     fn event(&mut self, event: &Event<'_>) -> std::io::Result<()> {
@@ -43,6 +44,13 @@ impl EventSink for Tee<'_, '_> {
 fn recorded_run(s: &Scenario) -> (Vec<u8>, Vec<Value>) {
     let mut recorder = McapRecorder::new(Cursor::new(Vec::new()), s, &RosConfig::default()).unwrap();
     let mut log = Recorded::default();
+    run(s, &mut Tee(&mut recorder, &mut log));
+    let bytes = recorder.finish().unwrap().into_inner();
+    (bytes, log.events)
+}
+
+/// `s` run in hybrid mode by the shortest-path baseline on the noisy simulator, its events to `sink`.
+fn run(s: &Scenario, sink: &mut dyn EventSink) {
     let mut body = SimBody {
         robot: SimBittle::new(
             s.scene.robot.pose,
@@ -56,15 +64,141 @@ fn recorded_run(s: &Scenario) -> (Vec<u8>, Vec<Value>) {
     tokio::runtime::Builder::new_current_thread()
         .build()
         .unwrap()
-        .block_on(run_mission(
-            s,
-            Mode::Hybrid(&reasoner),
-            &mut body,
-            &mut Tee(&mut recorder, &mut log),
-        ))
+        .block_on(run_mission(s, Mode::Hybrid(&reasoner), &mut body, sink))
         .unwrap();
-    let bytes = recorder.finish().unwrap().into_inner();
-    (bytes, log.events)
+}
+
+/// The recorder as it was on the `mcap` crate's writer, with the options semnav recorded with: the
+/// same messages of the same encoder through that writer give the file [`McapRecorder`] must write.
+struct CrateWriter<'s> {
+    writer: mcap::Writer<Cursor<Vec<u8>>>,
+    encoder: Encoder<'s>,
+    ids: Vec<Option<u16>>,
+    sequence: u32,
+}
+
+impl<'s> CrateWriter<'s> {
+    fn new(s: &'s Scenario, config: &RosConfig) -> CrateWriter<'s> {
+        let writer = mcap::WriteOptions::new()
+            .profile("ros2")
+            .library(concat!("semnav ", env!("CARGO_PKG_VERSION")))
+            .compression(None)
+            .calculate_chunk_crcs(false)
+            .calculate_data_section_crc(false)
+            .create(Cursor::new(Vec::new()))
+            .unwrap();
+        let mut encoder = Encoder::new(&s.scene, config);
+        encoder.scenario(s).unwrap();
+        let ids = vec![None; encoder.channels().all.len()];
+        let mut w = CrateWriter {
+            writer,
+            encoder,
+            ids,
+            sequence: 0,
+        };
+        w.write(0);
+        w
+    }
+
+    fn write(&mut self, stamp_ns: u64) {
+        let channels = self.encoder.channels();
+        for (topic, data) in self.encoder.messages() {
+            let Some(slot) = channels.slot(topic) else {
+                continue;
+            };
+            let id = *self.ids[slot].get_or_insert_with(|| {
+                let c = &channels.all[slot];
+                let schema = self
+                    .writer
+                    .add_schema(c.schema_name, "ros2msg", c.schema.as_bytes())
+                    .unwrap();
+                self.writer
+                    .add_channel(schema, &c.name, "cdr", &std::collections::BTreeMap::new())
+                    .unwrap()
+            });
+            self.sequence += 1;
+            let header = mcap::records::MessageHeader {
+                channel_id: id,
+                sequence: self.sequence,
+                log_time: stamp_ns,
+                publish_time: stamp_ns,
+            };
+            self.writer.write_to_known_channel(&header, data).unwrap();
+        }
+    }
+
+    fn finish(mut self) -> Vec<u8> {
+        self.writer.finish().unwrap();
+        self.writer.into_inner().into_inner()
+    }
+}
+
+impl EventSink for CrateWriter<'_> {
+    fn event(&mut self, event: &Event<'_>) -> std::io::Result<()> {
+        let stamp_ns = self.encoder.event(event)?;
+        self.write(stamp_ns);
+        Ok(())
+    }
+}
+
+/// `events` recorded to memory with `config`, by [`McapRecorder`] and by the `mcap` crate's writer.
+fn both_ways(
+    s: &Scenario,
+    config: &RosConfig,
+    events: impl FnOnce(&mut dyn EventSink),
+) -> (Vec<u8>, Vec<u8>) {
+    let mut recorder = McapRecorder::new(Cursor::new(Vec::new()), s, config).unwrap();
+    let mut reference = CrateWriter::new(s, config);
+    events(&mut Tee(&mut recorder, &mut reference));
+    (recorder.finish().unwrap().into_inner(), reference.finish())
+}
+
+#[test]
+fn the_file_is_the_one_the_mcap_crates_writer_makes_of_the_same_messages() {
+    let mut s = example("two-stage");
+    for keepout_m in [None, Some(0.1)] {
+        s.scene.obstacles[0].keepout_m = keepout_m;
+        let (ours, theirs) = both_ways(&s, &RosConfig::default(), |sink| run(&s, sink));
+        assert!(
+            ours == theirs,
+            "{keepout_m:?}: {} bytes, the crate's {}",
+            ours.len(),
+            theirs.len()
+        );
+    }
+    // Over 1 MiB of poses (more than one chunk), on a graph where the map and the keepout layer share
+    // a topic (one channel).
+    let mut config = RosConfig::default();
+    config.topics.keepout = config.topics.map.clone();
+    let (ours, theirs) = both_ways(&s, &config, |sink| {
+        sink.event(&Event::RunStart {
+            scenario: "two-stage",
+            mode: "hybrid",
+            decider: "x",
+            stages: 1,
+        })
+        .unwrap();
+        for k in 0..5000 {
+            let t = f64::from(k);
+            let pose = TrackPoint {
+                t_s: 0.2 * t,
+                x_m: 0.001 * t,
+                y_m: 0.5,
+                heading_rad: 0.01 * t,
+            };
+            sink.event(&Event::Pose { stage: 1, pose }).unwrap();
+        }
+    });
+    assert!(ours.len() > 1 << 20, "{}", ours.len());
+    assert!(
+        ours == theirs,
+        "{} bytes, the crate's {}",
+        ours.len(),
+        theirs.len()
+    );
+    let summary = mcap::Summary::read(&ours).unwrap().unwrap();
+    assert_eq!(summary.chunk_indexes.len(), 2);
+    assert_eq!(read_recording(&ours).unwrap().events.len(), 5001);
 }
 
 #[test]
