@@ -237,8 +237,16 @@ impl<'s> Encoder<'s> {
                 }),
             }
         }
+        let line = shown.iter().find_map(|s| match s {
+            Shown::Decision(json) => Some(json),
+            _ => None,
+        });
         let mut m = Cdr::begin(&mut self.buf);
-        m.json(event).map_err(|e| CdrError::Encode(e.to_string()))?;
+        match line {
+            // A decision's message is its line of the run log already.
+            Some(json) => m.string(json),
+            None => m.json(event).map_err(|e| CdrError::Encode(e.to_string()))?,
+        }
         self.ends.push((Topic::Events, self.buf.len()));
         Ok(stamp_ns)
     }
