@@ -5,7 +5,7 @@
 
 use std::net::{IpAddr, Ipv4Addr, SocketAddr};
 use std::path::PathBuf;
-use std::sync::{Mutex, PoisonError};
+use std::sync::atomic::{AtomicUsize, Ordering};
 
 use anyhow::Context as _;
 use clap::Args;
@@ -114,8 +114,8 @@ pub struct TrialRecordings {
     /// The default topics' channels and frame.
     channels: Channels,
     frame_id: String,
-    /// Buffers of finished recordings, for the next trials (one per job at most).
-    buffers: Mutex<Vec<Vec<u8>>>,
+    /// The size of the largest recording so far, bytes: the next ones' buffers start that large.
+    largest: AtomicUsize,
 }
 
 impl TrialRecordings {
@@ -127,19 +127,19 @@ impl TrialRecordings {
             dir: dir.to_path_buf(),
             channels: Channels::new(&config),
             frame_id: config.frame_id,
-            buffers: Mutex::new(Vec::new()),
+            largest: AtomicUsize::new(0),
         })
     }
 }
 
 /// One trial's recording, kept in memory until the trial ends (a trial is short, and one write of the
-/// whole file is cheaper than a buffered file that the MCAP writer seeks in), then written to `path`;
-/// the buffer goes back to `buffers`, so a trial's recording grows a buffer only as far as no earlier
-/// one did.
+/// whole file is cheaper than a buffered file that the MCAP writer seeks in), then written to `path`.
+/// Its buffer starts as large as the largest recording so far (`largest`), so it is seldom grown, and
+/// the allocator gives each job the memory its last trial freed, still in that core's caches.
 struct TrialRecording<'s> {
     recorder: McapRecorder<'s, std::io::Cursor<Vec<u8>>>,
     path: PathBuf,
-    buffers: &'s Mutex<Vec<Vec<u8>>>,
+    largest: &'s AtomicUsize,
 }
 
 impl EventSink for TrialRecording<'_> {
@@ -150,19 +150,14 @@ impl EventSink for TrialRecording<'_> {
 
 impl TrialLog for TrialRecording<'_> {
     fn close(self: Box<Self>) -> std::io::Result<()> {
-        let mut bytes = self
+        let bytes = self
             .recorder
             .finish()
             .map_err(std::io::Error::other)?
             .into_inner();
+        self.largest.fetch_max(bytes.len(), Ordering::Relaxed);
         std::fs::write(&self.path, &bytes)
-            .map_err(|e| std::io::Error::new(e.kind(), format!("{}: {e}", self.path.display())))?;
-        bytes.clear();
-        self.buffers
-            .lock()
-            .unwrap_or_else(PoisonError::into_inner)
-            .push(bytes);
-        Ok(())
+            .map_err(|e| std::io::Error::new(e.kind(), format!("{}: {e}", self.path.display())))
     }
 }
 
@@ -184,12 +179,7 @@ impl TrialLogs for TrialRecordings {
                 }
             })
             .collect();
-        let buffer = self
-            .buffers
-            .lock()
-            .unwrap_or_else(PoisonError::into_inner)
-            .pop()
-            .unwrap_or_default();
+        let buffer = Vec::with_capacity(self.largest.load(Ordering::Relaxed));
         let recorder = McapRecorder::sharing(
             std::io::Cursor::new(buffer),
             scenario,
@@ -200,7 +190,7 @@ impl TrialLogs for TrialRecordings {
         Ok(Box::new(TrialRecording {
             recorder,
             path: self.dir.join(name),
-            buffers: &self.buffers,
+            largest: &self.largest,
         }))
     }
 }
