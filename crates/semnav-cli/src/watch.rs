@@ -5,12 +5,14 @@
 
 use std::net::{IpAddr, Ipv4Addr, SocketAddr};
 use std::path::PathBuf;
+use std::sync::atomic::{AtomicUsize, Ordering};
 
 use anyhow::Context as _;
 use clap::Args;
 use semnav_core::scene::Scenario;
 use semnav_eval::{TrialLog, TrialLogs};
 use semnav_mission::{Event, EventSink};
+use semnav_ros::channels::Channels;
 use semnav_ros::{McapRecorder, RosConfig};
 
 use crate::terminal::shown_line;
@@ -109,25 +111,35 @@ impl Watchers<'_> {
 /// `semnav eval --record DIR`: each trial recorded to a file of its own in a directory.
 pub struct TrialRecordings {
     dir: PathBuf,
-    config: RosConfig,
+    /// The default topics' channels and frame.
+    channels: Channels,
+    frame_id: String,
+    /// The size of the largest recording so far, bytes: the next ones' buffers start that large.
+    largest: AtomicUsize,
 }
 
 impl TrialRecordings {
     /// Recordings in `dir` (created), with the default topic names.
     pub fn new(dir: &std::path::Path) -> anyhow::Result<TrialRecordings> {
         std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
+        let config = RosConfig::default();
         Ok(TrialRecordings {
             dir: dir.to_path_buf(),
-            config: RosConfig::default(),
+            channels: Channels::new(&config),
+            frame_id: config.frame_id,
+            largest: AtomicUsize::new(0),
         })
     }
 }
 
 /// One trial's recording, kept in memory until the trial ends (a trial is short, and one write of the
 /// whole file is cheaper than a buffered file that the MCAP writer seeks in), then written to `path`.
+/// Its buffer starts as large as the largest recording so far (`largest`), so it is seldom grown, and
+/// the allocator gives each job the memory its last trial freed, still in that core's caches.
 struct TrialRecording<'s> {
     recorder: McapRecorder<'s, std::io::Cursor<Vec<u8>>>,
     path: PathBuf,
+    largest: &'s AtomicUsize,
 }
 
 impl EventSink for TrialRecording<'_> {
@@ -143,7 +155,8 @@ impl TrialLog for TrialRecording<'_> {
             .finish()
             .map_err(std::io::Error::other)?
             .into_inner();
-        std::fs::write(&self.path, bytes)
+        self.largest.fetch_max(bytes.len(), Ordering::Relaxed);
+        std::fs::write(&self.path, &bytes)
             .map_err(|e| std::io::Error::new(e.kind(), format!("{}: {e}", self.path.display())))
     }
 }
@@ -166,11 +179,18 @@ impl TrialLogs for TrialRecordings {
                 }
             })
             .collect();
-        let recorder = McapRecorder::new(std::io::Cursor::new(Vec::new()), scenario, &self.config)
-            .map_err(std::io::Error::other)?;
+        let buffer = Vec::with_capacity(self.largest.load(Ordering::Relaxed));
+        let recorder = McapRecorder::sharing(
+            std::io::Cursor::new(buffer),
+            scenario,
+            &self.channels,
+            &self.frame_id,
+        )
+        .map_err(std::io::Error::other)?;
         Ok(Box::new(TrialRecording {
             recorder,
             path: self.dir.join(name),
+            largest: &self.largest,
         }))
     }
 }
