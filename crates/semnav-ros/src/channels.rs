@@ -565,14 +565,7 @@ mod tests {
 
     #[test]
     fn an_event_is_encoded_as_what_it_shows_and_its_log_line() {
-        let scene: Scene = semnav_core::scenario::parse(
-            include_str!("../../../examples/two-stage.yaml"),
-            "two-stage.yaml",
-            "example",
-            &Default::default(),
-        )
-        .unwrap()
-        .scene;
+        let scene: Scene = crate::two_stage_scene();
         let mut encoder = Encoder::new(&scene, &RosConfig::default());
         let points = [Point2::new(0.1, 0.2), Point2::new(0.5, 0.2)];
         let event = Event::Execute {

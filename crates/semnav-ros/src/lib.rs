@@ -39,3 +39,16 @@ pub use record::{read_recording, McapRecorder, ReadError, RecordError, Recording
 pub use robot::{PosePublisher, RobotLink};
 pub use sink::RosSink;
 pub use view::{GraphView, Shown};
+
+/// `examples/two-stage.yaml`'s scene, for the modules' tests.
+#[cfg(test)]
+pub(crate) fn two_stage_scene() -> semnav_core::scene::Scene {
+    semnav_core::scenario::parse(
+        include_str!("../../../examples/two-stage.yaml"),
+        "two-stage.yaml",
+        "example",
+        &Default::default(),
+    )
+    .expect("the example parses")
+    .scene
+}

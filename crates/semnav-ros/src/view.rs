@@ -138,14 +138,7 @@ mod tests {
 
     #[test]
     fn the_scene_keepout_layer_is_the_keepout_mask_with_a_keepout_or_without() {
-        let mut scene = semnav_core::scenario::parse(
-            include_str!("../../../examples/two-stage.yaml"),
-            "two-stage.yaml",
-            "example",
-            &Default::default(),
-        )
-        .unwrap()
-        .scene;
+        let mut scene = crate::two_stage_scene();
         for keepout_m in [None, Some(0.1)] {
             scene.obstacles[0].keepout_m = keepout_m;
             let view = GraphView::new(&scene);
