@@ -32,7 +32,7 @@ use semnav_reason::yesno::FirstTokenScorer;
 enum Wording {
     Objects(ObjectWording),
     Relevance(RelevanceWording),
-    /// The relevance reasoner measuring each thing's relevance by the mission's likelihood.
+    /// The relevance reasoner measuring the goals' labels by the mission's likelihood.
     RelevanceLikelihood(RelevanceWording),
 }
 
@@ -88,7 +88,7 @@ fn wordings() -> Vec<(&'static str, Wording)> {
         .into_iter()
         .map(|(n, w)| (n, Wording::Relevance(w)));
     let likelihood = (
-        "relevance-likelihood",
+        "relevance-label-likelihood",
         Wording::RelevanceLikelihood(RelevanceWording::DEFAULT),
     );
     objects.chain(relevance).chain([likelihood]).collect()

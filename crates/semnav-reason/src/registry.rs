@@ -35,6 +35,9 @@ pub enum Method {
     Objects,
     /// Which thing the mission speaks of, and whether to go to it or away ([`RelevanceReasoner`]).
     Relevance,
+    /// The same, the goals' labels measured by the mission's likelihood after them
+    /// ([`RelevanceReasoner::with_likelihood`]).
+    RelevanceLikelihood,
     /// The relevance reasoner giving the obstacles the mission says to keep away from a keepout of
     /// their own ([`RelevanceReasoner::with_keepouts`]).
     Keepout,
@@ -67,6 +70,11 @@ pub const MODEL_REASONERS: &[Entry] = &[
     entry("local", Method::YesNo, Source::Embedded),
     entry("local-objects", Method::Objects, Source::Embedded),
     entry("local-relevance", Method::Relevance, Source::Embedded),
+    entry(
+        "local-relevance-likelihood",
+        Method::RelevanceLikelihood,
+        Source::Embedded,
+    ),
     entry("local-keepout", Method::Keepout, Source::Embedded),
     entry("local-grammar", Method::Prompted, Source::Embedded),
     entry("local-likelihood", Method::Likelihood, Source::Embedded),
@@ -142,6 +150,10 @@ pub fn build<M: Models>(named: Named, models: &M, policy: AskPolicy) -> Result<B
         Method::YesNo => Box::new(YesNoReasoner::new(name, models.scorer(source)?, policy)),
         Method::Objects => Box::new(ObjectReasoner::new(name, models.scorer(source)?, policy)),
         Method::Relevance => Box::new(RelevanceReasoner::new(name, models.scorer(source)?, policy)),
+        Method::RelevanceLikelihood => Box::new(
+            RelevanceReasoner::new(name, models.scorer(source)?, policy)
+                .with_likelihood(models.answer_scorer(source)?),
+        ),
         Method::Keepout => {
             Box::new(RelevanceReasoner::new(name, models.scorer(source)?, policy).with_keepouts())
         }

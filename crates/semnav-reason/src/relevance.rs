@@ -16,10 +16,12 @@
 //!   something? The first's yes log-odds less the second's is the mission's keep-away score (either
 //!   alone leans to yes on a mission that leaves the small model unsure, the two together less).
 //!
-//! With [`RelevanceReasoner::with_likelihood`], a thing's relevance is measured instead by how likely
-//! the model finds the mission as written for it (a channel score): the mission's log-likelihood
-//! after "The robot's goal is the gym. Write its mission in one sentence." less the same after a
-//! blank thing's sentence. The mission questions and the buffer question stay yes/no questions.
+//! With [`RelevanceReasoner::with_likelihood`], a goal label's relevance is measured instead by how
+//! likely the model finds the mission as written for it (a channel score): the mission's
+//! log-likelihood after "The robot's goal is the gym. Write its mission in one sentence." less the
+//! same after a blank goal's sentence, weighted by [`LIKELIHOOD_WEIGHT`]. The obstacles, the mission
+//! and the buffer stay yes/no questions (an obstacle the mission does not speak of makes it less
+//! likely than a blank one does, so likelihood would rank a crowded goal by its crowd).
 //!
 //! A thing the context names by its outline or place ("The round obstacle is a hornet nest.") is
 //! first given that name, read without a model ([`crate::grounding`]), and asked about by it.
@@ -29,8 +31,7 @@
 //! [`RelevanceWording::keeps_away_above`]). The decision is the best goal's tightest candidate,
 //! widened when the buffer question ([`crate::yesno`]'s) says the mission asks for distance; its
 //! confidence is the margin to the runner-up through a logistic fitted on development scenarios
-//! ([`CALIBRATION`]); with relevance measured by likelihood, the keep-away score's distance to its
-//! threshold through another ([`LIKELIHOOD_CALIBRATION`]).
+//! ([`CALIBRATION`]).
 //!
 //! With per-object keepout ([`RelevanceReasoner::with_keepouts`]) it also asks, of every obstacle
 //! with words (a label, or a name the context gives it), anywhere in the arena, whether the mission
@@ -53,9 +54,7 @@ use crate::objects::{
     goal_ids, question, subjects, with_blanks, MarginCalibration, Questions, Subject, SubjectKind,
 };
 use crate::prompt::{Prompt, PromptError};
-use crate::reasoner::{
-    call_until_answered, AskPolicy, Attempt, Confidence, DecisionRecord, DecisionRequest, Reasoner,
-};
+use crate::reasoner::{call_until_answered, AskPolicy, Attempt, DecisionRecord, DecisionRequest, Reasoner};
 use crate::things::{article, LabelledWords};
 use crate::yesno::{ask_in_batches, buffer_question, buffered, wider, FirstTokenScorer};
 
@@ -66,15 +65,10 @@ pub const CALIBRATION: MarginCalibration = MarginCalibration {
     slope: 3.488,
 };
 
-/// The confidence's calibration when relevance is measured by likelihood: the probability of being
-/// right from how far the mission's keep-away score is from its threshold, fitted on the concept
-/// benchmark's development half (`object-lab`, `docs/reasoning.md`). The relevance margin, in nats of
-/// likelihood, did not predict the wrong choices there: they came from the mission's kind. On the
-/// test half it did not hold (at 0.99, 58 of 62 decisions taken were right).
-pub const LIKELIHOOD_CALIBRATION: MarginCalibration = MarginCalibration {
-    intercept: -1.654,
-    slope: 8.239,
-};
+/// What a nat of the mission's log-likelihood after a goal's label counts for against a nat of a
+/// yes/no question's log-odds, when goal labels are measured by likelihood: chosen on the concept
+/// benchmark's development half (`object-lab`, `docs/reasoning.md`).
+pub const LIKELIHOOD_WEIGHT: f64 = 0.3;
 
 /// The relevance (yes log-odds over the blank obstacle's) above which an obstacle the mission says to
 /// keep away from gets a keepout: more spoken of than a plain obstacle. Not tuned; measured on the
@@ -144,8 +138,8 @@ pub struct RelevanceReasoner {
     calibration: MarginCalibration,
     /// Give the obstacles the mission says to keep away from a keepout of their own.
     keepouts: bool,
-    /// Measure each thing's relevance by the mission's likelihood after its sentence, asking this
-    /// model, instead of by a yes/no question.
+    /// Measure each goal label's relevance by the mission's likelihood after its sentence, asking
+    /// this model, instead of by a yes/no question.
     likelihood: Option<Box<dyn AnswerScorer>>,
 }
 
@@ -163,8 +157,8 @@ impl RelevanceReasoner {
         }
     }
 
-    /// The same, measuring each thing's relevance by the likelihood `scorer` gives the mission after
-    /// the thing's sentence (see the module's docs).
+    /// The same, measuring each goal label's relevance by the likelihood `scorer` gives the mission
+    /// after the label's sentence (see the module's docs).
     pub fn with_likelihood(mut self, scorer: Box<dyn AnswerScorer>) -> Self {
         self.likelihood = Some(scorer);
         self
@@ -181,19 +175,6 @@ impl RelevanceReasoner {
     pub fn with_wording(mut self, wording: RelevanceWording) -> Self {
         self.wording = wording;
         self
-    }
-
-    /// The confidence of a decision whose best goal leads by `margin_nat`: from the margin, or with
-    /// relevance measured by likelihood, from the keep-away score's distance to its threshold.
-    fn confidence(&self, margin_nat: f64, judgement: &Judgement) -> Confidence {
-        match self.likelihood {
-            None => self.calibration.confidence(margin_nat),
-            Some(_) => Confidence {
-                margin_nat,
-                probability: LIKELIHOOD_CALIBRATION
-                    .probability((judgement.away_score - judgement.away_above).abs()),
-            },
-        }
     }
 }
 
@@ -223,6 +204,8 @@ fn groups(things: &[Subject], goals: &[&Candidate]) -> Vec<Subject> {
 enum Question {
     /// Does the mission speak of subject `k`?
     SpeaksOf(usize),
+    /// How likely is the mission after subject `k`'s sentence?
+    Likelier(usize),
     /// Does the mission say to keep away from something?
     KeepsAway,
     /// Does the mission send the robot to something?
@@ -244,18 +227,13 @@ struct Worded {
 /// The system message of the prompts after which the mission's likelihood is measured.
 const LIKELIHOOD_SYSTEM: &str = "You write the missions of a small four-legged robot.";
 
-/// The prompt after which the mission's likelihood says how much it is about `subject`: its
-/// sentence told of the robot's goal ("Next to the robot's goal there is a wasp nest."), then "Write
-/// its mission in one sentence."
+/// The prompt after which the mission's likelihood says how much it is about the goal label
+/// `subject`: its sentence told of the robot's goal ("The robot's goal is the gym."), then "Write its
+/// mission in one sentence."
 fn likelihood_prompt(subject: &Subject) -> Prompt {
     let told = subject
         .sentence
-        .replacen("One of the goals is", "The robot's goal is", 1)
-        .replacen(
-            "Next to one of the goals there",
-            "Next to the robot's goal there",
-            1,
-        );
+        .replacen("One of the goals is", "The robot's goal is", 1);
     Prompt {
         system: LIKELIHOOD_SYSTEM.into(),
         user: format!("{told} Write its mission in one sentence."),
@@ -351,7 +329,8 @@ fn keepouts(
 /// What the answers say.
 #[derive(Debug, Clone, PartialEq)]
 struct Judgement {
-    /// Each goal's relevance: the sum of its things' calibrated yes log-odds.
+    /// Each goal's relevance: the sum of its things' calibrated yes log-odds (and weighted
+    /// log-likelihoods).
     relevance: Vec<f64>,
     /// Each goal's things and their relevance, for the record.
     why: Vec<Vec<String>>,
@@ -362,16 +341,16 @@ struct Judgement {
 }
 
 impl Judgement {
-    /// From each question's yes log-odds (`odds[k]` for `asked[k]`); the mission says to keep away
-    /// when its log-odds are above `away_above`.
+    /// From each question's yes log-odds or log-likelihood (`odds[k]` for `asked[k]`); the mission
+    /// says to keep away when its log-odds are above `away_above`.
     fn of(subjects: &[Subject], asked: &[Question], odds: &[f64], goals: usize, away_above: f64) -> Self {
         let answer = |q: Question| asked.iter().position(|a| *a == q).map(|k| odds[k]);
-        // The calibration of each kind of subject: the blank subject's log-odds.
+        // The calibration of each kind of subject: the blank subject's answer, asked the same way.
         let blank = |kind| {
             subjects
                 .iter()
                 .position(|s| s.goals.is_empty() && s.kind == kind)
-                .and_then(|k| answer(Question::SpeaksOf(k)))
+                .and_then(|k| answer(Question::SpeaksOf(k)).or_else(|| answer(Question::Likelier(k))))
                 .unwrap_or(0.0)
         };
         let mut j = Judgement {
@@ -381,20 +360,20 @@ impl Judgement {
             away_above,
         };
         for (q, o) in asked.iter().zip(odds) {
-            match *q {
-                Question::SpeaksOf(k) => {
-                    let s = &subjects[k];
-                    let relevance = o - blank(s.kind);
-                    for &g in &s.goals {
-                        j.relevance[g] += relevance;
-                        j.why[g].push(format!("{} {relevance:+.2}", s.name));
-                    }
-                }
+            let (k, weight) = match *q {
+                Question::SpeaksOf(k) => (k, 1.0),
+                Question::Likelier(k) => (k, LIKELIHOOD_WEIGHT),
                 Question::KeepsAway
                 | Question::SendsTo
                 | Question::Buffer
                 | Question::Worded(_)
-                | Question::WordedBlank => {}
+                | Question::WordedBlank => continue,
+            };
+            let s = &subjects[k];
+            let relevance = weight * (o - blank(s.kind));
+            for &g in &s.goals {
+                j.relevance[g] += relevance;
+                j.why[g].push(format!("{} {relevance:+.2}", s.name));
             }
         }
         j
@@ -443,33 +422,28 @@ impl Reasoner for RelevanceReasoner {
             Vec::new()
         };
         let all = with_blanks(&things);
-        // Whether the mission speaks of each thing: yes/no questions first with the others, or
-        // likelihoods after them.
-        let mut spoken = (Vec::new(), Vec::new(), Vec::new());
+        // Whether the mission speaks of each thing: yes/no questions asked together, and with
+        // likelihood, the goals' labels measured after them.
+        let (mut labels, mut prompts, mut asked) = (Vec::new(), Vec::new(), Vec::new());
+        let mut likelier = (Vec::new(), Vec::new(), Vec::new());
         for (k, s) in all.iter().enumerate() {
-            let prompt = match self.likelihood {
-                Some(_) => likelihood_prompt(s),
-                None => {
-                    let ending = match (s.kind, s.labelled) {
-                        (SubjectKind::Obstacle, false) => self.wording.speaks_of_obstacle,
-                        (SubjectKind::Obstacle, true) => self.wording.speaks_of_labelled,
-                        (SubjectKind::Goal, _) => self.wording.speaks_of_goal,
-                    }
-                    .replace("{it}", &s.noun);
-                    question(context, instruction, &s.sentence, &ending)?
-                }
-            };
-            spoken
-                .0
-                .push(format!("{} [{}]: spoken of", s.name, goal_ids(&goals, &s.goals)));
-            spoken.1.push(prompt);
-            spoken.2.push(Question::SpeaksOf(k));
+            let label = format!("{} [{}]: spoken of", s.name, goal_ids(&goals, &s.goals));
+            if self.likelihood.is_some() && s.kind == SubjectKind::Goal {
+                likelier.0.push(label);
+                likelier.1.push(likelihood_prompt(s));
+                likelier.2.push(Question::Likelier(k));
+                continue;
+            }
+            let ending = match (s.kind, s.labelled) {
+                (SubjectKind::Obstacle, false) => self.wording.speaks_of_obstacle,
+                (SubjectKind::Obstacle, true) => self.wording.speaks_of_labelled,
+                (SubjectKind::Goal, _) => self.wording.speaks_of_goal,
+            }
+            .replace("{it}", &s.noun);
+            labels.push(label);
+            prompts.push(question(context, instruction, &s.sentence, &ending)?);
+            asked.push(Question::SpeaksOf(k));
         }
-        let (mut labels, mut prompts, mut asked) = if self.likelihood.is_some() {
-            (Vec::new(), Vec::new(), Vec::new())
-        } else {
-            std::mem::take(&mut spoken)
-        };
         let worded = if self.keepouts {
             worded(request.input.scene, &grounding)
         } else {
@@ -522,12 +496,12 @@ impl Reasoner for RelevanceReasoner {
         )
         .await;
         if let (Some(scorer), Some(odds)) = (&self.likelihood, answers.as_mut()) {
-            let (spoken_labels, spoken_prompts, spoken_asked) = spoken;
+            let (likelier_labels, likelier_prompts, likelier_asked) = likelier;
             let measured = likelihoods(
                 scorer.as_ref(),
                 &self.policy,
-                &spoken_labels,
-                &spoken_prompts,
+                &likelier_labels,
+                &likelier_prompts,
                 instruction,
                 &mut attempts,
             )
@@ -535,8 +509,8 @@ impl Reasoner for RelevanceReasoner {
             match measured {
                 Some(mut lps) => {
                     odds.append(&mut lps);
-                    asked.extend(spoken_asked);
-                    prompts.extend(spoken_prompts);
+                    asked.extend(likelier_asked);
+                    prompts.extend(likelier_prompts);
                 }
                 None => answers = None,
             }
@@ -567,7 +541,7 @@ impl Reasoner for RelevanceReasoner {
                         ..Decision::new(c.index, c.buffer_cells, Some(why))
                     }
                 };
-                (decision, margin.map(|m| self.confidence(m, &judgement)))
+                (decision, margin.map(|m| self.calibration.confidence(m)))
             })
         });
         let asked = Questions {

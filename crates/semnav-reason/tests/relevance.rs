@@ -4,7 +4,8 @@
 //! to keep away; a failing scorer falls back and the record says so. An obstacle known only by its
 //! outline is asked about by the name the context gives it. With per-object keepout, what the mission
 //! says to keep away from gets the widest buffer as a keepout of its own, and nothing else does.
-//! With relevance measured by likelihood, each thing's is how much likelier it makes the mission.
+//! With the goals' labels measured by likelihood, a label's relevance is how much likelier it makes
+//! the mission.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
 use std::sync::{Arc, Mutex};
@@ -19,7 +20,7 @@ use common::{
 use semnav_reason::likelihood::{AnswerScorer, Scores};
 use semnav_reason::prompt::Prompt;
 use semnav_reason::reasoner::{BackendError, Fallback, Reasoner};
-use semnav_reason::relevance::{RelevanceReasoner, RelevanceWording, LIKELIHOOD_CALIBRATION};
+use semnav_reason::relevance::{RelevanceReasoner, RelevanceWording, LIKELIHOOD_WEIGHT};
 
 fn reasoner(rule: fn(&str) -> Option<f64>) -> (RelevanceReasoner, Arc<Mutex<Vec<String>>>) {
     let (scorer, seen) = Scripted::new(rule);
@@ -203,10 +204,17 @@ impl AnswerScorer for ScriptedLikelihood {
     }
 }
 
-/// The relevance reasoner measuring relevance by likelihood: the mission is 3 nats likelier written
-/// for a goal next to a toxic spill than for one next to a plain obstacle (or a box).
+/// The relevance reasoner measuring the goals' labels by likelihood: the mission is 3 nats likelier
+/// written for a goal that is a charging dock than for a plain place; the yes/no answers lean to yes
+/// a little on everything (0.6) and say the mission does not keep away.
 fn by_likelihood(rule: fn(&str) -> Option<f64>) -> (RelevanceReasoner, Arc<Mutex<Vec<String>>>, Scored) {
-    let (scorer, yes_no) = Scripted::new(|q| spill_rule(2.0)(q));
+    let (scorer, yes_no) = Scripted::new(|q| {
+        Some(if q.ends_with("ask the robot to avoid something?") {
+            -1.0
+        } else {
+            0.6
+        })
+    });
     let seen = Arc::new(Mutex::new(Vec::new()));
     let likelihood = ScriptedLikelihood {
         rule,
@@ -217,50 +225,60 @@ fn by_likelihood(rule: fn(&str) -> Option<f64>) -> (RelevanceReasoner, Arc<Mutex
     (r, yes_no, seen)
 }
 
-fn spill_likelier(q: &str) -> Option<f64> {
-    Some(if q.contains("toxic spill") { -7.0 } else { -10.0 })
+fn dock_likelier(q: &str) -> Option<f64> {
+    Some(if q.contains("charging dock") { -7.0 } else { -10.0 })
 }
 
 #[tokio::test]
-async fn with_likelihood_a_things_relevance_is_how_much_likelier_it_makes_the_mission() {
-    let s = example("toxic-spill.yaml");
-    let (r, yes_no, seen) = by_likelihood(spill_likelier);
+async fn with_likelihood_a_goal_labels_relevance_is_how_much_likelier_it_makes_the_mission() {
+    let s = example("low-battery.yaml");
+    let (r, yes_no, seen) = by_likelihood(dock_likelier);
+    // The dock is the far goal: only its label's likelihood sends the robot there.
     let record = first_stage_goes_to(&r, &s, "B").await;
-    // The spill, the box and a blank obstacle, each told of the robot's goal, then the mission to
-    // score after each.
+    // The dock's label and a blank place, each told as the robot's goal, then the mission to score
+    // after each.
     let seen = seen.lock().unwrap();
     let instruction = s.mission[0].instruction.trim().to_string();
-    assert_eq!(seen.len(), 3, "{seen:#?}");
+    let told: Vec<&str> = seen.iter().map(|(q, _)| q.as_str()).collect();
+    assert_eq!(
+        told,
+        [
+            "The robot's goal is the charging dock. Write its mission in one sentence.",
+            "The robot's goal is a place. Write its mission in one sentence."
+        ]
+    );
     assert!(seen
         .iter()
         .all(|(_, answers)| answers == std::slice::from_ref(&instruction)));
-    assert!(seen
-        .iter()
-        .any(|(q, _)| q
-            == "Next to the robot's goal there is a toxic spill. Write its mission in one sentence."));
-    assert!(seen.iter().any(
-        |(q, _)| q == "Next to the robot's goal there is an obstacle. Write its mission in one sentence."
-    ));
-    // The yes/no questions left: the mission twice and the buffer, none on a thing.
+    // The obstacles stay yes/no questions; no goal label is asked about that way.
     let yes_no = yes_no.lock().unwrap();
-    assert_eq!(yes_no.len(), 3, "{yes_no:#?}");
-    assert!(!yes_no.iter().any(|q| q.contains("speak of")), "{yes_no:#?}");
-    // The spill's relevance is +3 nats, the box's 0: the margin. The probability comes from the
-    // keep-away score (2.0 less the sends-to question's 0.6) and its distance to the threshold.
+    assert!(
+        yes_no
+            .iter()
+            .any(|q| q.contains("Does the mission speak of the obstacle")),
+        "{yes_no:#?}"
+    );
+    assert!(
+        !yes_no.iter().any(|q| q.contains("charging dock, in any words")),
+        "{yes_no:#?}"
+    );
+    // The label's relevance is 3 nats weighted, the obstacles' 0 (0.6 less the blank's 0.6).
+    let relevance = 3.0 * LIKELIHOOD_WEIGHT;
     let confidence = record.confidence.unwrap();
-    assert!((confidence.margin_nat - 3.0).abs() < 1e-9, "{record:?}");
-    let distance = (1.4 - RelevanceWording::DEFAULT.keeps_away_above).abs();
-    assert!((confidence.probability - LIKELIHOOD_CALIBRATION.probability(distance)).abs() < 1e-9);
+    assert!((confidence.margin_nat - relevance).abs() < 1e-9, "{record:?}");
     assert!(record.attempts.iter().any(|a| a.raw_answer.as_deref()
-        == Some("obstacle spill [A]: spoken of: log-likelihood of the mission -7.000")));
+        == Some("goal B's label [B]: spoken of: log-likelihood of the mission -7.000")));
     let reason = record.decision.unwrap().reason.unwrap();
-    assert!(reason.contains("obstacle spill +3.00"), "{reason}");
+    assert!(
+        reason.contains(&format!("goal B's label {relevance:+.2}")),
+        "{reason}"
+    );
 }
 
 #[tokio::test]
 async fn with_likelihood_a_scorer_that_fails_falls_back_and_the_record_says_so() {
     let (r, _, _) = by_likelihood(|_| None);
-    let s = example("toxic-spill.yaml");
+    let s = example("low-battery.yaml");
     let set = first_candidates(&s);
     let record = r.decide(&first_stage(&s, &set)).await.unwrap();
     assert_eq!(record.fallback, Some(Fallback::Stop));
