@@ -30,8 +30,10 @@ pub struct DecideArgs {
     /// likelihood; the default where built with it, else `shortest`), `local-objects` (the embedded
     /// model, yes/no questions about each thing next to a goal, with a calibrated confidence),
     /// `local-relevance` (the embedded model: which thing the mission speaks of, and whether it says
-    /// to keep away), `local-keepout` (the same, giving what the mission says to keep away from a
-    /// keepout of its own), `local-grammar` (the embedded model writes the decision under a grammar),
+    /// to keep away), `local-relevance-likelihood` (the same, a goal's label judged by how likely it
+    /// makes the mission), `local-keepout` (the relevance reasoner giving what the mission says to
+    /// keep away from a keepout of its own), `local-grammar` (the embedded model writes the decision
+    /// under a grammar),
     /// `local-likelihood` (it scores every admissible answer), `shortest`, `safest`, `random` (no
     /// model), `openai` (any OpenAI-compatible server), `yesno`, `objects`, `relevance` and `keepout`
     /// (the same server, `local`'s, `local-objects`', `local-relevance`'s and `local-keepout`'s

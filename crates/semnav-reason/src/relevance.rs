@@ -31,7 +31,7 @@
 //! [`RelevanceWording::keeps_away_above`]). The decision is the best goal's tightest candidate,
 //! widened when the buffer question ([`crate::yesno`]'s) says the mission asks for distance; its
 //! confidence is the margin to the runner-up through a logistic fitted on development scenarios
-//! ([`CALIBRATION`]).
+//! ([`CALIBRATION`], with likelihood [`LIKELIHOOD_CALIBRATION`]).
 //!
 //! With per-object keepout ([`RelevanceReasoner::with_keepouts`]) it also asks, of every obstacle
 //! with words (a label, or a name the context gives it), anywhere in the arena, whether the mission
@@ -63,6 +63,14 @@ use crate::yesno::{ask_in_batches, buffer_question, buffered, wider, FirstTokenS
 pub const CALIBRATION: MarginCalibration = MarginCalibration {
     intercept: 0.192,
     slope: 3.488,
+};
+
+/// The margin's calibration when the goals' labels are measured by likelihood, fitted on the concept
+/// benchmark's development half (`object-lab`, `docs/reasoning.md`): nearly flat, since the wrong
+/// choices there came from the mission's kind more than from a close margin.
+pub const LIKELIHOOD_CALIBRATION: MarginCalibration = MarginCalibration {
+    intercept: 1.845,
+    slope: 0.249,
 };
 
 /// What a nat of the mission's log-likelihood after a goal's label counts for against a nat of a
@@ -161,6 +169,7 @@ impl RelevanceReasoner {
     /// after the label's sentence (see the module's docs).
     pub fn with_likelihood(mut self, scorer: Box<dyn AnswerScorer>) -> Self {
         self.likelihood = Some(scorer);
+        self.calibration = LIKELIHOOD_CALIBRATION;
         self
     }
 

@@ -20,7 +20,9 @@ use common::{
 use semnav_reason::likelihood::{AnswerScorer, Scores};
 use semnav_reason::prompt::Prompt;
 use semnav_reason::reasoner::{BackendError, Fallback, Reasoner};
-use semnav_reason::relevance::{RelevanceReasoner, RelevanceWording, LIKELIHOOD_WEIGHT};
+use semnav_reason::relevance::{
+    RelevanceReasoner, RelevanceWording, LIKELIHOOD_CALIBRATION, LIKELIHOOD_WEIGHT,
+};
 
 fn reasoner(rule: fn(&str) -> Option<f64>) -> (RelevanceReasoner, Arc<Mutex<Vec<String>>>) {
     let (scorer, seen) = Scripted::new(rule);
@@ -266,6 +268,8 @@ async fn with_likelihood_a_goal_labels_relevance_is_how_much_likelier_it_makes_t
     let relevance = 3.0 * LIKELIHOOD_WEIGHT;
     let confidence = record.confidence.unwrap();
     assert!((confidence.margin_nat - relevance).abs() < 1e-9, "{record:?}");
+    let calibrated = LIKELIHOOD_CALIBRATION.probability(relevance);
+    assert!((confidence.probability - calibrated).abs() < 1e-9, "{record:?}");
     assert!(record.attempts.iter().any(|a| a.raw_answer.as_deref()
         == Some("goal B's label [B]: spoken of: log-likelihood of the mission -7.000")));
     let reason = record.decision.unwrap().reason.unwrap();
