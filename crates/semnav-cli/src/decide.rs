@@ -26,18 +26,17 @@ use crate::{BadInput, EXIT_FALLBACK};
 pub struct DecideArgs {
     /// The scenario file.
     scenario: PathBuf,
-    /// Who decides: `local` (the embedded model, yes/no questions about each goal scored by
-    /// likelihood; the default where built with it, else `shortest`), `local-objects` (the embedded
-    /// model, yes/no questions about each thing next to a goal, with a calibrated confidence),
-    /// `local-relevance` (the embedded model: which thing the mission speaks of, and whether it says
-    /// to keep away), `local-relevance-likelihood` (the same, a goal's label judged by how likely it
-    /// makes the mission), `local-keepout` (the relevance reasoner giving what the mission says to
-    /// keep away from a keepout of its own), `local-grammar` (the embedded model writes the decision
-    /// under a grammar),
-    /// `local-likelihood` (it scores every admissible answer), `shortest`, `safest`, `random` (no
-    /// model), `openai` (any OpenAI-compatible server), `yesno`, `objects`, `relevance` and `keepout`
-    /// (the same server, `local`'s, `local-objects`', `local-relevance`'s and `local-keepout`'s
-    /// questions) or `replay` (answers from a decision log, see --replay).
+    /// Who decides: `local` (the embedded model: which thing next to a goal the mission speaks of,
+    /// a goal's label judged by how likely it makes the mission, and whether the mission says to go
+    /// to it or keep away; the default where built with it, else `shortest`), `local-goals` (the
+    /// embedded model, yes/no questions about each goal scored by likelihood), `local-objects` (yes/no
+    /// questions about each thing next to a goal), `local-relevance` (`local` with yes/no questions on
+    /// the goals' labels too), `local-keepout` (`local-relevance` giving what the mission says to keep
+    /// away from a keepout of its own), `local-grammar` (the embedded model writes the decision under
+    /// a grammar), `local-likelihood` (it scores every admissible answer), `shortest`, `safest`,
+    /// `random` (no model), `openai` (any OpenAI-compatible server), `yesno`, `objects`, `relevance`
+    /// and `keepout` (the same server, `local-goals`', `local-objects`', `local-relevance`'s and
+    /// `local-keepout`'s questions) or `replay` (answers from a decision log, see --replay).
     #[arg(long, default_value = DEFAULT_REASONER)]
     reasoner: String,
     /// The stage to decide, from 1.

@@ -1,5 +1,6 @@
-//! One decision of the embedded default model (the `local` reasoner: three yes/no questions per goal and
-//! one on the buffer, decoded together) on the paper-size examples, and what reusing the cached prompt
+//! One decision of the embedded default model with the default reasoner (`local`: yes/no questions on
+//! the things next to the goals, the mission and the buffer, decoded together, then the mission's
+//! likelihood after each goal's label) on the paper-size examples, and what reusing the cached prompt
 //! prefix saves.
 //!
 //! Run with `cargo bench -p semnav-local --features local --bench decision` (the model file must be in
@@ -9,9 +10,9 @@
 //! - `toxic-spill/stage-1-running`: the same decision right after another example's (`low-battery`), as
 //!   in a process that has decided before: only the system message, common to every question, is
 //!   cached.
-//! - `toxic-spill/stage-1-running/relevance`: the same with the relevance reasoner (`local-relevance`:
-//!   one question per thing next to a goal, two on the mission, one on the buffer), for the ratio to
-//!   the per-goal reasoner in the same run.
+//! - `toxic-spill/stage-1-running/goals` and `.../relevance`: the same with the per-goal reasoner
+//!   (`local-goals`: three yes/no questions per goal and one on the buffer) and with the relevance
+//!   reasoner asking yes/no of the goals' labels too (`local-relevance`), for the ratios in one run.
 //! - `two-stage/stage-2-warm`: the second stage's decision right after the first stage's (as in a
 //!   mission: the shared prefix is cached) against `two-stage/stage-2-cold`: the same decision after an
 //!   unrelated prompt. Their ratio is what prefix reuse saves.
@@ -75,7 +76,9 @@ fn bench(c: &mut Criterion) {
     };
     let threads = std::thread::available_parallelism().map_or(1, usize::from);
     let model = LocalModel::load(&file, threads).unwrap();
-    let reasoner = YesNoReasoner::new("local", Box::new(model.clone()), AskPolicy::default());
+    let reasoner = RelevanceReasoner::new("local", Box::new(model.clone()), AskPolicy::default())
+        .with_likelihood(Box::new(model.clone()));
+    let per_goal = YesNoReasoner::new("local-goals", Box::new(model.clone()), AskPolicy::default());
     let relevance = RelevanceReasoner::new("local-relevance", Box::new(model.clone()), AskPolicy::default());
     let runtime = tokio::runtime::Builder::new_current_thread()
         .enable_all()
@@ -102,24 +105,22 @@ fn bench(c: &mut Criterion) {
     });
     let battery = example("low-battery");
     let battery_sets = stages(&battery);
-    group.bench_function("toxic-spill/stage-1-running", |b| {
-        b.iter_custom(|iters| {
-            timed_after(
-                iters,
-                |_| decide(&request(&battery, &battery_sets, 0)),
-                || decide(&request(&toxic, &toxic_sets, 0)),
-            )
+    let running: [(&str, &dyn Reasoner); 3] = [
+        ("toxic-spill/stage-1-running", &reasoner),
+        ("toxic-spill/stage-1-running/goals", &per_goal),
+        ("toxic-spill/stage-1-running/relevance", &relevance),
+    ];
+    for (name, by) in running {
+        group.bench_function(name, |b| {
+            b.iter_custom(|iters| {
+                timed_after(
+                    iters,
+                    |_| decide_by(by, &request(&battery, &battery_sets, 0)),
+                    || decide_by(by, &request(&toxic, &toxic_sets, 0)),
+                )
+            });
         });
-    });
-    group.bench_function("toxic-spill/stage-1-running/relevance", |b| {
-        b.iter_custom(|iters| {
-            timed_after(
-                iters,
-                |_| decide_by(&relevance, &request(&battery, &battery_sets, 0)),
-                || decide_by(&relevance, &request(&toxic, &toxic_sets, 0)),
-            )
-        });
-    });
+    }
     let two = example("two-stage");
     let two_sets = stages(&two);
     group.bench_function("two-stage/stage-2-warm", |b| {

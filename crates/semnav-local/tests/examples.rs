@@ -1,8 +1,7 @@
-//! The default model on the example scenarios: with the `local` reasoner (yes/no likelihoods) it should
-//! make the expected choice in every stage of every example, goal and buffer (not met yet, see the
-//! test); under the decision grammar
-//! (`local-grammar`) every answer it writes is valid on the first try. Skips, naming the command that
-//! fetches the model, when the file is missing.
+//! The default model on the example scenarios: with the default reasoner (`local`) and the per-goal
+//! questions (`local-goals`) it makes the expected choice in every stage of every example, goal and
+//! buffer; under the decision grammar (`local-grammar`) every answer it writes is valid on the first
+//! try. Skips, naming the command that fetches the model, when the file is missing.
 #![cfg(feature = "local")]
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
@@ -17,6 +16,7 @@ use semnav_core::scene::Scenario;
 use semnav_local::LocalModel;
 use semnav_reason::prompt::PromptTemplates;
 use semnav_reason::reasoner::{AskPolicy, DecisionRecord, Fallback, ModelReasoner, Reasoner};
+use semnav_reason::relevance::RelevanceReasoner;
 use semnav_reason::yesno::YesNoReasoner;
 
 fn examples() -> Vec<Scenario> {
@@ -53,22 +53,14 @@ fn policy() -> AskPolicy {
     }
 }
 
-/// Every stage of every example, with the default model. The margins are thin (measured with three
-/// questions per goal and the buffer question decoded together: between the goals' scores 0.58 nat at
-/// the closest, low-battery; the buffer question's yes log-odds only 0.022 from 0 on warehouse, 0.038 on
-/// course-1, 0.047 on course-2 and 0.073 on two-stage's first stage), so each stage's answers are
-/// printed (`--nocapture`). Decoding is greedy on a fixed thread count: the same build gives the same
-/// logits; llama.cpp is built for the building CPU (`.cargo/llama-host.cmake`), so another CPU may sum
-/// in another order.
-#[tokio::test]
-async fn the_default_model_makes_the_expected_choice_in_every_stage_of_every_example() {
-    let _cores = common::model_cores().await;
-    let Some(file) = common::model_file() else { return };
-    let model = LocalModel::load(&file, 2).unwrap();
-    let reasoner = YesNoReasoner::new("local", Box::new(model), policy());
+/// Every stage of every example decided by `reasoner`: the stages whose goal or buffer is not the
+/// expected one. Each stage's answers are printed (`--nocapture`): the margins are thin. Decoding is
+/// greedy on a fixed thread count: the same build gives the same logits; llama.cpp is built for the
+/// building CPU (`.cargo/llama-host.cmake`), so another CPU may sum in another order.
+async fn wrong_stages(reasoner: &dyn Reasoner) -> Vec<String> {
     let mut wrong = Vec::new();
     for s in examples() {
-        for (k, (set, record)) in decide_all(&reasoner, &s).await.into_iter().enumerate() {
+        for (k, (set, record)) in decide_all(reasoner, &s).await.into_iter().enumerate() {
             let expect = s.mission[k].expect.as_ref().unwrap();
             let d = record
                 .decision
@@ -81,7 +73,8 @@ async fn the_default_model_makes_the_expected_choice_in_every_stage_of_every_exa
                 .filter_map(|a| a.raw_answer.clone())
                 .collect();
             eprintln!(
-                "{} stage {}: goal {} buffer {}; {}",
+                "{} {} stage {}: goal {} buffer {}; {}",
+                reasoner.name(),
                 s.name,
                 k + 1,
                 chosen.goal_id,
@@ -91,17 +84,12 @@ async fn the_default_model_makes_the_expected_choice_in_every_stage_of_every_exa
             let buffer_ok = expect.buffer_cells.is_none_or(|b| b == d.buffer_cells);
             if chosen.goal_id != expect.goal || !buffer_ok {
                 wrong.push(format!(
-                    "{} stage {}: chose goal {} buffer {}, expected {:?}; {:?}",
+                    "{} stage {}: chose goal {} buffer {}, expected {:?}; {answers:?}",
                     s.name,
                     k + 1,
                     chosen.goal_id,
                     d.buffer_cells,
                     expect,
-                    record
-                        .attempts
-                        .iter()
-                        .map(|a| a.raw_answer.clone())
-                        .collect::<Vec<_>>()
                 ));
             }
             if !record.attempts.is_empty() {
@@ -109,6 +97,32 @@ async fn the_default_model_makes_the_expected_choice_in_every_stage_of_every_exa
             }
         }
     }
+    wrong
+}
+
+/// The default reasoner (`local`: the relevance reasoner, the goals' labels by likelihood).
+#[tokio::test]
+async fn the_default_reasoner_makes_the_expected_choice_in_every_stage_of_every_example() {
+    let _cores = common::model_cores().await;
+    let Some(file) = common::model_file() else { return };
+    let model = LocalModel::load(&file, 2).unwrap();
+    let reasoner =
+        RelevanceReasoner::new("local", Box::new(model.clone()), policy()).with_likelihood(Box::new(model));
+    let wrong = wrong_stages(&reasoner).await;
+    assert!(wrong.is_empty(), "{wrong:#?}");
+}
+
+/// The per-goal questions (`local-goals`). Their margins were measured with three questions per goal
+/// and the buffer question decoded together: between the goals' scores 0.58 nat at the closest,
+/// low-battery; the buffer question's yes log-odds only 0.022 from 0 on warehouse, 0.038 on
+/// course-1, 0.047 on course-2 and 0.073 on two-stage's first stage.
+#[tokio::test]
+async fn the_per_goal_reasoner_makes_the_expected_choice_in_every_stage_of_every_example() {
+    let _cores = common::model_cores().await;
+    let Some(file) = common::model_file() else { return };
+    let model = LocalModel::load(&file, 2).unwrap();
+    let reasoner = YesNoReasoner::new("local-goals", Box::new(model), policy());
+    let wrong = wrong_stages(&reasoner).await;
     assert!(wrong.is_empty(), "{wrong:#?}");
 }
 

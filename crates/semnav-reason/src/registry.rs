@@ -67,14 +67,10 @@ pub const MODEL_REASONERS: &[Entry] = &[
     entry("objects", Method::Objects, Source::Server),
     entry("relevance", Method::Relevance, Source::Server),
     entry("keepout", Method::Keepout, Source::Server),
-    entry("local", Method::YesNo, Source::Embedded),
+    entry("local", Method::RelevanceLikelihood, Source::Embedded),
+    entry("local-goals", Method::YesNo, Source::Embedded),
     entry("local-objects", Method::Objects, Source::Embedded),
     entry("local-relevance", Method::Relevance, Source::Embedded),
-    entry(
-        "local-relevance-likelihood",
-        Method::RelevanceLikelihood,
-        Source::Embedded,
-    ),
     entry("local-keepout", Method::Keepout, Source::Embedded),
     entry("local-grammar", Method::Prompted, Source::Embedded),
     entry("local-likelihood", Method::Likelihood, Source::Embedded),
@@ -187,7 +183,11 @@ mod tests {
         );
         assert_eq!(
             lookup("local", 0).unwrap(),
-            Named::Model(entry("local", Method::YesNo, Source::Embedded))
+            Named::Model(entry("local", Method::RelevanceLikelihood, Source::Embedded))
+        );
+        assert_eq!(
+            lookup("local-goals", 0).unwrap(),
+            Named::Model(entry("local-goals", Method::YesNo, Source::Embedded))
         );
     }
 }
