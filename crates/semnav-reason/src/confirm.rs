@@ -1,6 +1,6 @@
 //! Stop and ask instead of acting on a coin flip: a reasoner whose decision is less likely to be right
-//! than a threshold (by its record's [`Confidence`]) hands the choice of goal to an operator, and
-//! without one, or when the operator does not answer, applies the fallback. The record says what was
+//! than a threshold (by its record's [`Confidence`](crate::reasoner::Confidence)) hands the choice of
+//! goal to an operator, and without one, or when the operator does not answer, applies the fallback. The record says what was
 //! asked, the answer, and the fallback; so the run log and the ROS graph's `/decision` carry it.
 //!
 //! A decision without a confidence (a baseline, a single goal) is never gated.
