@@ -13,6 +13,9 @@
 //! - `toxic-spill/stage-1-running/goals` and `.../relevance`: the same with the per-goal reasoner
 //!   (`local-goals`: three yes/no questions per goal and one on the buffer) and with the relevance
 //!   reasoner asking yes/no of the goals' labels too (`local-relevance`), for the ratios in one run.
+//!   Toxic-spill's goals have no labels, so `local` asks no likelihood there.
+//! - `low-battery/stage-1-running` and `.../relevance`: the low-battery decision after toxic-spill's,
+//!   whose labelled goal (the charging dock) `local` measures by likelihood.
 //! - `two-stage/stage-2-warm`: the second stage's decision right after the first stage's (as in a
 //!   mission: the shared prefix is cached) against `two-stage/stage-2-cold`: the same decision after an
 //!   unrelated prompt. Their ratio is what prefix reuse saves.
@@ -105,18 +108,23 @@ fn bench(c: &mut Criterion) {
     });
     let battery = example("low-battery");
     let battery_sets = stages(&battery);
-    let running: [(&str, &dyn Reasoner); 3] = [
-        ("toxic-spill/stage-1-running", &reasoner),
-        ("toxic-spill/stage-1-running/goals", &per_goal),
-        ("toxic-spill/stage-1-running/relevance", &relevance),
+    // Each decision (the first scene) right after another example's (the second): low-battery's goal
+    // has a label, which `local` measures by likelihood; toxic-spill's have none.
+    let (tox, bat) = ((&toxic, &toxic_sets), (&battery, &battery_sets));
+    let running: [(&str, &dyn Reasoner, _, _); 5] = [
+        ("toxic-spill/stage-1-running", &reasoner, tox, bat),
+        ("toxic-spill/stage-1-running/goals", &per_goal, tox, bat),
+        ("toxic-spill/stage-1-running/relevance", &relevance, tox, bat),
+        ("low-battery/stage-1-running", &reasoner, bat, tox),
+        ("low-battery/stage-1-running/relevance", &relevance, bat, tox),
     ];
-    for (name, by) in running {
+    for (name, by, (scene, sets), (before, before_sets)) in running {
         group.bench_function(name, |b| {
             b.iter_custom(|iters| {
                 timed_after(
                     iters,
-                    |_| decide_by(by, &request(&battery, &battery_sets, 0)),
-                    || decide_by(by, &request(&toxic, &toxic_sets, 0)),
+                    |_| decide_by(by, &request(before, before_sets, 0)),
+                    || decide_by(by, &request(scene, sets, 0)),
                 )
             });
         });
