@@ -100,16 +100,26 @@ async fn wrong_stages(reasoner: &dyn Reasoner) -> Vec<String> {
     wrong
 }
 
+/// With the default model loaded (or skipped without it), the reasoner `make` builds on it gets every
+/// stage of every example right.
+async fn every_stage_as_expected(make: impl FnOnce(LocalModel) -> Box<dyn Reasoner>) {
+    let _cores = common::model_cores().await;
+    let Some(file) = common::model_file() else { return };
+    let reasoner = make(LocalModel::load(&file, 2).unwrap());
+    let wrong = wrong_stages(reasoner.as_ref()).await;
+    assert!(wrong.is_empty(), "{wrong:#?}");
+}
+
 /// The default reasoner (`local`: the relevance reasoner, the goals' labels by likelihood).
 #[tokio::test]
 async fn the_default_reasoner_makes_the_expected_choice_in_every_stage_of_every_example() {
-    let _cores = common::model_cores().await;
-    let Some(file) = common::model_file() else { return };
-    let model = LocalModel::load(&file, 2).unwrap();
-    let reasoner =
-        RelevanceReasoner::new("local", Box::new(model.clone()), policy()).with_likelihood(Box::new(model));
-    let wrong = wrong_stages(&reasoner).await;
-    assert!(wrong.is_empty(), "{wrong:#?}");
+    every_stage_as_expected(|model| {
+        Box::new(
+            RelevanceReasoner::new("local", Box::new(model.clone()), policy())
+                .with_likelihood(Box::new(model)),
+        )
+    })
+    .await;
 }
 
 /// The per-goal questions (`local-goals`). Their margins were measured with three questions per goal
@@ -118,12 +128,8 @@ async fn the_default_reasoner_makes_the_expected_choice_in_every_stage_of_every_
 /// course-1, 0.047 on course-2 and 0.073 on two-stage's first stage.
 #[tokio::test]
 async fn the_per_goal_reasoner_makes_the_expected_choice_in_every_stage_of_every_example() {
-    let _cores = common::model_cores().await;
-    let Some(file) = common::model_file() else { return };
-    let model = LocalModel::load(&file, 2).unwrap();
-    let reasoner = YesNoReasoner::new("local-goals", Box::new(model), policy());
-    let wrong = wrong_stages(&reasoner).await;
-    assert!(wrong.is_empty(), "{wrong:#?}");
+    every_stage_as_expected(|model| Box::new(YesNoReasoner::new("local-goals", Box::new(model), policy())))
+        .await;
 }
 
 #[tokio::test]
