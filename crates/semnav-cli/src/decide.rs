@@ -27,11 +27,11 @@ pub struct DecideArgs {
     /// The scenario file.
     scenario: PathBuf,
     /// Who decides: `local` (the embedded model: which thing next to a goal the mission speaks of,
-    /// a goal's label judged by how likely it makes the mission, and whether the mission says to go
-    /// to it or keep away; the default where built with it, else `shortest`), `local-goals` (the
-    /// embedded model, yes/no questions about each goal scored by likelihood), `local-objects` (yes/no
-    /// questions about each thing next to a goal), `local-relevance` (`local` with yes/no questions on
-    /// the goals' labels too), `local-keepout` (`local-relevance` giving what the mission says to keep
+    /// a thing with a name judged by how likely it makes the mission, and whether the mission says
+    /// to go to it or keep away; the default where built with it, else `shortest`), `local-goals`
+    /// (the embedded model, yes/no questions about each goal scored by likelihood), `local-objects`
+    /// (yes/no questions about each thing next to a goal), `local-relevance` (`local` with yes/no
+    /// questions only), `local-keepout` (`local-relevance` giving what the mission says to keep
     /// away from a keepout of its own), `local-grammar` (the embedded model writes the decision under
     /// a grammar), `local-likelihood` (it scores every admissible answer), `shortest`, `safest`,
     /// `random` (no model), `openai` (any OpenAI-compatible server), `yesno`, `objects`, `relevance`

@@ -35,7 +35,7 @@ pub enum Method {
     Objects,
     /// Which thing the mission speaks of, and whether to go to it or away ([`RelevanceReasoner`]).
     Relevance,
-    /// The same, the goals' labels measured by the mission's likelihood after them
+    /// The same, the things with words measured by the mission's likelihood after them
     /// ([`RelevanceReasoner::with_likelihood`]).
     RelevanceLikelihood,
     /// The relevance reasoner giving the obstacles the mission says to keep away from a keepout of

@@ -16,12 +16,19 @@
 //!   something? The first's yes log-odds less the second's is the mission's keep-away score (either
 //!   alone leans to yes on a mission that leaves the small model unsure, the two together less).
 //!
-//! With [`RelevanceReasoner::with_likelihood`], a goal label's relevance is measured instead by how
-//! likely the model finds the mission as written for it (a channel score): the mission's
-//! log-likelihood after "The robot's goal is the gym. Write its mission in one sentence." less the
-//! same after a blank goal's sentence, weighted by [`LIKELIHOOD_WEIGHT`]. The obstacles, the mission
-//! and the buffer stay yes/no questions (an obstacle the mission does not speak of makes it less
-//! likely than a blank one does, so likelihood would rank a crowded goal by its crowd).
+//! With [`RelevanceReasoner::with_likelihood`], when the mission sends the robot somewhere, the
+//! relevance of each thing with words of its own (a goal's label, an obstacle's label or the name
+//! the context gives it) is measured instead by how likely the model finds the mission as written
+//! for it (a channel score): the mission's log-likelihood after "The robot's goal is the gym. Write
+//! its mission in one sentence." ("Next to the robot's goal there is a plunger. ...") less the same
+//! after the blank thing's sentence, weighted by [`LIKELIHOOD_WEIGHT`]. A yes/no question measures
+//! how much a thing's words resemble the mission's, so a hazard the mission names beside the
+//! resource it wants reads as wanted too; a likelihood only asks the model to predict. The
+//! obstacles without words (and their groups), the mission and the buffer stay yes/no questions (an
+//! obstacle the mission does not speak of makes it less likely than a blank one does, so likelihood
+//! would rank a crowded goal by its crowd), and so does everything when the mission says to keep
+//! away (a place the mission does not speak of makes a keep-away mission less likely too, by more
+//! than the obstacle it speaks of counts).
 //!
 //! A thing the context names by its outline or place ("The round obstacle is a hornet nest.") is
 //! first given that name, read without a model ([`crate::grounding`]), and asked about by it.
@@ -65,17 +72,16 @@ pub const CALIBRATION: MarginCalibration = MarginCalibration {
     slope: 3.488,
 };
 
-/// The margin's calibration when the goals' labels are measured by likelihood, fitted on the concept
-/// benchmark's development half (`object-lab`, `docs/reasoning.md`): nearly flat, since the wrong
-/// choices there came from the mission's kind more than from a close margin.
+/// The margin's calibration with likelihood ([`RelevanceReasoner::with_likelihood`]), fitted on 132
+/// decisions of the concept benchmark's development half (`object-lab`, `docs/reasoning.md`).
 pub const LIKELIHOOD_CALIBRATION: MarginCalibration = MarginCalibration {
-    intercept: 1.845,
-    slope: 0.249,
+    intercept: 1.373,
+    slope: 0.715,
 };
 
-/// What a nat of the mission's log-likelihood after a goal's label counts for against a nat of a
-/// yes/no question's log-odds, when goal labels are measured by likelihood: chosen on the concept
-/// benchmark's development half (`object-lab`, `docs/reasoning.md`).
+/// What a nat of the mission's log-likelihood after a thing's sentence counts for against a nat of
+/// a yes/no question's log-odds, when things with words are measured by likelihood: chosen on the
+/// concept benchmark's development half (`object-lab`, `docs/reasoning.md`).
 pub const LIKELIHOOD_WEIGHT: f64 = 0.3;
 
 /// The relevance (yes log-odds over the blank obstacle's) above which an obstacle the mission says to
@@ -115,6 +121,10 @@ pub struct RelevanceWording {
     /// With `grounds_context`, ask with the context restated as if those things were labelled
     /// ([`Grounding::restated`]).
     pub restates_context: bool,
+    /// With likelihood ([`RelevanceReasoner::with_likelihood`]), measure the obstacles with words
+    /// of their own (a label, or a name the context gives them) by it too, not only the goals'
+    /// labels (no effect without likelihood).
+    pub likelihood_of_worded: bool,
 }
 
 impl RelevanceWording {
@@ -134,6 +144,14 @@ impl RelevanceWording {
         keepout_away_above: -0.1,
         grounds_context: true,
         restates_context: false,
+        likelihood_of_worded: false,
+    };
+
+    /// The wording `local` asks with ([`RelevanceReasoner::with_likelihood`]): the default's, the
+    /// obstacles with words measured by likelihood too.
+    pub const LIKELIHOOD: RelevanceWording = RelevanceWording {
+        likelihood_of_worded: true,
+        ..RelevanceWording::DEFAULT
     };
 }
 
@@ -165,11 +183,13 @@ impl RelevanceReasoner {
         }
     }
 
-    /// The same, measuring each goal label's relevance by the likelihood `scorer` gives the mission
-    /// after the label's sentence (see the module's docs).
+    /// The same, measuring the relevance of things with words by the likelihood `scorer` gives the
+    /// mission after their sentences (see the module's docs), in [`RelevanceWording::LIKELIHOOD`]
+    /// and with [`LIKELIHOOD_CALIBRATION`].
     pub fn with_likelihood(mut self, scorer: Box<dyn AnswerScorer>) -> Self {
         self.likelihood = Some(scorer);
         self.calibration = LIKELIHOOD_CALIBRATION;
+        self.wording = RelevanceWording::LIKELIHOOD;
         self
     }
 
@@ -236,13 +256,15 @@ struct Worded {
 /// The system message of the prompts after which the mission's likelihood is measured.
 const LIKELIHOOD_SYSTEM: &str = "You write the missions of a small four-legged robot.";
 
-/// The prompt after which the mission's likelihood says how much it is about the goal label
-/// `subject`: its sentence told of the robot's goal ("The robot's goal is the gym."), then "Write its
-/// mission in one sentence."
+/// The prompt after which the mission's likelihood says how much it is about `subject`: its
+/// sentence told of the robot's goal ("The robot's goal is the gym.", "Next to the robot's goal
+/// there is a plunger."), then "Write its mission in one sentence." What the robot knows is not in
+/// it: the same context after the blank thing's sentence makes the mission as likely.
 fn likelihood_prompt(subject: &Subject) -> Prompt {
     let told = subject
         .sentence
-        .replacen("One of the goals is", "The robot's goal is", 1);
+        .replacen("One of the goals is", "The robot's goal is", 1)
+        .replacen("Next to one of the goals", "Next to the robot's goal", 1);
     Prompt {
         system: LIKELIHOOD_SYSTEM.into(),
         user: format!("{told} Write its mission in one sentence."),
@@ -276,6 +298,21 @@ async fn likelihoods(
         out.push(*scores.log_likelihoods.first()?);
     }
     Some(out)
+}
+
+/// Which of `subjects` the likelihood measures (when the mission does not say to keep away): the
+/// goals' labels and their blank, and with `worded`, the obstacles with words of their own and,
+/// when there is one, their blank.
+fn by_likelihood(subjects: &[Subject], worded: bool) -> Vec<bool> {
+    let worded_obstacle = |s: &Subject| worded && s.kind == SubjectKind::Obstacle && s.labelled;
+    let any_worded = subjects.iter().any(|s| !s.goals.is_empty() && worded_obstacle(s));
+    subjects
+        .iter()
+        .map(|s| {
+            let blank_obstacle = s.goals.is_empty() && s.kind == SubjectKind::Obstacle;
+            s.kind == SubjectKind::Goal || worded_obstacle(s) || (worded && any_worded && blank_obstacle)
+        })
+        .collect()
 }
 
 /// The obstacles of `scene` with words of their own.
@@ -349,29 +386,49 @@ struct Judgement {
     away_above: f64,
 }
 
+/// The answer to question `q` among `asked` (`odds[k]` for `asked[k]`).
+fn answer(asked: &[Question], odds: &[f64], q: Question) -> Option<f64> {
+    asked.iter().position(|a| *a == q).map(|k| odds[k])
+}
+
+/// The mission's keep-away score: the keep-away question's yes log-odds less the sends-to one's.
+fn away_score(asked: &[Question], odds: &[f64]) -> f64 {
+    answer(asked, odds, Question::KeepsAway).unwrap_or(0.0)
+        - answer(asked, odds, Question::SendsTo).unwrap_or(0.0)
+}
+
 impl Judgement {
     /// From each question's yes log-odds or log-likelihood (`odds[k]` for `asked[k]`); the mission
-    /// says to keep away when its log-odds are above `away_above`.
+    /// says to keep away when its log-odds are above `away_above`. A subject whose likelihood was
+    /// measured counts by it, not by its yes/no answer.
     fn of(subjects: &[Subject], asked: &[Question], odds: &[f64], goals: usize, away_above: f64) -> Self {
-        let answer = |q: Question| asked.iter().position(|a| *a == q).map(|k| odds[k]);
+        let answer = |q: Question| answer(asked, odds, q);
+        let by_likelihood = |k| asked.contains(&Question::Likelier(k));
         // The calibration of each kind of subject: the blank subject's answer, asked the same way.
-        let blank = |kind| {
+        let blank = |kind, likelihood: bool| {
             subjects
                 .iter()
                 .position(|s| s.goals.is_empty() && s.kind == kind)
-                .and_then(|k| answer(Question::SpeaksOf(k)).or_else(|| answer(Question::Likelier(k))))
+                .and_then(|k| {
+                    answer(if likelihood {
+                        Question::Likelier(k)
+                    } else {
+                        Question::SpeaksOf(k)
+                    })
+                })
                 .unwrap_or(0.0)
         };
         let mut j = Judgement {
             relevance: vec![0.0; goals],
             why: vec![Vec::new(); goals],
-            away_score: answer(Question::KeepsAway).unwrap_or(0.0) - answer(Question::SendsTo).unwrap_or(0.0),
+            away_score: away_score(asked, odds),
             away_above,
         };
         for (q, o) in asked.iter().zip(odds) {
-            let (k, weight) = match *q {
-                Question::SpeaksOf(k) => (k, 1.0),
-                Question::Likelier(k) => (k, LIKELIHOOD_WEIGHT),
+            let (k, weight, likelihood) = match *q {
+                Question::SpeaksOf(k) if by_likelihood(k) => continue,
+                Question::SpeaksOf(k) => (k, 1.0, false),
+                Question::Likelier(k) => (k, LIKELIHOOD_WEIGHT, true),
                 Question::KeepsAway
                 | Question::SendsTo
                 | Question::Buffer
@@ -379,7 +436,7 @@ impl Judgement {
                 | Question::WordedBlank => continue,
             };
             let s = &subjects[k];
-            let relevance = weight * (o - blank(s.kind));
+            let relevance = weight * (o - blank(s.kind, likelihood));
             for &g in &s.goals {
                 j.relevance[g] += relevance;
                 j.why[g].push(format!("{} {relevance:+.2}", s.name));
@@ -432,16 +489,20 @@ impl Reasoner for RelevanceReasoner {
         };
         let all = with_blanks(&things);
         // Whether the mission speaks of each thing: yes/no questions asked together, and with
-        // likelihood, the goals' labels measured after them.
+        // likelihood, when the mission does not say to keep away, the goals' labels (and with
+        // `likelihood_of_worded`, the obstacles with words) measured after them.
         let (mut labels, mut prompts, mut asked) = (Vec::new(), Vec::new(), Vec::new());
         let mut likelier = (Vec::new(), Vec::new(), Vec::new());
+        let measured = match self.likelihood {
+            Some(_) => by_likelihood(&all, self.wording.likelihood_of_worded),
+            None => vec![false; all.len()],
+        };
         for (k, s) in all.iter().enumerate() {
             let label = format!("{} [{}]: spoken of", s.name, goal_ids(&goals, &s.goals));
-            if self.likelihood.is_some() && s.kind == SubjectKind::Goal {
-                likelier.0.push(label);
+            if measured[k] {
+                likelier.0.push(label.clone());
                 likelier.1.push(likelihood_prompt(s));
                 likelier.2.push(Question::Likelier(k));
-                continue;
             }
             let ending = match (s.kind, s.labelled) {
                 (SubjectKind::Obstacle, false) => self.wording.speaks_of_obstacle,
@@ -504,7 +565,10 @@ impl Reasoner for RelevanceReasoner {
             &mut model,
         )
         .await;
-        if let (Some(scorer), Some(odds)) = (&self.likelihood, answers.as_mut()) {
+        let sends = answers
+            .as_ref()
+            .is_some_and(|odds| away_score(&asked, odds) <= self.wording.keeps_away_above);
+        if let (Some(scorer), Some(odds), true) = (&self.likelihood, answers.as_mut(), sends) {
             let (likelier_labels, likelier_prompts, likelier_asked) = likelier;
             let measured = likelihoods(
                 scorer.as_ref(),
@@ -525,10 +589,7 @@ impl Reasoner for RelevanceReasoner {
             }
         }
         let decided = answers.as_ref().and_then(|answers| {
-            let buffer_odds = asked
-                .iter()
-                .position(|q| *q == Question::Buffer)
-                .map(|k| answers[k]);
+            let buffer_odds = answer(&asked, answers, Question::Buffer);
             let judgement = Judgement::of(&all, &asked, answers, goals.len(), self.wording.keeps_away_above);
             let (best, margin, mut why) = choose(&goals, &judgement);
             if let Some(named) = grounding.summary() {

@@ -4,8 +4,9 @@
 //! to keep away; a failing scorer falls back and the record says so. An obstacle known only by its
 //! outline is asked about by the name the context gives it. With per-object keepout, what the mission
 //! says to keep away from gets the widest buffer as a keepout of its own, and nothing else does.
-//! With the goals' labels measured by likelihood, a label's relevance is how much likelier it makes
-//! the mission.
+//! With likelihood, a goal's label's or a labelled obstacle's relevance is how much likelier it
+//! makes the mission, when the mission sends the robot somewhere (when it says to keep away, the
+//! yes/no answers judge).
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
 use std::sync::{Arc, Mutex};
@@ -206,17 +207,24 @@ impl AnswerScorer for ScriptedLikelihood {
     }
 }
 
-/// The relevance reasoner measuring the goals' labels by likelihood: the mission is 3 nats likelier
-/// written for a goal that is a charging dock than for a plain place; the yes/no answers lean to yes
-/// a little on everything (0.6) and say the mission does not keep away.
+/// The relevance reasoner measuring the goals' labels by likelihood as `rule` says; the yes/no
+/// answers lean to yes a little on everything (0.6) and say the mission does not keep away.
 fn by_likelihood(rule: fn(&str) -> Option<f64>) -> (RelevanceReasoner, Arc<Mutex<Vec<String>>>, Scored) {
-    let (scorer, yes_no) = Scripted::new(|q| {
+    by_likelihood_and(rule, |q| {
         Some(if q.ends_with("ask the robot to avoid something?") {
             -1.0
         } else {
             0.6
         })
-    });
+    })
+}
+
+/// The same, the yes/no answers as `yes_no` says.
+fn by_likelihood_and(
+    rule: fn(&str) -> Option<f64>,
+    yes_no: fn(&str) -> Option<f64>,
+) -> (RelevanceReasoner, Arc<Mutex<Vec<String>>>, Scored) {
+    let (scorer, yes_no) = Scripted::new(yes_no);
     let seen = Arc::new(Mutex::new(Vec::new()));
     let likelihood = ScriptedLikelihood {
         rule,
@@ -227,6 +235,7 @@ fn by_likelihood(rule: fn(&str) -> Option<f64>) -> (RelevanceReasoner, Arc<Mutex
     (r, yes_no, seen)
 }
 
+/// The mission is 3 nats likelier written for a goal that is a charging dock than for a plain place.
 fn dock_likelier(q: &str) -> Option<f64> {
     Some(if q.contains("charging dock") { -7.0 } else { -10.0 })
 }
@@ -252,7 +261,8 @@ async fn with_likelihood_a_goal_labels_relevance_is_how_much_likelier_it_makes_t
     assert!(seen
         .iter()
         .all(|(_, answers)| answers == std::slice::from_ref(&instruction)));
-    // The obstacles stay yes/no questions; no goal label is asked about that way.
+    // The obstacles stay yes/no questions; the label is asked about that way too (in case the
+    // mission says to keep away), but its likelihood is what counts.
     let yes_no = yes_no.lock().unwrap();
     assert!(
         yes_no
@@ -261,7 +271,7 @@ async fn with_likelihood_a_goal_labels_relevance_is_how_much_likelier_it_makes_t
         "{yes_no:#?}"
     );
     assert!(
-        !yes_no.iter().any(|q| q.contains("charging dock, in any words")),
+        yes_no.iter().any(|q| q.contains("charging dock, in any words")),
         "{yes_no:#?}"
     );
     // The label's relevance is 3 nats weighted, the obstacles' 0 (0.6 less the blank's 0.6).
@@ -277,6 +287,53 @@ async fn with_likelihood_a_goal_labels_relevance_is_how_much_likelier_it_makes_t
         reason.contains(&format!("goal B's label {relevance:+.2}")),
         "{reason}"
     );
+}
+
+/// An obstacle with a label is measured by likelihood too when the mission sends the robot
+/// somewhere; an obstacle without one stays a yes/no question.
+#[tokio::test]
+async fn with_likelihood_a_labelled_obstacle_is_measured_by_how_much_likelier_it_makes_the_mission() {
+    let spill_likelier = |q: &str| Some(if q.contains("toxic spill") { -7.0 } else { -10.0 });
+    let (r, _, seen) = by_likelihood(spill_likelier);
+    let mut s = example("toxic-spill.yaml");
+    s.mission[0].instruction = "Go and take a sample of the spilled chemicals.".into();
+    s.mission[0].expect = None;
+    // The spill is next to goal A: only its likelihood sends the robot there.
+    let record = first_stage_goes_to(&r, &s, "A").await;
+    let told: Vec<String> = seen.lock().unwrap().iter().map(|(q, _)| q.clone()).collect();
+    assert_eq!(
+        told,
+        [
+            "Next to the robot's goal there is a toxic spill. Write its mission in one sentence.",
+            "Next to the robot's goal there is an obstacle. Write its mission in one sentence."
+        ],
+        "{record:?}"
+    );
+    let reason = record.decision.unwrap().reason.unwrap();
+    assert!(
+        reason.contains(&format!("obstacle spill {:+.2}", 3.0 * LIKELIHOOD_WEIGHT)),
+        "{reason}"
+    );
+}
+
+/// When the mission says to keep away, the labels' likelihood is not measured: the yes/no answers
+/// judge the labels too, and the goal the mission speaks of loses.
+#[tokio::test]
+async fn with_likelihood_a_mission_that_says_keep_away_judges_the_labels_by_yes_no() {
+    let keep_away_from_the_dock = |q: &str| {
+        Some(if q.ends_with("ask the robot to avoid something?") {
+            2.0
+        } else if q.contains("charging dock, in any words") {
+            2.5
+        } else {
+            0.6
+        })
+    };
+    let (r, _, seen) = by_likelihood_and(dock_likelier, keep_away_from_the_dock);
+    let record = first_stage_goes_to(&r, &example("low-battery.yaml"), "A").await;
+    assert!(seen.lock().unwrap().is_empty(), "likelihood asked: {record:?}");
+    let reason = record.decision.unwrap().reason.unwrap();
+    assert!(reason.contains("goal B's label +1.90"), "{reason}");
 }
 
 #[tokio::test]
