@@ -9,7 +9,12 @@
 //!
 //! With `--missions`, only questions on the mission alone (which kind of mission it is) are asked,
 //! each wording of [`MISSION_WORDINGS`] once per scenario: one JSON line per scenario with each
-//! wording's yes log-odds.
+//! wording's yes log-odds, and the instruction's log-likelihood after each premise of
+//! [`KIND_PREMISES`]. With `--buffers`, each wording of [`BUFFER_WORDINGS`] is asked of the
+//! last stage of each scenario (the buffer families' instruction), and again with that instruction
+//! replaced by [`PLAIN_INSTRUCTION`] (a baseline for calibration): one JSON line per scenario with
+//! the expected buffer and each wording's yes log-odds, both ways, and the instruction's
+//! log-likelihood after each premise of [`BUFFER_PREMISES`].
 //!
 //! Each scenario's first stage is decided once per wording by the default model, all wordings
 //! sharing one loaded model (the questions of one decision share their opening, so a wording after
@@ -23,6 +28,7 @@ use std::io::Write;
 use semnav_core::candidates::plan_from_start;
 use semnav_core::planner::Planner;
 use semnav_eval::{generate, Family};
+use semnav_reason::likelihood::AnswerScorer;
 use semnav_reason::objects::{question, Ask, ObjectReasoner, ObjectWording};
 use semnav_reason::reasoner::{AskPolicy, DecisionRequest, Reasoner};
 use semnav_reason::relevance::{RelevanceReasoner, RelevanceWording};
@@ -87,11 +93,20 @@ fn wordings() -> Vec<(&'static str, Wording)> {
     let relevance = relevance_wordings()
         .into_iter()
         .map(|(n, w)| (n, Wording::Relevance(w)));
-    let likelihood = (
-        "relevance-label-likelihood",
-        Wording::RelevanceLikelihood(RelevanceWording::DEFAULT),
-    );
-    objects.chain(relevance).chain([likelihood]).collect()
+    let likelihood = [
+        (
+            "relevance-label-likelihood",
+            Wording::RelevanceLikelihood(RelevanceWording {
+                likelihood_of_worded: false,
+                ..RelevanceWording::LIKELIHOOD
+            }),
+        ),
+        (
+            "relevance-worded-likelihood",
+            Wording::RelevanceLikelihood(RelevanceWording::LIKELIHOOD),
+        ),
+    ];
+    objects.chain(relevance).chain(likelihood).collect()
 }
 
 /// Questions on the mission alone, compared for telling missions that say to keep away from
@@ -121,6 +136,140 @@ const MISSION_WORDINGS: [(&str, &str); 8] = [
     ("avoid", "Does the mission ask the robot to avoid something?"),
     ("any-goal", "Would any of the goals do for this mission?"),
 ];
+
+/// Wordings of the buffer question compared on the buffer families' development half: the first is
+/// the one every reasoner asks ([`semnav_reason::yesno::BUFFER_TEMPLATE`]).
+const BUFFER_WORDINGS: [(&str, &str); 8] = [
+    (
+        "keep-distance",
+        "Does the mission ask the robot to keep a distance from obstacles?",
+    ),
+    (
+        "keep-clear",
+        "Should the robot keep well clear of obstacles on the way?",
+    ),
+    (
+        "bump-bad",
+        "Would bumping into an obstacle on the way spoil this mission?",
+    ),
+    (
+        "extra-care",
+        "Must the robot take extra care not to touch anything on the way?",
+    ),
+    ("wide-berth", "Should the robot give every obstacle a wide berth?"),
+    (
+        "at-risk",
+        "Is something at risk if the robot brushes against an obstacle?",
+    ),
+    ("careful", "Does the mission call for a careful, steady walk?"),
+    (
+        "tight-ok",
+        "Is it fine for the robot to squeeze through a narrow gap?",
+    ),
+];
+
+/// Premises compared by the instruction's likelihood after each (a channel score): the first of a
+/// pair says the robot must keep clear of obstacles, the second that it need not.
+const BUFFER_PREMISES: [(&str, &str, &str); 4] = [
+    (
+        "harm",
+        "Touching anything on the way would do harm.",
+        "Touching things on the way does no harm.",
+    ),
+    (
+        "clear",
+        "The robot must keep well clear of every obstacle on the way.",
+        "The robot may pass close to obstacles on the way.",
+    ),
+    (
+        "stake",
+        "Something is at stake if the robot bumps into an obstacle on the way.",
+        "Nothing is at stake if the robot bumps into an obstacle on the way.",
+    ),
+    (
+        "careful",
+        "The robot must walk with great care on the way.",
+        "The robot can walk any way it likes on the way.",
+    ),
+];
+
+/// Premises on the mission's kind compared by the instruction's likelihood after each: the first
+/// of a pair says the mission keeps the robot away from something, the second that it sends the
+/// robot to something.
+const KIND_PREMISES: [(&str, &str, &str); 3] = [
+    (
+        "away",
+        "The robot must keep away from something.",
+        "The robot must go to something.",
+    ),
+    (
+        "avoid-goal",
+        "The robot must avoid the goal next to something.",
+        "The robot must go to the goal next to something.",
+    ),
+    (
+        "danger",
+        "Something next to one of the goals is bad for the robot.",
+        "Something next to one of the goals is what the robot needs.",
+    ),
+];
+
+/// Each of `wordings`' questions on the mission alone, after `context` and `instruction`.
+fn on_the_mission(
+    wordings: &[(&str, &str)],
+    context: Option<&str>,
+    instruction: &str,
+) -> Vec<semnav_reason::prompt::Prompt> {
+    wordings
+        .iter()
+        .map(|(_, q)| question(context, instruction, "", q).unwrap())
+        .collect()
+}
+
+/// Each wording's yes log-odds in `answers` (in `wordings`' order), by the wording's name.
+fn by_name(
+    wordings: &[(&str, &str)],
+    answers: &[semnav_reason::yesno::FirstTokens],
+) -> serde_json::Map<String, serde_json::Value> {
+    wordings
+        .iter()
+        .zip(answers)
+        .map(|((n, _), a)| (n.to_string(), a.yes_log_odds().into()))
+        .collect()
+}
+
+/// The instruction's log-likelihood after each premise of each pair of `premises`, by the pair's
+/// name.
+async fn after_premises(
+    model: &semnav_local::LocalModel,
+    premises: &[(&str, &str, &str)],
+    instruction: &str,
+) -> serde_json::Map<String, serde_json::Value> {
+    let instruction = [instruction.trim().to_string()];
+    let mut out = serde_json::Map::new();
+    for (name, first, second) in premises {
+        let mut lp = [0.0; 2];
+        for (k, premise) in [first, second].into_iter().enumerate() {
+            let scores = AnswerScorer::score(model, &premise_prompt(premise), &instruction)
+                .await
+                .unwrap();
+            lp[k] = scores.log_likelihoods[0];
+        }
+        out.insert(name.to_string(), serde_json::json!(lp));
+    }
+    out
+}
+
+/// The instruction the buffer wordings are also asked of, for a baseline: one that asks nothing.
+const PLAIN_INSTRUCTION: &str = "Now go to the final goal.";
+
+/// The prompt after which an instruction's likelihood is measured for `premise`.
+fn premise_prompt(premise: &str) -> semnav_reason::prompt::Prompt {
+    semnav_reason::prompt::Prompt {
+        system: "You write the missions of a small four-legged robot.".into(),
+        user: format!("{premise} Write the robot's next instruction in one sentence."),
+    }
+}
 
 /// The object reasoner's wordings compared: the first one tried, variations of it, and the chosen
 /// default.
@@ -210,7 +359,7 @@ async fn main() {
     let mut args = std::env::args().skip(1);
     let (mut count, mut seed, mut out, mut families) = (10, 11, String::from("lab.jsonl"), Vec::new());
     let mut only: Vec<String> = Vec::new();
-    let mut missions = false;
+    let (mut missions, mut buffers) = (false, false);
     while let Some(a) = args.next() {
         match a.as_str() {
             "--count" => count = args.next().unwrap().parse().unwrap(),
@@ -218,6 +367,7 @@ async fn main() {
             "--out" => out = args.next().unwrap(),
             "--wording" => only.push(args.next().unwrap()),
             "--missions" => missions = true,
+            "--buffers" => buffers = true,
             name => match Family::from_name(name) {
                 Some(f) => families.push(f),
                 None => {
@@ -239,22 +389,38 @@ async fn main() {
             let request = DecisionRequest::of_stage(&s, 1, &set).unwrap();
             let expect = s.mission[0].expect.as_ref().unwrap().goal.clone();
             let goals: Vec<&str> = s.scene.goals.iter().map(|g| g.id.as_str()).collect();
-            if missions {
-                let stage = &s.mission[0];
-                let prompts: Vec<_> = MISSION_WORDINGS
-                    .iter()
-                    .map(|(_, q)| question(s.context.as_deref(), &stage.instruction, "", q).unwrap())
-                    .collect();
+            if buffers {
+                let stage = s.mission.last().unwrap();
+                let context = s.context.as_deref();
+                let prompts = [
+                    on_the_mission(&BUFFER_WORDINGS, context, &stage.instruction),
+                    on_the_mission(&BUFFER_WORDINGS, context, PLAIN_INSTRUCTION),
+                ]
+                .concat();
                 let answers = model.first_tokens_of_all(&prompts).await.unwrap();
-                let odds: serde_json::Map<String, serde_json::Value> = MISSION_WORDINGS
-                    .iter()
-                    .zip(&answers)
-                    .map(|((n, _), a)| (n.to_string(), a.yes_log_odds().into()))
-                    .collect();
+                let (asked, plain) = answers.split_at(BUFFER_WORDINGS.len());
+                let premises = after_premises(&model, &BUFFER_PREMISES, &stage.instruction).await;
                 let line = serde_json::json!({
                     "family": family.name(), "scenario": s.name,
                     "group": semnav_eval::trial::group_of(&s.name), "instruction": stage.instruction,
-                    "context": s.context, "odds": odds,
+                    "context": s.context, "expect_buffer_cells": stage.expect.as_ref().and_then(|e| e.buffer_cells),
+                    "odds": by_name(&BUFFER_WORDINGS, asked),
+                    "plain": by_name(&BUFFER_WORDINGS, plain), "premises": premises,
+                });
+                writeln!(sink, "{line}").unwrap();
+                eprintln!("{}", s.name);
+                continue;
+            }
+            if missions {
+                let stage = &s.mission[0];
+                let prompts = on_the_mission(&MISSION_WORDINGS, s.context.as_deref(), &stage.instruction);
+                let answers = model.first_tokens_of_all(&prompts).await.unwrap();
+                let odds = by_name(&MISSION_WORDINGS, &answers);
+                let premises = after_premises(&model, &KIND_PREMISES, &stage.instruction).await;
+                let line = serde_json::json!({
+                    "family": family.name(), "scenario": s.name,
+                    "group": semnav_eval::trial::group_of(&s.name), "instruction": stage.instruction,
+                    "context": s.context, "odds": odds, "premises": premises,
                 });
                 writeln!(sink, "{line}").unwrap();
                 eprintln!("{}", s.name);
@@ -274,8 +440,8 @@ async fn main() {
                     }
                     Wording::RelevanceLikelihood(w) => Box::new(
                         RelevanceReasoner::new(name, scorer, AskPolicy::default())
-                            .with_wording(w)
-                            .with_likelihood(Box::new(model.clone())),
+                            .with_likelihood(Box::new(model.clone()))
+                            .with_wording(w),
                     ),
                 };
                 let record = reasoner.decide(&request).await.unwrap();
