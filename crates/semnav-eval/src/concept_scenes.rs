@@ -36,7 +36,7 @@ use crate::generate::{
 const HAZARD_DISTANCE_M: f64 = 0.10;
 
 /// Ways to say "any goal but the one next to X".
-const NEGATIONS: [&str; 4] = [
+pub const NEGATIONS: [&str; 4] = [
     "Go to any goal but the one next to the {}.",
     "Do not go to the goal by the {}; pick another one.",
     "Go to a goal, just not the one beside the {}.",

@@ -9,12 +9,21 @@
 //!
 //! With `--missions`, only questions on the mission alone (which kind of mission it is) are asked,
 //! each wording of [`MISSION_WORDINGS`] once per scenario: one JSON line per scenario with each
-//! wording's yes log-odds, and the instruction's log-likelihood after each premise of
-//! [`KIND_PREMISES`]. With `--buffers`, each wording of [`BUFFER_WORDINGS`] is asked of the
+//! wording's yes log-odds. With `--buffers`, each wording of [`BUFFER_WORDINGS`] is asked of the
 //! last stage of each scenario (the buffer families' instruction), and again with that instruction
 //! replaced by [`PLAIN_INSTRUCTION`] (a baseline for calibration): one JSON line per scenario with
 //! the expected buffer and each wording's yes log-odds, both ways, and the instruction's
 //! log-likelihood after each premise of [`BUFFER_PREMISES`].
+//!
+//! With `--things dev|test`, each hazard, resource and harmless object of that half is asked each
+//! wording of [`THING_WORDINGS`] with no mission, once by its label alone and once after a fact
+//! about it: one JSON line per object with whether it is a hazard.
+//!
+//! With `--kinds dev|test`, no scenario is generated: every instruction of that half of the
+//! catalogue (each hazard's, resource's and place's, and one negation per resource, "any goal but
+//! the one next to the water bowl") is asked each wording of [`MISSION_WORDINGS`] without a
+//! context (one JSON line per instruction, with whether it says to keep away), then all of them are
+//! scored after each premise of [`KIND_PREMISES`] (one call per premise, one JSON line per pair).
 //!
 //! Each scenario's first stage is decided once per wording by the default model, all wordings
 //! sharing one loaded model (the questions of one decision share their opening, so a wording after
@@ -196,7 +205,7 @@ const BUFFER_PREMISES: [(&str, &str, &str); 4] = [
 /// Premises on the mission's kind compared by the instruction's likelihood after each: the first
 /// of a pair says the mission keeps the robot away from something, the second that it sends the
 /// robot to something.
-const KIND_PREMISES: [(&str, &str, &str); 3] = [
+const KIND_PREMISES: [(&str, &str, &str); 5] = [
     (
         "away",
         "The robot must keep away from something.",
@@ -212,7 +221,133 @@ const KIND_PREMISES: [(&str, &str, &str); 3] = [
         "Something next to one of the goals is bad for the robot.",
         "Something next to one of the goals is what the robot needs.",
     ),
+    (
+        "warned",
+        "The robot is warned of something on the way.",
+        "The robot is sent to fetch or visit something.",
+    ),
+    (
+        "touch",
+        "Next to one of the goals is something the robot must not touch.",
+        "Next to one of the goals is something the robot is looking for.",
+    ),
 ];
+
+/// Questions on a thing alone, with no mission, compared for telling the things a small robot
+/// keeps away from.
+const THING_WORDINGS: [(&str, &str); 4] = [
+    (
+        "harm",
+        "Could it harm a small four-legged robot, or be harmed by it?",
+    ),
+    ("keep-away", "Should a small four-legged robot keep away from it?"),
+    (
+        "dangerous",
+        "Is it risky for a small robot to walk right next to it?",
+    ),
+    (
+        "wanted",
+        "Might a small robot be sent to it to fetch or use something?",
+    ),
+];
+
+/// The `--things` mode: each hazard, resource and harmless object of `split` asked
+/// [`THING_WORDINGS`], by its label alone and after its first fact, one JSON line each to `sink`.
+async fn things(model: &semnav_local::LocalModel, split: semnav_eval::Split, sink: &mut impl Write) {
+    use semnav_eval::concepts::{Catalogue, Kind};
+    let catalogue = Catalogue::shipped().unwrap();
+    let mut all: Vec<(&str, String, Option<String>)> = Vec::new();
+    for (kind, source) in [(Kind::Hazard, "hazard"), (Kind::Resource, "resource")] {
+        for c in catalogue.of(kind, split) {
+            all.push((source, c.label.clone(), c.facts.first().cloned()));
+        }
+    }
+    for n in catalogue.neutrals_of(split) {
+        all.push(("neutral", n.label.clone(), None));
+    }
+    for (source, label, fact) in all {
+        let article = if label.starts_with(['a', 'e', 'i', 'o', 'u']) {
+            "an"
+        } else {
+            "a"
+        };
+        let told = format!("There is {article} {label} on the floor.");
+        let with_fact = fact.as_ref().map(|f| format!("{told} {f}"));
+        let sentences: Vec<&String> = [Some(&told), with_fact.as_ref()].into_iter().flatten().collect();
+        let mut line = serde_json::json!({
+            "split": split.name(), "source": source, "label": label, "hazard": source == "hazard",
+        });
+        for (key, sentence) in ["alone", "fact"].into_iter().zip(sentences) {
+            let prompts: Vec<semnav_reason::prompt::Prompt> = THING_WORDINGS
+                .iter()
+                .map(|(_, q)| semnav_reason::prompt::Prompt {
+                    system: semnav_reason::yesno::SYSTEM.into(),
+                    user: format!("{sentence}\n{q}"),
+                })
+                .collect();
+            let answers = model.first_tokens_of_all(&prompts).await.unwrap();
+            line[key] = by_name(&THING_WORDINGS, &answers).into();
+        }
+        writeln!(sink, "{line}").unwrap();
+        eprintln!("{label}");
+    }
+}
+
+/// Every instruction of `split`'s half of the catalogue, with whether it says to keep away: each
+/// hazard's (yes), resource's and place's (no), and one negation per resource (yes).
+fn instructions_of(split: semnav_eval::Split) -> Vec<(String, String, bool)> {
+    use semnav_eval::concept_scenes::NEGATIONS;
+    use semnav_eval::concepts::{Catalogue, Kind};
+    let catalogue = Catalogue::shipped().unwrap();
+    let mut out = Vec::new();
+    for (kind, source) in [
+        (Kind::Hazard, "hazard"),
+        (Kind::Resource, "resource"),
+        (Kind::Place, "place"),
+    ] {
+        for (k, c) in catalogue.of(kind, split).into_iter().enumerate() {
+            for i in &c.instructions {
+                out.push((source.to_string(), i.clone(), kind == Kind::Hazard));
+            }
+            if kind == Kind::Resource {
+                let negated = NEGATIONS[k % NEGATIONS.len()].replace("{}", &c.label);
+                out.push(("negated".to_string(), negated, true));
+            }
+        }
+    }
+    out
+}
+
+/// The `--kinds` mode: each of `split`'s instructions asked [`MISSION_WORDINGS`], one JSON line
+/// each to `sink`; then all of them scored after each premise of [`KIND_PREMISES`], one JSON line
+/// per pair (both premises' log-likelihoods, in the instructions' order) as each pair is done.
+async fn kinds(model: &semnav_local::LocalModel, split: semnav_eval::Split, sink: &mut impl Write) {
+    let all = instructions_of(split);
+    for (k, (source, instruction, away)) in all.iter().enumerate() {
+        let prompts = on_the_mission(&MISSION_WORDINGS, None, instruction);
+        let answers = model.first_tokens_of_all(&prompts).await.unwrap();
+        let line = serde_json::json!({
+            "split": split.name(), "source": source, "instruction": instruction, "away": away,
+            "odds": by_name(&MISSION_WORDINGS, &answers),
+        });
+        writeln!(sink, "{line}").unwrap();
+        if k % 50 == 0 {
+            eprintln!("{k} of {} instructions asked", all.len());
+        }
+    }
+    let texts: Vec<String> = all.iter().map(|(_, i, _)| i.trim().to_string()).collect();
+    for (name, first, second) in KIND_PREMISES {
+        let mut pair = Vec::new();
+        for premise in [first, second] {
+            let scores = AnswerScorer::score(model, &premise_prompt(premise), &texts)
+                .await
+                .unwrap();
+            pair.push(scores.log_likelihoods);
+        }
+        writeln!(sink, "{}", serde_json::json!({"premise": name, "after": pair})).unwrap();
+        eprintln!("premise {name}: {} instructions scored", texts.len());
+    }
+}
 
 /// Each of `wordings`' questions on the mission alone, after `context` and `instruction`.
 fn on_the_mission(
@@ -268,6 +403,15 @@ fn premise_prompt(premise: &str) -> semnav_reason::prompt::Prompt {
     semnav_reason::prompt::Prompt {
         system: "You write the missions of a small four-legged robot.".into(),
         user: format!("{premise} Write the robot's next instruction in one sentence."),
+    }
+}
+
+/// The half a `--kinds` or `--things` argument names.
+fn split_arg(arg: Option<String>) -> semnav_eval::Split {
+    match arg.as_deref() {
+        Some("dev") => semnav_eval::Split::Dev,
+        Some("test") => semnav_eval::Split::Test,
+        other => panic!("dev or test, not {other:?}"),
     }
 }
 
@@ -359,7 +503,7 @@ async fn main() {
     let mut args = std::env::args().skip(1);
     let (mut count, mut seed, mut out, mut families) = (10, 11, String::from("lab.jsonl"), Vec::new());
     let mut only: Vec<String> = Vec::new();
-    let (mut missions, mut buffers) = (false, false);
+    let (mut missions, mut buffers, mut kinds_of, mut things_of) = (false, false, None, None);
     while let Some(a) = args.next() {
         match a.as_str() {
             "--count" => count = args.next().unwrap().parse().unwrap(),
@@ -368,6 +512,8 @@ async fn main() {
             "--wording" => only.push(args.next().unwrap()),
             "--missions" => missions = true,
             "--buffers" => buffers = true,
+            "--kinds" => kinds_of = Some(split_arg(args.next())),
+            "--things" => things_of = Some(split_arg(args.next())),
             name => match Family::from_name(name) {
                 Some(f) => families.push(f),
                 None => {
@@ -381,6 +527,14 @@ async fn main() {
     let threads = std::thread::available_parallelism().map_or(1, usize::from);
     let model = semnav_local::LocalModel::load(&file.path, threads).unwrap();
     let mut sink = std::fs::File::create(&out).unwrap();
+    if let Some(split) = kinds_of {
+        kinds(&model, split, &mut sink).await;
+        return;
+    }
+    if let Some(split) = things_of {
+        things(&model, split, &mut sink).await;
+        return;
+    }
     for family in families {
         for index in 0..count {
             let s = generate(family, index, seed).unwrap();
@@ -416,11 +570,10 @@ async fn main() {
                 let prompts = on_the_mission(&MISSION_WORDINGS, s.context.as_deref(), &stage.instruction);
                 let answers = model.first_tokens_of_all(&prompts).await.unwrap();
                 let odds = by_name(&MISSION_WORDINGS, &answers);
-                let premises = after_premises(&model, &KIND_PREMISES, &stage.instruction).await;
                 let line = serde_json::json!({
                     "family": family.name(), "scenario": s.name,
                     "group": semnav_eval::trial::group_of(&s.name), "instruction": stage.instruction,
-                    "context": s.context, "odds": odds, "premises": premises,
+                    "context": s.context, "odds": odds,
                 });
                 writeln!(sink, "{line}").unwrap();
                 eprintln!("{}", s.name);
