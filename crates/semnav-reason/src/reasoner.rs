@@ -179,7 +179,8 @@ pub struct DecisionRecord {
 pub struct Confidence {
     /// The chosen goal's score less the runner-up's, nats.
     pub margin_nat: f64,
-    /// The probability that the choice is right, from the margin.
+    /// The probability that the choice is right, from the margin (and for the relevance reasoner,
+    /// how sure the mission's kind is).
     pub probability: f64,
 }
 

@@ -38,7 +38,8 @@
 //! [`RelevanceWording::keeps_away_above`]). The decision is the best goal's tightest candidate,
 //! widened when the buffer question ([`crate::yesno`]'s) says the mission asks for distance; its
 //! confidence is the margin to the runner-up through a logistic fitted on development scenarios
-//! ([`CALIBRATION`], with likelihood [`LIKELIHOOD_CALIBRATION`]).
+//! ([`CALIBRATION`], with likelihood [`LIKELIHOOD_CALIBRATION`]), times how sure the mission's kind
+//! is: the keep-away score's distance to its threshold through another ([`KIND_CALIBRATION`]).
 //!
 //! With per-object keepout ([`RelevanceReasoner::with_keepouts`]) it also asks, of every obstacle
 //! with words (a label, or a name the context gives it), anywhere in the arena, whether the mission
@@ -77,6 +78,15 @@ pub const CALIBRATION: MarginCalibration = MarginCalibration {
 pub const LIKELIHOOD_CALIBRATION: MarginCalibration = MarginCalibration {
     intercept: 1.373,
     slope: 0.715,
+};
+
+/// How sure the mission's kind is: the probability that the keep-away score read it right, from the
+/// score's distance to [`RelevanceWording::keeps_away_above`] in nats, fitted on 200 missions of the
+/// concept benchmark's development half (`object-lab --missions`, `docs/reasoning.md`). A decision's
+/// confidence is this times its margin's.
+pub const KIND_CALIBRATION: MarginCalibration = MarginCalibration {
+    intercept: -0.187,
+    slope: 7.535,
 };
 
 /// What a nat of the mission's log-likelihood after a thing's sentence counts for against a nat of
@@ -611,7 +621,14 @@ impl Reasoner for RelevanceReasoner {
                         ..Decision::new(c.index, c.buffer_cells, Some(why))
                     }
                 };
-                (decision, margin.map(|m| self.calibration.confidence(m)))
+                let kind_sure =
+                    KIND_CALIBRATION.probability((judgement.away_score - judgement.away_above).abs());
+                let confidence = margin.map(|m| {
+                    let mut c = self.calibration.confidence(m);
+                    c.probability *= kind_sure;
+                    c
+                });
+                (decision, confidence)
             })
         });
         let asked = Questions {

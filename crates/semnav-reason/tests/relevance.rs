@@ -22,7 +22,8 @@ use semnav_reason::likelihood::{AnswerScorer, Scores};
 use semnav_reason::prompt::Prompt;
 use semnav_reason::reasoner::{BackendError, Fallback, Reasoner};
 use semnav_reason::relevance::{
-    RelevanceReasoner, RelevanceWording, LIKELIHOOD_CALIBRATION, LIKELIHOOD_WEIGHT,
+    RelevanceReasoner, RelevanceWording, CALIBRATION, KIND_CALIBRATION, LIKELIHOOD_CALIBRATION,
+    LIKELIHOOD_WEIGHT,
 };
 
 fn reasoner(rule: fn(&str) -> Option<f64>) -> (RelevanceReasoner, Arc<Mutex<Vec<String>>>) {
@@ -65,12 +66,29 @@ async fn the_goal_next_to_what_the_mission_speaks_of_loses_when_it_says_keep_awa
     assert!(seen.iter().any(|q| q.contains(
         "Next to one of the goals there is a toxic spill.\nDoes the mission speak of the toxic spill, in any words?"
     )));
-    // Calibrated, the spill's relevance is +1.9 and the box's 0: a margin of 1.9 nat.
+    // Calibrated, the spill's relevance is +1.9 and the box's 0: a margin of 1.9 nat. The
+    // keep-away score (2.0 less 0.6) is 1.3 nat above its threshold: the kind is sure.
     let confidence = record.confidence.unwrap();
     assert!((confidence.margin_nat - 1.9).abs() < 1e-9, "{confidence:?}");
+    let sure = CALIBRATION.probability(1.9) * KIND_CALIBRATION.probability(1.3);
+    assert!((confidence.probability - sure).abs() < 1e-9, "{confidence:?}");
+    assert!(KIND_CALIBRATION.probability(1.3) > 0.99);
     let reason = d.reason.as_deref().unwrap();
     assert!(reason.contains("keep away from what it speaks of"), "{reason}");
     assert!(reason.contains("obstacle spill +1.90"), "{reason}");
+}
+
+#[tokio::test]
+async fn a_mission_whose_kind_is_a_coin_flip_makes_an_unsure_decision_however_wide_the_margin() {
+    // The keep-away score is 0.15 (0.75 less 0.6), just above the 0.1 that says keep away.
+    let (r, _) = reasoner(|q| spill_rule(0.75)(q));
+    let record = first_stage_goes_to(&r, &example("toxic-spill.yaml"), "B").await;
+    let confidence = record.confidence.unwrap();
+    assert!((confidence.margin_nat - 1.9).abs() < 1e-9, "{confidence:?}");
+    let kind_sure = KIND_CALIBRATION.probability(0.05);
+    assert!(kind_sure < 0.6, "{kind_sure}");
+    let expected = CALIBRATION.probability(1.9) * kind_sure;
+    assert!((confidence.probability - expected).abs() < 1e-9, "{confidence:?}");
 }
 
 #[tokio::test]
@@ -278,7 +296,8 @@ async fn with_likelihood_a_goal_labels_relevance_is_how_much_likelier_it_makes_t
     let relevance = 3.0 * LIKELIHOOD_WEIGHT;
     let confidence = record.confidence.unwrap();
     assert!((confidence.margin_nat - relevance).abs() < 1e-9, "{record:?}");
-    let calibrated = LIKELIHOOD_CALIBRATION.probability(relevance);
+    // The keep-away score is -1.6 (-1.0 less 0.6), 1.7 nat below its threshold.
+    let calibrated = LIKELIHOOD_CALIBRATION.probability(relevance) * KIND_CALIBRATION.probability(1.7);
     assert!((confidence.probability - calibrated).abs() < 1e-9, "{record:?}");
     assert!(record.attempts.iter().any(|a| a.raw_answer.as_deref()
         == Some("goal B's label [B]: spoken of: log-likelihood of the mission -7.000")));
