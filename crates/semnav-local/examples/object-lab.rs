@@ -411,7 +411,10 @@ fn split_arg(arg: Option<String>) -> semnav_eval::Split {
     match arg.as_deref() {
         Some("dev") => semnav_eval::Split::Dev,
         Some("test") => semnav_eval::Split::Test,
-        other => panic!("dev or test, not {other:?}"),
+        other => {
+            eprintln!("--kinds and --things take dev or test, not {other:?}");
+            std::process::exit(2);
+        }
     }
 }
 
