@@ -357,7 +357,7 @@ fn keepouts(
     (away_score, away_above): (f64, f64),
     buffers_cells: &[u32],
 ) -> Vec<Keepout> {
-    let answer = |q: Question| asked.iter().position(|a| *a == q).map(|k| odds[k]);
+    let answer = |q: Question| answer(asked, odds, q);
     let (Some(blank), Some(&widest)) = (answer(Question::WordedBlank), buffers_cells.last()) else {
         return Vec::new();
     };
