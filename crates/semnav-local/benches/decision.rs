@@ -6,19 +6,23 @@
 //! Run with `cargo bench -p semnav-local --features local --bench decision` (the model file must be in
 //! the user cache: `scripts/fetch-model`; `SEMNAV_MODEL` names another). Benchmarks:
 //! - `toxic-spill/stage-1`: the two-goal toxic decision, each iteration after a different prompt (the
-//!   cache holds nothing of it): a cold decision.
+//!   cache holds nothing of it but the system messages the model keeps, as in a process that has
+//!   decided before).
 //! - `toxic-spill/stage-1-running`: the same decision right after another example's (`low-battery`), as
-//!   in a process that has decided before: only the system message, common to every question, is
-//!   cached.
+//!   in a process that has decided before: only the system messages (the yes/no questions', the
+//!   likelihood prompts') are reused.
 //! - `toxic-spill/stage-1-running/goals` and `.../relevance`: the same with the per-goal reasoner
 //!   (`local-goals`: three yes/no questions per goal and one on the buffer) and with the relevance
 //!   reasoner asking yes/no of the goals' labels too (`local-relevance`), for the ratios in one run.
 //!   Toxic-spill's goals have no labels, so `local` asks no likelihood there.
 //! - `low-battery/stage-1-running` and `.../relevance`: the low-battery decision after toxic-spill's,
-//!   whose labelled goal (the charging dock) `local` measures by likelihood.
+//!   whose labelled goal (the charging dock) `local` measures by likelihood; `.../one-by-one`: the same
+//!   `local` decision with the likelihood prompts decoded one after another instead of together as a
+//!   tree, for the ratio.
 //! - `two-stage/stage-2-warm`: the second stage's decision right after the first stage's (as in a
 //!   mission: the shared prefix is cached) against `two-stage/stage-2-cold`: the same decision after an
-//!   unrelated prompt. Their ratio is what prefix reuse saves.
+//!   unrelated prompt (the system messages kept). Their ratio is what reusing the rest of the prefix
+//!   saves.
 #![cfg(feature = "local")]
 #![allow(clippy::unwrap_used, clippy::expect_used, missing_docs)]
 
@@ -35,8 +39,9 @@ use semnav_core::scenario::{self, ParseOptions};
 use semnav_core::scene::Scenario;
 use semnav_local::catalog;
 use semnav_local::LocalModel;
+use semnav_reason::likelihood::{AnswerScorer, Scores};
 use semnav_reason::prompt::Prompt;
-use semnav_reason::reasoner::{AskPolicy, DecisionRequest, Reasoner};
+use semnav_reason::reasoner::{AskPolicy, BackendError, DecisionRequest, Reasoner};
 use semnav_reason::relevance::RelevanceReasoner;
 use semnav_reason::yesno::{FirstTokenScorer, YesNoReasoner};
 
@@ -50,6 +55,21 @@ fn unrelated(k: u64) -> Prompt {
     Prompt {
         system: format!("Count {k}."),
         user: "Say yes.".into(),
+    }
+}
+
+/// The model scoring one prompt at a time: [`AnswerScorer::score_after_each`]'s default, one call per
+/// prompt, where the model's own decodes them together.
+struct OneByOne(LocalModel);
+
+#[async_trait::async_trait]
+impl AnswerScorer for OneByOne {
+    fn name(&self) -> &str {
+        "local"
+    }
+
+    async fn score(&self, prompt: &Prompt, answers: &[String]) -> Result<Scores, BackendError> {
+        self.0.score(prompt, answers).await
     }
 }
 
@@ -83,6 +103,8 @@ fn bench(c: &mut Criterion) {
         .with_likelihood(Box::new(model.clone()));
     let per_goal = YesNoReasoner::new("local-goals", Box::new(model.clone()), AskPolicy::default());
     let relevance = RelevanceReasoner::new("local-relevance", Box::new(model.clone()), AskPolicy::default());
+    let one_by_one = RelevanceReasoner::new("local", Box::new(model.clone()), AskPolicy::default())
+        .with_likelihood(Box::new(OneByOne(model.clone())));
     let runtime = tokio::runtime::Builder::new_current_thread()
         .enable_all()
         .build()
@@ -111,12 +133,13 @@ fn bench(c: &mut Criterion) {
     // Each decision (the first scene) right after another example's (the second): low-battery's goal
     // has a label, which `local` measures by likelihood; toxic-spill's have none.
     let (tox, bat) = ((&toxic, &toxic_sets), (&battery, &battery_sets));
-    let running: [(&str, &dyn Reasoner, _, _); 5] = [
+    let running: [(&str, &dyn Reasoner, _, _); 6] = [
         ("toxic-spill/stage-1-running", &reasoner, tox, bat),
         ("toxic-spill/stage-1-running/goals", &per_goal, tox, bat),
         ("toxic-spill/stage-1-running/relevance", &relevance, tox, bat),
         ("low-battery/stage-1-running", &reasoner, bat, tox),
         ("low-battery/stage-1-running/relevance", &relevance, bat, tox),
+        ("low-battery/stage-1-running/one-by-one", &one_by_one, bat, tox),
     ];
     for (name, by, (scene, sets), (before, before_sets)) in running {
         group.bench_function(name, |b| {

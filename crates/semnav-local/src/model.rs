@@ -15,6 +15,7 @@ use llama_cpp_2::sampling::LlamaSampler;
 use llama_cpp_2::token::data::LlamaTokenData;
 use llama_cpp_2::token::data_array::LlamaTokenDataArray;
 use llama_cpp_2::token::LlamaToken;
+use llama_cpp_2::{LlamaStateSeqFlags, SeqState};
 use serde_json::Value;
 
 use semnav_reason::grammar::gbnf;
@@ -23,13 +24,17 @@ use semnav_reason::prompt::Prompt;
 use semnav_reason::reasoner::{Backend, BackendError, Reply, TokenUsage};
 use semnav_reason::yesno::{FirstTokenScorer, FirstTokens};
 
-use crate::prompt_tree::PromptTree;
+use crate::prompt_tree::{Node, PromptTree};
 
 /// Tokens decoded per batch.
 const BATCH: usize = 512;
 /// Prompts decoded together at most (cache sequences): the yes/no reasoner asks three questions per
 /// goal and one on the buffer; more prompts are decoded in groups of this many.
 const SEQUENCES: usize = 16;
+/// System messages whose keys and values are kept between calls (about a megabyte each), the least
+/// recently used one dropped for a new one: the yes/no questions', the likelihood prompts', and room
+/// for more.
+const ANCHORS: usize = 4;
 /// Context length, tokens: the questions are a few hundred.
 const CONTEXT: u32 = 4096;
 /// First tokens reported.
@@ -63,6 +68,8 @@ enum Task {
     },
     /// The log-likelihood of each of these answers to `prompt`.
     Score { prompt: Prompt, answers: Vec<String> },
+    /// The log-likelihood of `answer` after each of `prompts`.
+    ScoreAfterEach { prompts: Vec<Prompt>, answer: String },
 }
 
 /// What the worker answers.
@@ -76,6 +83,7 @@ enum Outcome {
         log_likelihoods: Vec<f64>,
         tokens: TokenUsage,
     },
+    ScoresAfterEach(Vec<(f64, TokenUsage)>),
 }
 
 struct Job {
@@ -132,11 +140,31 @@ struct Session<'m> {
     template: LlamaChatTemplate,
     /// Tokens whose keys and values are in the cache, in order.
     cached: Vec<LlamaToken>,
-    /// How many of the cached tokens were decoded as one batch from position 0, as the common prefix
-    /// of prompts decoded together, and are still cached: their keys and values do not depend on what
-    /// else was decoded.
+    /// How many of the cached tokens are the common prefix of prompts decoded together, decoded as
+    /// their system turn ([`Anchor`]) and the rest in one batch, from position 0, and still cached:
+    /// their keys and values do not depend on what else was decoded.
     segment: usize,
+    /// The system turns kept ([`ANCHORS`] at most).
+    anchors: Vec<Anchor>,
+    /// Anchors used so far, to find the least recently used one.
+    uses: u64,
     name: String,
+}
+
+/// A system turn's keys and values as decoded on their own from position 0 in an empty cache, kept
+/// to be put back in sequence 0 of an emptied cache: the same bits in the same cells as decoding it
+/// again would give.
+struct Anchor {
+    tokens: Vec<LlamaToken>,
+    state: SeqState,
+    last_used: u64,
+}
+
+/// A prompt's tokens in the model's chat template, and how many of them open it as the system
+/// message's turn (0 where the template does not open so).
+struct PromptTokens {
+    tokens: Vec<LlamaToken>,
+    system: usize,
 }
 
 /// llama.cpp's backend: initialised once per process (a second `init` is an error), shared by every model.
@@ -191,6 +219,8 @@ fn worker(
                 template,
                 cached: Vec::new(),
                 segment: 0,
+                anchors: Vec::new(),
+                uses: 0,
                 name: name.to_string(),
             })
         });
@@ -227,14 +257,11 @@ impl Session<'_> {
     fn run(&mut self, task: Task) -> Result<Outcome, String> {
         match task {
             Task::FirstTokens { prompts } => {
-                let tokens = prompts
-                    .iter()
-                    .map(|p| self.prompt_tokens(p))
-                    .collect::<Result<Vec<_>, _>>()?;
+                let tokens = self.all_prompt_tokens(&prompts)?;
                 let mut all = Vec::with_capacity(tokens.len());
                 for group in tokens.chunks(SEQUENCES) {
                     match group {
-                        [one] => all.push(self.first_tokens(one)?),
+                        [one] => all.push(self.first_tokens(&one.tokens)?),
                         _ => all.extend(self.first_tokens_together(group)?),
                     }
                 }
@@ -245,37 +272,66 @@ impl Session<'_> {
                 grammar,
                 max_tokens,
             } => {
-                let tokens = self.prompt_tokens(&prompt)?;
+                let tokens = self.prompt_tokens(&prompt)?.tokens;
                 self.generate(tokens, &grammar, max_tokens)
             }
             Task::Score { prompt, answers } => {
-                let tokens = self.prompt_tokens(&prompt)?;
+                let tokens = self.prompt_tokens(&prompt)?.tokens;
                 self.score(&tokens, &answers)
+            }
+            Task::ScoreAfterEach { prompts, answer } => {
+                let answer = self.answer_tokens(&answer);
+                let mut all = Vec::with_capacity(prompts.len());
+                for group in self.all_prompt_tokens(&prompts)?.chunks(SEQUENCES) {
+                    all.extend(self.score_after_each(group, &answer)?);
+                }
+                Ok(Outcome::ScoresAfterEach(all))
             }
         }
     }
 
+    /// An answer's tokens, the end-of-turn token included.
+    fn answer_tokens(&self, answer: &str) -> Vec<LlamaToken> {
+        let vocab = self.model.vocab();
+        let end = vocab.eot();
+        let end = if end.0 < 0 { vocab.eos() } else { end };
+        let mut tokens = vocab.tokenize(answer.as_bytes(), false, false);
+        tokens.push(end);
+        tokens
+    }
+
+    fn all_prompt_tokens(&self, prompts: &[Prompt]) -> Result<Vec<PromptTokens>, String> {
+        prompts.iter().map(|p| self.prompt_tokens(p)).collect()
+    }
+
     /// The prompt in the model's chat template, as tokens.
-    fn prompt_tokens(&self, prompt: &Prompt) -> Result<Vec<LlamaToken>, String> {
-        let chat = [
-            LlamaChatMessage::new("system".into(), prompt.system.clone()),
-            LlamaChatMessage::new("user".into(), prompt.user.clone()),
-        ]
-        .into_iter()
-        .collect::<Result<Vec<_>, _>>()
-        .map_err(|e| e.to_string())?;
-        let text = self
-            .model
-            .apply_chat_template(&self.template, &chat, true)
-            .map_err(|e| format!("chat template: {e}"))?;
-        let tokens = self.model.vocab().tokenize(text.as_bytes(), false, true);
+    fn prompt_tokens(&self, prompt: &Prompt) -> Result<PromptTokens, String> {
+        let message = |role: &str, text: &str| {
+            LlamaChatMessage::new(role.into(), text.into()).map_err(|e| e.to_string())
+        };
+        let system = message("system", &prompt.system)?;
+        let tokens = self.chat_tokens(&[system.clone(), message("user", &prompt.user)?], true)?;
         if tokens.is_empty() || tokens.len() >= CONTEXT as usize {
             return Err(format!(
                 "the prompt has {} tokens; the context holds {CONTEXT}",
                 tokens.len()
             ));
         }
-        Ok(tokens)
+        let turn = self.chat_tokens(&[system], false)?;
+        let system = if turn.len() < tokens.len() && tokens.starts_with(&turn) {
+            turn.len()
+        } else {
+            0
+        };
+        Ok(PromptTokens { tokens, system })
+    }
+
+    fn chat_tokens(&self, chat: &[LlamaChatMessage], open_answer: bool) -> Result<Vec<LlamaToken>, String> {
+        let text = self
+            .model
+            .apply_chat_template(&self.template, chat, open_answer)
+            .map_err(|e| format!("chat template: {e}"))?;
+        Ok(self.model.vocab().tokenize(text.as_bytes(), false, true))
     }
 
     /// Make the cache hold `tokens`, decoding only what the cached prefix does not already hold, and
@@ -332,35 +388,119 @@ impl Session<'_> {
         Ok(self.top_tokens(&logits, tokens.len()))
     }
 
-    /// The first tokens after several prompts, decoded together as a tree: a token that prompts agree
-    /// on up to it is decoded once, in all their cache sequences. The prefix common to all (the system
-    /// message, for the yes/no questions) is reused if the cache holds all of it as it was decoded for
-    /// an earlier call like this one (on its own, from the start), and otherwise decoded so; the rest of
-    /// the tree follows in batches of [`BATCH`] tokens. Each
-    /// prompt's logits thus do not depend on what was decoded before (llama.cpp's sums depend on how a
-    /// prompt is split into batches). The cache is left holding the last prompt, in sequence 0, or, after
-    /// a failure, nothing.
-    fn first_tokens_together(&mut self, prompts: &[Vec<LlamaToken>]) -> Result<Vec<FirstTokens>, String> {
-        let answers = self.decode_tree(prompts);
-        if answers.is_err() {
+    /// The first tokens after several prompts, decoded together as a tree ([`Self::decode_tree`]).
+    fn first_tokens_together(&mut self, prompts: &[PromptTokens]) -> Result<Vec<FirstTokens>, String> {
+        let ends: Vec<usize> = prompts.iter().map(|p| p.tokens.len() - 1).collect();
+        let mut last_logits: Vec<Option<Vec<f32>>> = vec![None; prompts.len()];
+        self.decode_tree(prompts, &ends, |node, logits| {
+            for &s in &node.sequences {
+                if node.position == ends[s as usize] {
+                    last_logits[s as usize] = Some(logits.to_vec());
+                }
+            }
+        })?;
+        last_logits
+            .iter()
+            .zip(prompts)
+            .map(|(l, p)| {
+                let l = l.as_deref().ok_or("no logits for a prompt's last token")?;
+                Ok(self.top_tokens(l, p.tokens.len()))
+            })
+            .collect()
+    }
+
+    /// The log-likelihood of `answer` (its tokens) after each of `prompts`, decoded together as a
+    /// tree ([`Self::decode_tree`]).
+    fn score_after_each(
+        &mut self,
+        prompts: &[PromptTokens],
+        answer: &[LlamaToken],
+    ) -> Result<Vec<(f64, TokenUsage)>, String> {
+        // Each prompt with the answer; the logits at position p predict the token at p + 1, so the
+        // answer's last token is not decoded.
+        let whole: Vec<Vec<LlamaToken>> = prompts
+            .iter()
+            .map(|p| p.tokens.iter().chain(answer).copied().collect())
+            .collect();
+        let heads: Vec<PromptTokens> = whole
+            .iter()
+            .zip(prompts)
+            .map(|(w, p)| PromptTokens {
+                tokens: w[..w.len() - 1].to_vec(),
+                system: p.system,
+            })
+            .collect();
+        let from: Vec<usize> = prompts.iter().map(|p| p.tokens.len() - 1).collect();
+        let mut sums = vec![0.0; prompts.len()];
+        self.decode_tree(&heads, &from, |node, logits| {
+            let norm = log_normaliser(logits);
+            for &s in &node.sequences {
+                let s = s as usize;
+                if node.position >= from[s] {
+                    let next = whole[s][node.position + 1].0 as usize;
+                    sums[s] += f64::from(logits[next]) - norm;
+                }
+            }
+        })?;
+        Ok(sums
+            .into_iter()
+            .zip(prompts)
+            .map(|(lp, p)| (lp, usage(p.tokens.len(), answer.len())))
+            .collect())
+    }
+
+    /// Several prompts decoded together as a tree of tokens, prompt `k` in cache sequence `k`: a token
+    /// that prompts agree on up to it is decoded once, in all their sequences; `each` gets the logits
+    /// of every node at a position from `logits_from[k]` on of some prompt `k` through it.
+    ///
+    /// The prefix common to all (for the yes/no questions, the system message, what the robot knows
+    /// and the mission) is reused if the cache holds all of it as an earlier call like this one left
+    /// it; otherwise the cache is emptied and the prefix decoded anew: the system turn, when the
+    /// prompts share one, put back from its [`Anchor`] (or decoded on its own and kept as one), and
+    /// the rest in one batch. The rest of the tree follows in batches of [`BATCH`] tokens. Each
+    /// prompt's logits thus do not depend on what was decoded before (llama.cpp's sums depend on how
+    /// a prompt is split into batches and where its cells lie). The cache is left holding the last
+    /// prompt, in sequence 0, or, after a failure, nothing.
+    fn decode_tree(
+        &mut self,
+        prompts: &[PromptTokens],
+        logits_from: &[usize],
+        each: impl FnMut(&Node<LlamaToken>, &[f32]),
+    ) -> Result<(), String> {
+        let decoded = self.try_decode_tree(prompts, logits_from, each);
+        if decoded.is_err() {
             // Sequences other than 0 may hold cells now: start afresh.
             self.context.clear_kv_cache();
             self.cached.clear();
             self.segment = 0;
         }
-        answers
+        decoded
     }
 
-    fn decode_tree(&mut self, prompts: &[Vec<LlamaToken>]) -> Result<Vec<FirstTokens>, String> {
-        let first = &prompts[0];
-        // The common prefix, short of each prompt's last token (whose logits are wanted).
+    fn try_decode_tree(
+        &mut self,
+        prompts: &[PromptTokens],
+        logits_from: &[usize],
+        mut each: impl FnMut(&Node<LlamaToken>, &[f32]),
+    ) -> Result<(), String> {
+        let first = &prompts.first().ok_or("no prompt to decode")?.tokens;
+        // The common prefix, short of every position whose logits are wanted.
         let common = (0..first.len())
-            .take_while(|&i| prompts.iter().all(|p| i + 1 < p.len() && p[i] == first[i]))
+            .take_while(|&i| {
+                prompts
+                    .iter()
+                    .zip(logits_from)
+                    .all(|(p, &wanted)| i < wanted && i + 1 < p.tokens.len() && p.tokens[i] == first[i])
+            })
             .count();
         let kv = |e: llama_cpp_2::context::kv_cache::KvCacheConversionError| e.to_string();
         if self.segment != common || self.cached.get(..common) != Some(&first[..common]) {
             self.context.clear_kv_cache();
             self.cached.clear();
+            let system = prompts[0].system;
+            if system > 0 && system <= common && prompts.iter().all(|p| p.system == system) {
+                self.put_back(&first[..system])?;
+            }
             self.decode(&first[..common], common.saturating_sub(1), |_, _| {})?;
             self.segment = common;
         }
@@ -373,21 +513,22 @@ impl Session<'_> {
                 .copy_kv_cache_seq(0, seq, Some(0), Some(common as u32))
                 .map_err(kv)?;
         }
-        let tree = PromptTree::new(prompts, common).ok_or("a prompt ends inside the shared prefix")?;
-        let mut logits: Vec<Option<Vec<f32>>> = vec![None; tree.nodes.len()];
+        let tokens: Vec<&[LlamaToken]> = prompts.iter().map(|p| p.tokens.as_slice()).collect();
+        let tree =
+            PromptTree::new(&tokens, common, logits_from).ok_or("a prompt ends inside the shared prefix")?;
         let mut batch = LlamaBatch::new(BATCH, prompts.len() as i32);
-        for (start, chunk) in tree.nodes.chunks(BATCH).enumerate().map(|(k, c)| (k * BATCH, c)) {
+        for chunk in tree.nodes.chunks(BATCH) {
             batch.clear();
             for node in chunk {
                 batch
-                    .add(node.token, node.position as i32, &node.sequences, node.last)
+                    .add(node.token, node.position as i32, &node.sequences, node.logits)
                     .map_err(|e| e.to_string())?;
             }
             self.context
                 .decode(&mut batch)
                 .map_err(|e| format!("decode: {e}"))?;
-            for (i, _) in chunk.iter().enumerate().filter(|(_, n)| n.last) {
-                logits[start + i] = Some(self.context.get_logits_ith(i as i32).to_vec());
+            for (i, node) in chunk.iter().enumerate().filter(|(_, n)| n.logits) {
+                each(node, self.context.get_logits_ith(i as i32));
             }
         }
         // Keep the last prompt only, as sequence 0.
@@ -397,17 +538,40 @@ impl Session<'_> {
         self.context
             .clear_kv_cache_seq(Some(last as u32), None, None)
             .map_err(kv)?;
-        self.cached.clone_from(&prompts[prompts.len() - 1]);
-        tree.last_nodes
-            .iter()
-            .zip(prompts)
-            .map(|(&node, p)| {
-                let l = logits[node]
-                    .as_deref()
-                    .ok_or("no logits for a prompt's last token")?;
-                Ok(self.top_tokens(l, p.len()))
-            })
-            .collect()
+        self.cached.clone_from(&prompts[prompts.len() - 1].tokens);
+        Ok(())
+    }
+
+    /// Make the emptied cache hold the system turn `tokens` in sequence 0: put back from its anchor,
+    /// or decoded on its own and kept as one (in place of the least recently used when [`ANCHORS`]
+    /// are kept).
+    fn put_back(&mut self, tokens: &[LlamaToken]) -> Result<(), String> {
+        self.uses += 1;
+        if let Some(anchor) = self.anchors.iter_mut().find(|a| a.tokens == tokens) {
+            anchor.last_used = self.uses;
+            self.context
+                .state_seq_set(&anchor.state, 0)
+                .map_err(|e| format!("cannot put a system message back: {e}"))?;
+            self.cached = tokens.to_vec();
+            return Ok(());
+        }
+        self.decode(tokens, tokens.len() - 1, |_, _| {})?;
+        let state = self
+            .context
+            .state_seq_get(0, LlamaStateSeqFlags::empty())
+            .map_err(|e| format!("cannot keep a system message: {e}"))?;
+        if self.anchors.len() >= ANCHORS {
+            let oldest = (0..self.anchors.len()).min_by_key(|&k| self.anchors[k].last_used);
+            if let Some(k) = oldest {
+                self.anchors.swap_remove(k);
+            }
+        }
+        self.anchors.push(Anchor {
+            tokens: tokens.to_vec(),
+            state,
+            last_used: self.uses,
+        });
+        Ok(())
     }
 
     /// The [`TOP`] likeliest next tokens after a prompt of `prompt_len` tokens, from its last logits.
@@ -479,15 +643,11 @@ impl Session<'_> {
     /// The log-likelihood of each answer after the prompt, its end-of-turn token included. An answer
     /// sharing its first tokens with the one before reuses their log-probabilities.
     fn score(&mut self, prompt: &[LlamaToken], answers: &[String]) -> Result<Outcome, String> {
-        let vocab = self.model.vocab();
-        let end = vocab.eot();
-        let end = if end.0 < 0 { vocab.eos() } else { end };
         let mut scores = Vec::with_capacity(answers.len());
         let mut previous: (Vec<LlamaToken>, Vec<f64>) = (Vec::new(), Vec::new());
         let mut decoded = 0;
         for answer in answers {
-            let mut own = vocab.tokenize(answer.as_bytes(), false, false);
-            own.push(end);
+            let own = self.answer_tokens(answer);
             let common = previous.0.iter().zip(&own).take_while(|(a, b)| a == b).count();
             let mut lps = previous.1[..common].to_vec();
             let whole: Vec<LlamaToken> = prompt.iter().chain(&own).copied().collect();
@@ -595,6 +755,27 @@ impl AnswerScorer for LocalModel {
                 model: self.name.clone(),
                 tokens: Some(tokens),
             }),
+            _ => Err(BackendError::Failed(
+                "the model thread answered another question".into(),
+            )),
+        }
+    }
+
+    /// All prompts in one job, decoded together as a tree of tokens, the answer after each.
+    async fn score_after_each(&self, prompts: &[Prompt], answer: &str) -> Result<Vec<Scores>, BackendError> {
+        let task = Task::ScoreAfterEach {
+            prompts: prompts.to_vec(),
+            answer: answer.to_string(),
+        };
+        match self.ask(task).await? {
+            Outcome::ScoresAfterEach(all) if all.len() == prompts.len() => Ok(all
+                .into_iter()
+                .map(|(lp, tokens)| Scores {
+                    log_likelihoods: vec![lp],
+                    model: self.name.clone(),
+                    tokens: Some(tokens),
+                })
+                .collect()),
             _ => Err(BackendError::Failed(
                 "the model thread answered another question".into(),
             )),

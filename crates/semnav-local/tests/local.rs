@@ -137,3 +137,35 @@ async fn prompts_decoded_together_answer_as_alone_and_do_not_depend_on_the_cache
     let once_more = model.first_tokens_of_all(&prompts).await.unwrap();
     assert_eq!(once_more, together);
 }
+
+#[tokio::test]
+async fn an_answer_scored_after_prompts_together_scores_as_after_each_alone_and_again() {
+    use semnav_reason::likelihood::{AnswerScorer, Scores};
+    let Some((_cores, model)) = the_model().await else {
+        return;
+    };
+    let told = |goal: &str| Prompt {
+        system: "You write the missions of a small four-legged robot.".into(),
+        user: format!("The robot's goal is {goal}. Write its mission in one sentence."),
+    };
+    let prompts = [told("the charging dock"), told("a place"), told("the kitchen")];
+    let mission = "You are low on battery: go and charge.";
+    let together = model.score_after_each(&prompts, mission).await.unwrap();
+    let lp = |s: &Scores| s.log_likelihoods[0];
+    assert_eq!(together.len(), 3);
+    assert!(
+        lp(&together[0]) > lp(&together[1]) && lp(&together[0]) > lp(&together[2]),
+        "the dock makes the mission likeliest: {together:?}"
+    );
+    // One at a time (each decoded after the one before it): the same up to llama.cpp's summation
+    // order.
+    for (prompt, t) in prompts.iter().zip(&together) {
+        let alone = model.score(prompt, &[mission.to_string()]).await.unwrap();
+        let drift = (alone.log_likelihoods[0] - lp(t)).abs();
+        assert!(drift < 0.3, "{drift}: {alone:?} vs {t:?}");
+    }
+    // Together again after other calls: the system message put back as it was decoded, the rest
+    // decoded as before, the same to the bit.
+    let again = model.score_after_each(&prompts, mission).await.unwrap();
+    assert_eq!(again, together);
+}

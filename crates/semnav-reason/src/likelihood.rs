@@ -37,6 +37,18 @@ pub trait AnswerScorer: Send + Sync {
     fn name(&self) -> &str;
     /// The log-likelihood of each of `answers` as the reply to `prompt`.
     async fn score(&self, prompt: &Prompt, answers: &[String]) -> Result<Scores, BackendError>;
+
+    /// The log-likelihood of `answer` as the reply to each of `prompts`, in order (one answer's
+    /// [`Scores`] each). By default one [`AnswerScorer::score`] call per prompt; a scorer that can
+    /// decode prompts together does it in one.
+    async fn score_after_each(&self, prompts: &[Prompt], answer: &str) -> Result<Vec<Scores>, BackendError> {
+        let answer = [answer.to_string()];
+        let mut all = Vec::with_capacity(prompts.len());
+        for prompt in prompts {
+            all.push(self.score(prompt, &answer).await?);
+        }
+        Ok(all)
+    }
 }
 
 /// A decision as the decision grammar ([`crate::grammar::gbnf`] of the decision schema) writes it.

@@ -297,6 +297,51 @@ where
     None
 }
 
+/// Several questions answered by one call (`call`, retried whole on failure, each try under the
+/// deadline of as many single calls): their answers, in order, if a call answered all `labels.len()`.
+/// The failed calls go to `attempts` as they were, the answered one as one [`Attempt`] per question,
+/// labelled `labels[i]` and described by `describe`, each with an equal share of the call's wall time.
+pub(crate) async fn call_together<T, F, Fut>(
+    policy: &AskPolicy,
+    labels: &[String],
+    attempts: &mut Vec<Attempt>,
+    call: F,
+    describe: impl Fn(&T) -> (String, Option<TokenUsage>),
+) -> Option<Vec<T>>
+where
+    F: FnMut() -> Fut,
+    Fut: std::future::Future<Output = Result<Vec<T>, BackendError>>,
+{
+    let count = u32::try_from(labels.len()).unwrap_or(u32::MAX).max(1);
+    let policy = AskPolicy {
+        call_deadline: policy.call_deadline.saturating_mul(count),
+        ..*policy
+    };
+    let what = format!("{count} questions asked together");
+    let all = call_until_answered(&policy, &what, attempts, call, |_| (String::new(), None)).await;
+    // The answered call's own attempt is replaced by its questions'.
+    let answered = all.as_ref().and_then(|_| attempts.pop());
+    let (all, answered) = (all?, answered?);
+    if all.len() != labels.len() {
+        attempts.push(Attempt {
+            raw_answer: None,
+            error: Some(format!("{what}: {} answers", all.len())),
+            ..answered
+        });
+        return None;
+    }
+    for (label, one) in labels.iter().zip(&all) {
+        let (text, tokens) = describe(one);
+        attempts.push(Attempt {
+            raw_answer: Some(format!("{label}: {text}")),
+            error: None,
+            latency_s: answered.latency_s / f64::from(count),
+            tokens,
+        });
+    }
+    Some(all)
+}
+
 /// Ask `backend` with `prompt` until `validate` accepts an answer, at most `max_attempts` calls (at least
 /// one), each under `deadline`. A rejected answer is followed by a [`correction`] naming the problem; a
 /// failed call is simply tried again, unless its failure is permanent ([`BackendError::is_permanent`]).

@@ -57,12 +57,12 @@ use semnav_core::scene::Scene;
 
 use crate::decision::{Decision, Keepout};
 use crate::grounding::Grounding;
-use crate::likelihood::AnswerScorer;
+use crate::likelihood::{AnswerScorer, Scores};
 use crate::objects::{
     goal_ids, question, subjects, with_blanks, MarginCalibration, Questions, Subject, SubjectKind,
 };
 use crate::prompt::{Prompt, PromptError};
-use crate::reasoner::{call_until_answered, AskPolicy, Attempt, DecisionRecord, DecisionRequest, Reasoner};
+use crate::reasoner::{call_together, AskPolicy, Attempt, DecisionRecord, DecisionRequest, Reasoner};
 use crate::things::{article, LabelledWords};
 use crate::yesno::{ask_in_batches, buffer_question, buffered, wider, FirstTokenScorer};
 
@@ -281,8 +281,8 @@ fn likelihood_prompt(subject: &Subject) -> Prompt {
     }
 }
 
-/// The log-likelihood of `mission` after each of `prompts` (one call each, retried as `policy`
-/// says), in order, or `None` as soon as one goes unanswered.
+/// The log-likelihood of `mission` after each of `prompts`, in order, all in one call
+/// ([`AnswerScorer::score_after_each`], retried as `policy` says), or `None` if it goes unanswered.
 async fn likelihoods(
     scorer: &dyn AnswerScorer,
     policy: &AskPolicy,
@@ -291,23 +291,23 @@ async fn likelihoods(
     mission: &str,
     attempts: &mut Vec<Attempt>,
 ) -> Option<Vec<f64>> {
-    let mission = [mission.trim().to_string()];
-    let mut out = Vec::with_capacity(prompts.len());
-    for (label, prompt) in labels.iter().zip(prompts) {
-        let scores = call_until_answered(
-            policy,
-            label,
-            attempts,
-            || scorer.score(prompt, &mission),
-            |s| {
-                let lp = s.log_likelihoods.first().copied().unwrap_or(f64::NAN);
-                (format!("log-likelihood of the mission {lp:.3}"), s.tokens)
-            },
-        )
-        .await?;
-        out.push(*scores.log_likelihoods.first()?);
+    if prompts.is_empty() {
+        return Some(Vec::new());
     }
-    Some(out)
+    let mission = mission.trim();
+    let lp = |s: &Scores| s.log_likelihoods.first().copied();
+    let all = call_together(
+        policy,
+        labels,
+        attempts,
+        || scorer.score_after_each(prompts, mission),
+        |s: &Scores| {
+            let text = format!("log-likelihood of the mission {:.3}", lp(s).unwrap_or(f64::NAN));
+            (text, s.tokens)
+        },
+    )
+    .await?;
+    all.iter().map(lp).collect()
 }
 
 /// Which of `subjects` the likelihood measures (when the mission does not say to keep away): the

@@ -39,8 +39,8 @@ use semnav_core::candidates::{Candidate, CandidateSet};
 use crate::decision::Decision;
 use crate::prompt::{render_template, Prompt, PromptError};
 use crate::reasoner::{
-    call_until_answered, AskPolicy, Attempt, BackendError, DecisionRecord, DecisionRequest, Reasoner,
-    TokenUsage, Transcript,
+    call_together, AskPolicy, Attempt, BackendError, DecisionRecord, DecisionRequest, Reasoner, TokenUsage,
+    Transcript,
 };
 
 /// The goal question's template.
@@ -161,8 +161,9 @@ impl YesNoReasoner {
 /// Questions decoded together in one call at most (the embedded model's sequence limit).
 const MAX_TOGETHER: usize = 16;
 
-/// Ask yes/no questions [`MAX_TOGETHER`] at a time ([`ask_together`]): their log-odds of yes, in
-/// order, or `None` as soon as a call fails.
+/// Ask yes/no questions [`MAX_TOGETHER`] at a time, each group in one call
+/// ([`FirstTokenScorer::first_tokens_of_all`], [`call_together`]): their log-odds of yes, in order,
+/// or `None` as soon as a group goes unanswered.
 pub(crate) async fn ask_in_batches(
     scorer: &dyn FirstTokenScorer,
     policy: &AskPolicy,
@@ -173,76 +174,23 @@ pub(crate) async fn ask_in_batches(
 ) -> Option<Vec<f64>> {
     let mut odds = Vec::with_capacity(prompts.len());
     for (labels, prompts) in labels.chunks(MAX_TOGETHER).zip(prompts.chunks(MAX_TOGETHER)) {
-        let mut batch = ask_together(scorer, policy, labels, prompts).await;
-        attempts.append(&mut batch.attempts);
-        let (mut answers, answered_by) = batch.answered?;
-        odds.append(&mut answers);
-        *model = Some(answered_by);
+        let all = call_together(
+            policy,
+            labels,
+            attempts,
+            || scorer.first_tokens_of_all(prompts),
+            |first: &FirstTokens| {
+                (
+                    format!("yes/no log-odds {:.3}", first.yes_log_odds()),
+                    first.tokens,
+                )
+            },
+        )
+        .await?;
+        odds.extend(all.iter().map(FirstTokens::yes_log_odds));
+        *model = all.first().map(|f| f.model.clone()).or(model.take());
     }
     Some(odds)
-}
-
-/// What one call of several questions got.
-struct Batch {
-    /// Its calls: the failed ones as they were, the answered one split into its questions.
-    attempts: Vec<Attempt>,
-    /// The questions' log-odds of yes, in order, and the model that answered; `None` if no call
-    /// was answered in full.
-    answered: Option<(Vec<f64>, String)>,
-}
-
-/// Ask several questions in one call ([`FirstTokenScorer::first_tokens_of_all`]), retried whole on
-/// failure, each call under the deadline of as many single questions: their log-odds of yes, in
-/// order. An answered call is recorded as one [`Attempt`] per question, labelled `labels[i]`, each
-/// with an equal share of the call's wall time.
-async fn ask_together(
-    scorer: &dyn FirstTokenScorer,
-    policy: &AskPolicy,
-    labels: &[String],
-    prompts: &[Prompt],
-) -> Batch {
-    let count = u32::try_from(prompts.len()).unwrap_or(u32::MAX).max(1);
-    let policy = AskPolicy {
-        call_deadline: policy.call_deadline.saturating_mul(count),
-        ..*policy
-    };
-    let mut call = Vec::new();
-    let all = call_until_answered(
-        &policy,
-        &format!("{count} questions asked together"),
-        &mut call,
-        || scorer.first_tokens_of_all(prompts),
-        |_| (String::new(), None),
-    )
-    .await;
-    // The failed calls as they were, then the answered one split into its questions.
-    let answered = all.as_ref().and_then(|_| call.pop());
-    let mut batch = Batch {
-        attempts: call,
-        answered: None,
-    };
-    let (Some(all), Some(answered)) = (all, answered) else {
-        return batch;
-    };
-    if all.len() != prompts.len() {
-        batch.attempts.push(Attempt {
-            raw_answer: None,
-            error: Some(format!("{count} questions asked together: {} answers", all.len())),
-            ..answered
-        });
-        return batch;
-    }
-    for (label, first) in labels.iter().zip(&all) {
-        batch.attempts.push(Attempt {
-            raw_answer: Some(format!("{label}: yes/no log-odds {:.3}", first.yes_log_odds())),
-            error: None,
-            latency_s: answered.latency_s / f64::from(count),
-            tokens: first.tokens,
-        });
-    }
-    let model = all.first().map(|f| f.model.clone()).unwrap_or_default();
-    batch.answered = Some((all.iter().map(FirstTokens::yes_log_odds).collect(), model));
-    batch
 }
 
 pub(crate) fn render(template: &str, values: minijinja::Value) -> Result<Prompt, PromptError> {
