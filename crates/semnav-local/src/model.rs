@@ -260,10 +260,7 @@ impl Session<'_> {
                 let tokens = self.all_prompt_tokens(&prompts)?;
                 let mut all = Vec::with_capacity(tokens.len());
                 for group in tokens.chunks(SEQUENCES) {
-                    match group {
-                        [one] => all.push(self.first_tokens(&one.tokens)?),
-                        _ => all.extend(self.first_tokens_together(group)?),
-                    }
+                    all.extend(self.first_tokens_together(group)?);
                 }
                 Ok(Outcome::FirstTokens(all))
             }
@@ -382,13 +379,9 @@ impl Session<'_> {
         Ok(())
     }
 
-    fn first_tokens(&mut self, tokens: &[LlamaToken]) -> Result<FirstTokens, String> {
-        let mut logits = Vec::new();
-        self.decode(tokens, tokens.len() - 1, |_, l| logits = l.to_vec())?;
-        Ok(self.top_tokens(&logits, tokens.len()))
-    }
-
-    /// The first tokens after several prompts, decoded together as a tree ([`Self::decode_tree`]).
+    /// The first tokens after one prompt or several, decoded together as a tree
+    /// ([`Self::decode_tree`]; one prompt is a tree of one branch, its prefix reused or decoded as
+    /// any other's).
     fn first_tokens_together(&mut self, prompts: &[PromptTokens]) -> Result<Vec<FirstTokens>, String> {
         let ends: Vec<usize> = prompts.iter().map(|p| p.tokens.len() - 1).collect();
         let mut last_logits: Vec<Option<Vec<f32>>> = vec![None; prompts.len()];

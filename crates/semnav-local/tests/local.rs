@@ -1,5 +1,5 @@
 //! The embedded model on a real GGUF file (feature `local`): first-token log probabilities are a
-//! distribution, and reusing the KV cache of an earlier prompt gives the same answer as decoding afresh.
+//! distribution, and what the KV cache held before does not change an answer.
 //! Skips, saying how to get the model, when the file is missing.
 #![cfg(feature = "local")]
 #![allow(clippy::unwrap_used, clippy::expect_used)]
@@ -53,19 +53,14 @@ async fn first_tokens_are_a_distribution_and_the_cache_changes_nothing() {
         a.top
     );
     assert_eq!(a.model, "qwen2.5-coder-1.5b-instruct");
-    // B shares all but the last tokens with A; A again after B (decoding only its differing tail on the
-    // cached prefix) must give what A gave decoded whole. Not bit for bit: llama.cpp's sums run in another
-    // order for a tail of a few tokens than for a whole prompt (measured: up to 0.06 nats per token, 0.07
-    // on the log-odds, same order); a corrupted cache would change the answer entirely.
+    // B shares all but a few tokens with A; A again after B must give what A gave, to the bit: a
+    // prompt's prefix is reused only as it was decoded for it, or put back and decoded anew so (its
+    // system turn from where it was kept, the rest in one batch). A corrupted cache would change the
+    // answer entirely.
     let b = model.first_tokens(&question("B")).await.unwrap();
     assert!(b.yes_log_odds() > 0.0);
     let again = model.first_tokens(&question("A")).await.unwrap();
-    for ((t1, l1), (t2, l2)) in a.top.iter().zip(&again.top).take(3) {
-        assert_eq!(t1, t2);
-        assert!((l1 - l2).abs() < 0.1, "{l1} vs {l2}");
-    }
-    let drift = (a.yes_log_odds() - again.yes_log_odds()).abs();
-    assert!(drift < 0.15, "{drift}: {:?} vs {:?}", a.top, again.top);
+    assert_eq!(again, a);
 }
 
 #[tokio::test]
@@ -112,10 +107,12 @@ async fn prompts_decoded_together_answer_as_alone_and_do_not_depend_on_the_cache
     let together = model.first_tokens_of_all(&prompts).await.unwrap();
     assert_eq!(together.len(), 4);
     assert_eq!(together[0], together[3], "one prompt, one answer");
-    // Each as a single prompt (decoding only its tail on the cached prefix): the same answers up to
-    // llama.cpp's summation order (see above). How far that goes depends on the kernels the build
-    // chose: with AVX2 under 0.15 on the log-odds; with AVX-512 the repeated A, decoded alone after C,
-    // moved 0.20 (1.08 together, 1.11 and 1.28 alone). A mixed-up sequence or cache would flip answers.
+    // Each as a single prompt (its prefix short of the last token decoded in one batch after the
+    // system turn, where together the batch ends where the prompts part): the same answers up to
+    // llama.cpp's summation order, which depends on how a prompt is split into batches and on the
+    // kernels the build chose (measured when a single prompt reused any cached prefix: with AVX2
+    // under 0.15 on the log-odds, with AVX-512 up to 0.20). A mixed-up sequence or cache would flip
+    // answers.
     for (prompt, t) in prompts.iter().zip(&together) {
         let alone = model.first_tokens(prompt).await.unwrap();
         assert_eq!(t.top[0].0, alone.top[0].0);
