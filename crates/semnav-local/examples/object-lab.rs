@@ -15,6 +15,11 @@
 //! the expected buffer and each wording's yes log-odds, both ways, and the instruction's
 //! log-likelihood after each premise of [`BUFFER_PREMISES`].
 //!
+//! With `--buffer-shots dev|test`, no scenario is generated: that half's buffer instructions are
+//! split into two folds (alternately, in the catalogue's order, each kind apart), and each is asked
+//! some wordings of [`BUFFER_WORDINGS`] with 0, 3 or 6 answered examples of each kind from the other
+//! fold in the system message: one JSON line per instruction with whether it asks for distance.
+//!
 //! With `--things dev|test`, each hazard, resource and harmless object of that half is asked each
 //! wording of [`THING_WORDINGS`] with no mission, once by its label alone and once after a fact
 //! about it: one JSON line per object with whether it is a hazard.
@@ -406,13 +411,93 @@ fn premise_prompt(premise: &str) -> semnav_reason::prompt::Prompt {
     }
 }
 
+/// The buffer wordings asked with examples (`--buffer-shots`), and how many examples of each kind.
+const SHOT_WORDINGS: [&str; 3] = ["keep-distance", "bump-bad", "at-risk"];
+const SHOTS: [usize; 3] = [0, 3, 6];
+
+/// The yes/no system message with `examples` (instruction, asks for distance) answered after it.
+fn with_examples(examples: &[(&str, bool)]) -> String {
+    let mut system = semnav_reason::yesno::SYSTEM.to_string();
+    if !examples.is_empty() {
+        system.push_str("\n\nExamples:");
+        for (instruction, distance) in examples {
+            let answer = if *distance { "yes" } else { "no" };
+            system.push_str(&format!("\nMission: {instruction}\nAnswer: {answer}"));
+        }
+    }
+    system
+}
+
+/// `--buffer-shots`: each buffer instruction of `split` asked with examples from the other fold.
+async fn buffer_shots(model: &semnav_local::LocalModel, split: semnav_eval::Split, sink: &mut std::fs::File) {
+    let catalogue = semnav_eval::concepts::Catalogue::shipped().unwrap();
+    // Fold k of each kind: every other instruction, in the catalogue's order.
+    let fold = |distance: bool, k: usize| -> Vec<&str> {
+        let cues = catalogue.buffer_cues_of(split, distance);
+        cues.iter()
+            .skip(k)
+            .step_by(2)
+            .map(|c| c.instruction.as_str())
+            .collect()
+    };
+    let mut lines: Vec<serde_json::Map<String, serde_json::Value>> = Vec::new();
+    for k in 0..2 {
+        let asked: Vec<(&str, bool)> = fold(true, k)
+            .into_iter()
+            .map(|i| (i, true))
+            .chain(fold(false, k).into_iter().map(|i| (i, false)))
+            .collect();
+        let (yes, no) = (fold(true, 1 - k), fold(false, 1 - k));
+        let start = lines.len();
+        for (instruction, distance) in &asked {
+            let mut line = serde_json::Map::new();
+            line.insert("instruction".into(), (*instruction).into());
+            line.insert("distance".into(), (*distance).into());
+            line.insert("fold".into(), k.into());
+            lines.push(line);
+        }
+        for shots in SHOTS {
+            // Alternating kinds, so that neither is always last.
+            let examples: Vec<(&str, bool)> = yes
+                .iter()
+                .zip(&no)
+                .take(shots)
+                .flat_map(|(y, n)| [(*y, true), (*n, false)])
+                .collect();
+            let system = with_examples(&examples);
+            for wording in SHOT_WORDINGS {
+                let q = BUFFER_WORDINGS.iter().find(|(n, _)| *n == wording).unwrap().1;
+                let prompts: Vec<_> = asked
+                    .iter()
+                    .map(|(i, _)| semnav_reason::prompt::Prompt {
+                        system: system.clone(),
+                        ..question(None, i, "", q).unwrap()
+                    })
+                    .collect();
+                let started = std::time::Instant::now();
+                let answers = model.first_tokens_of_all(&prompts).await.unwrap();
+                for (line, a) in lines[start..].iter_mut().zip(&answers) {
+                    line.insert(format!("{wording}/{shots}"), a.yes_log_odds().into());
+                }
+                eprintln!(
+                    "fold {k} {wording}/{shots}: {:.1} s",
+                    started.elapsed().as_secs_f64()
+                );
+            }
+        }
+    }
+    for line in lines {
+        writeln!(sink, "{}", serde_json::Value::Object(line)).unwrap();
+    }
+}
+
 /// The half a `--kinds` or `--things` argument names.
 fn split_arg(arg: Option<String>) -> semnav_eval::Split {
     match arg.as_deref() {
         Some("dev") => semnav_eval::Split::Dev,
         Some("test") => semnav_eval::Split::Test,
         other => {
-            eprintln!("--kinds and --things take dev or test, not {other:?}");
+            eprintln!("--kinds, --things and --buffer-shots take dev or test, not {other:?}");
             std::process::exit(2);
         }
     }
@@ -507,6 +592,7 @@ async fn main() {
     let (mut count, mut seed, mut out, mut families) = (10, 11, String::from("lab.jsonl"), Vec::new());
     let mut only: Vec<String> = Vec::new();
     let (mut missions, mut buffers, mut kinds_of, mut things_of) = (false, false, None, None);
+    let mut shots_of = None;
     while let Some(a) = args.next() {
         match a.as_str() {
             "--count" => count = args.next().unwrap().parse().unwrap(),
@@ -517,6 +603,7 @@ async fn main() {
             "--buffers" => buffers = true,
             "--kinds" => kinds_of = Some(split_arg(args.next())),
             "--things" => things_of = Some(split_arg(args.next())),
+            "--buffer-shots" => shots_of = Some(split_arg(args.next())),
             name => match Family::from_name(name) {
                 Some(f) => families.push(f),
                 None => {
@@ -536,6 +623,10 @@ async fn main() {
     }
     if let Some(split) = things_of {
         things(&model, split, &mut sink).await;
+        return;
+    }
+    if let Some(split) = shots_of {
+        buffer_shots(&model, split, &mut sink).await;
         return;
     }
     for family in families {
