@@ -6,12 +6,13 @@
 //! ([`semnav_reason::yesno::FirstTokenScorer`]), generation under a GBNF grammar made from the answer
 //! schema ([`semnav_reason::reasoner::Backend`], so the decision and raw modes get valid answers by
 //! construction), and the log-likelihood of given answers ([`semnav_reason::likelihood::AnswerScorer`]). The model and its context live on one worker thread (llama.cpp contexts are not `Send`);
-//! calls queue to it. The KV cache keeps the tokens of the previous prompt, and a prompt that starts with
-//! the same tokens (the same system message and scene) decodes only what is new. Several first-token
-//! questions asked together (the yes/no reasoner's questions of a decision) are decoded in one pass as a
-//! tree of tokens (module `prompt_tree`): what they share is decoded once, and their answers do not depend
-//! on what was asked before. llama.cpp is compiled for the building CPU (`.cargo/llama-host.cmake` in the
-//! workspace); [`build_info`] says which CPU features it was built with.
+//! calls queue to it. First-token questions asked together (the yes/no reasoner's questions of a
+//! decision), and one answer's likelihood after several prompts, are decoded in one pass as a tree of
+//! tokens (module `prompt_tree`): what they share is decoded once, a system message is kept between
+//! calls and put back rather than decoded again, and no answer depends on what was asked before.
+//! Generation and whole-answer scoring reuse whatever prefix the cache holds. llama.cpp is compiled
+//! for the building CPU (`.cargo/llama-host.cmake` in the workspace); [`build_info`] says which CPU
+//! features it was built with.
 //!
 //! Without the feature the crate holds only the [`catalog`] of known models, so the workspace builds
 //! without cmake.

@@ -23,8 +23,6 @@ pub struct Node<T> {
 pub struct PromptTree<T> {
     /// The nodes, each after its predecessor.
     pub nodes: Vec<Node<T>>,
-    /// Each prompt's last node (an index into `nodes`).
-    pub last_nodes: Vec<usize>,
 }
 
 impl<T: Copy + Eq + Hash> PromptTree<T> {
@@ -37,7 +35,6 @@ impl<T: Copy + Eq + Hash> PromptTree<T> {
         }
         let mut nodes: Vec<Node<T>> = Vec::new();
         let mut children: HashMap<(Option<usize>, T), usize> = HashMap::new();
-        let mut last_nodes = Vec::with_capacity(prompts.len());
         for (sequence, (prompt, &wanted)) in prompts.iter().zip(logits_from).enumerate() {
             let mut parent = None;
             for (position, &token) in prompt.as_ref().iter().enumerate().skip(from) {
@@ -54,9 +51,11 @@ impl<T: Copy + Eq + Hash> PromptTree<T> {
                 nodes[node].logits |= position >= wanted;
                 parent = Some(node);
             }
-            last_nodes.push(parent?);
+            if parent.is_none() {
+                return None;
+            }
         }
-        Some(PromptTree { nodes, last_nodes })
+        Some(PromptTree { nodes })
     }
 }
 
@@ -91,13 +90,12 @@ mod tests {
                 (5, 1, vec![2], true),
             ]
         );
-        assert_eq!(tree.last_nodes, [2, 3, 4, 2]);
     }
 
     #[test]
     fn a_prompt_inside_another_ends_on_an_inner_node() {
         let tree = of_last_tokens(&[vec![7, 8, 9], vec![7, 8]], 0).unwrap();
-        assert_eq!(tree.last_nodes, [2, 1]);
+        assert_eq!(tree.nodes.len(), 3);
         assert!(tree.nodes[1].logits && tree.nodes[2].logits && !tree.nodes[0].logits);
         assert_eq!(tree.nodes[1].sequences, [0, 1]);
     }
