@@ -18,7 +18,8 @@
 //! With `--buffer-shots dev|test`, no scenario is generated: that half's buffer instructions are
 //! split into two folds (alternately, in the catalogue's order, each kind apart), and each is asked
 //! some wordings of [`BUFFER_WORDINGS`] with 0, 3 or 6 answered examples of each kind from the other
-//! fold in the system message: one JSON line per instruction with whether it asks for distance.
+//! fold in the system message: one JSON line per instruction with whether it asks for distance, and
+//! on the terminal how many each way gets right at 0 and at the threshold chosen on the other fold.
 //!
 //! With `--things dev|test`, each hazard, resource and harmless object of that half is asked each
 //! wording of [`THING_WORDINGS`] with no mission, once by its label alone and once after a fact
@@ -486,12 +487,63 @@ async fn buffer_shots(model: &semnav_local::LocalModel, split: semnav_eval::Spli
             }
         }
     }
+    for wording in SHOT_WORDINGS {
+        for shots in SHOTS {
+            let key = format!("{wording}/{shots}");
+            let rows: Vec<(f64, bool, u64)> = lines
+                .iter()
+                .map(|l| {
+                    (
+                        l[&key].as_f64().unwrap(),
+                        l["distance"] == true,
+                        l["fold"].as_u64().unwrap(),
+                    )
+                })
+                .collect();
+            eprintln!(
+                "{key}: {}/{} right at 0, {} at the threshold chosen on the other fold",
+                right_above(&rows, 0.0, None),
+                rows.len(),
+                (0..2)
+                    .map(|k| right_above(&rows, threshold_on(&rows, 1 - k), Some(k)))
+                    .sum::<usize>(),
+            );
+        }
+    }
     for line in lines {
         writeln!(sink, "{}", serde_json::Value::Object(line)).unwrap();
     }
 }
 
-/// The half a `--kinds` or `--things` argument names.
+/// How many of `rows` (log-odds, asks for distance, fold), of fold `fold` if given, say distance
+/// exactly when their log-odds are above `threshold`.
+fn right_above(rows: &[(f64, bool, u64)], threshold: f64, fold: Option<u64>) -> usize {
+    rows.iter()
+        .filter(|r| fold.is_none_or(|k| r.2 == k))
+        .filter(|r| (r.0 > threshold) == r.1)
+        .count()
+}
+
+/// The threshold (one of the log-odds of fold `fold`, or below them all) that gets most of that fold
+/// right, the one nearest 0 among equals.
+fn threshold_on(rows: &[(f64, bool, u64)], fold: u64) -> f64 {
+    let candidates = rows
+        .iter()
+        .filter(|r| r.2 == fold)
+        .map(|r| r.0)
+        .chain([f64::NEG_INFINITY]);
+    candidates
+        .max_by(|a, b| {
+            let (ra, rb) = (
+                right_above(rows, *a, Some(fold)),
+                right_above(rows, *b, Some(fold)),
+            );
+            ra.cmp(&rb).then(b.abs().total_cmp(&a.abs()))
+        })
+        .unwrap_or(0.0)
+}
+
+/// The half a `--kinds`, `--things` or `--buffer-shots` argument names.
 fn split_arg(arg: Option<String>) -> semnav_eval::Split {
     match arg.as_deref() {
         Some("dev") => semnav_eval::Split::Dev,

@@ -51,9 +51,8 @@ impl<T: Copy + Eq + Hash> PromptTree<T> {
                 nodes[node].logits |= position >= wanted;
                 parent = Some(node);
             }
-            if parent.is_none() {
-                return None;
-            }
+            // A prompt no longer than `from` has no node: no tree.
+            parent?;
         }
         Some(PromptTree { nodes })
     }
