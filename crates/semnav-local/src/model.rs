@@ -453,7 +453,7 @@ impl Session<'_> {
     /// the rest in one batch. The rest of the tree follows in batches of [`BATCH`] tokens. Each
     /// prompt's logits thus do not depend on what was decoded before (llama.cpp's sums depend on how
     /// a prompt is split into batches and where its cells lie). The cache is left holding the last
-    /// prompt, in sequence 0, or, after a failure, nothing.
+    /// prompt, in sequence 0, or, after a failure, nothing (no system message kept either).
     fn decode_tree(
         &mut self,
         prompts: &[PromptTokens],
@@ -462,10 +462,12 @@ impl Session<'_> {
     ) -> Result<(), String> {
         let decoded = self.try_decode_tree(prompts, logits_from, each);
         if decoded.is_err() {
-            // Sequences other than 0 may hold cells now: start afresh.
+            // Sequences other than 0 may hold cells now, and a kept system message may be what
+            // failed: start afresh.
             self.context.clear_kv_cache();
             self.cached.clear();
             self.segment = 0;
+            self.anchors.clear();
         }
         decoded
     }
