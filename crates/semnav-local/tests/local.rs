@@ -119,9 +119,10 @@ async fn prompts_decoded_together_answer_as_alone_and_do_not_depend_on_the_cache
         let drift = (t.yes_log_odds() - alone.yes_log_odds()).abs();
         assert!(drift < 0.3, "{drift}: {:?} vs {:?}", t.top, alone.top);
     }
-    // Together again, after the cache was filled otherwise: with a prompt that shares nothing, then
-    // with one question decoded whole (the system message in one batch with the rest). The common
-    // prefix is decoded on its own again and the rest as before, so the answers are the same to the bit.
+    // Together again, after the cache was filled otherwise: with a prompt that shares nothing (a
+    // system message of its own), then with one question alone. The common prefix is put back and
+    // decoded as before (its system turn from where it was kept, the rest in one batch), so the
+    // answers are the same to the bit.
     let unrelated = Prompt {
         system: "Count.".into(),
         user: "Say yes.".into(),
