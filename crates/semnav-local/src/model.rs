@@ -31,9 +31,9 @@ const BATCH: usize = 512;
 /// Prompts decoded together at most (cache sequences): the yes/no reasoner asks three questions per
 /// goal and one on the buffer; more prompts are decoded in groups of this many.
 const SEQUENCES: usize = 16;
-/// System messages whose keys and values are kept between calls (about a megabyte each), the least
-/// recently used one dropped for a new one: the yes/no questions', the likelihood prompts', and room
-/// for more.
+/// Prompt openings (a system message and the head of the user's turn) whose keys and values are kept
+/// between calls (about a megabyte each), the least recently used one dropped for a new one: the
+/// yes/no questions', the likelihood prompts', and room for more.
 const ANCHORS: usize = 4;
 /// Context length, tokens: the questions are a few hundred.
 const CONTEXT: u32 = 4096;
@@ -140,31 +140,33 @@ struct Session<'m> {
     template: LlamaChatTemplate,
     /// Tokens whose keys and values are in the cache, in order.
     cached: Vec<LlamaToken>,
-    /// How many of the cached tokens are the common prefix of prompts decoded together, decoded as
-    /// their system turn ([`Anchor`]) and the rest in one batch, from position 0, and still cached:
-    /// their keys and values do not depend on what else was decoded.
+    /// How many of the cached tokens are the shared prefix of prompts decoded together (their common
+    /// whole lines, [`Session::decode_tree`]), decoded as their opening ([`Anchor`]) and the rest
+    /// in one batch, from position 0, and still cached: their keys and values do not depend on what
+    /// else was decoded.
     segment: usize,
-    /// The system turns kept ([`ANCHORS`] at most).
+    /// The openings kept ([`ANCHORS`] at most).
     anchors: Vec<Anchor>,
     /// Anchors used so far, to find the least recently used one.
     uses: u64,
     name: String,
 }
 
-/// A system turn's keys and values as decoded on their own from position 0 in an empty cache, kept
-/// to be put back in sequence 0 of an emptied cache: the same bits in the same cells as decoding it
-/// again would give.
+/// A prompt's opening (its system turn and the head of the user's turn) as decoded on its own from
+/// position 0 in an empty cache, kept to be put back in sequence 0 of an emptied cache: the same bits
+/// in the same cells as decoding it again would give.
 struct Anchor {
     tokens: Vec<LlamaToken>,
     state: SeqState,
     last_used: u64,
 }
 
-/// A prompt's tokens in the model's chat template, and how many of them open it as the system
-/// message's turn (0 where the template does not open so).
+/// A prompt's tokens in the model's chat template, and how many of them open it: the system
+/// message's turn and the head of the user's turn, up to the user's text (0 where the template does
+/// not open with a system turn).
 struct PromptTokens {
     tokens: Vec<LlamaToken>,
-    system: usize,
+    opening: usize,
 }
 
 /// llama.cpp's backend: initialised once per process (a second `init` is an error), shared by every model.
@@ -314,13 +316,17 @@ impl Session<'_> {
                 tokens.len()
             ));
         }
-        let turn = self.chat_tokens(&[system], false)?;
-        let system = if turn.len() < tokens.len() && tokens.starts_with(&turn) {
-            turn.len()
+        // The system turn, and the user's turn up to its text: what the prompt shares with the
+        // same chat whose user says nothing.
+        let turn = self.chat_tokens(&[system.clone()], false)?;
+        let silent = self.chat_tokens(&[system, message("user", "")?], false)?;
+        let opening = if turn.len() < tokens.len() && tokens.starts_with(&turn) {
+            let head = tokens.iter().zip(&silent).take_while(|(a, b)| a == b).count();
+            head.clamp(turn.len(), tokens.len() - 1)
         } else {
             0
         };
-        Ok(PromptTokens { tokens, system })
+        Ok(PromptTokens { tokens, opening })
     }
 
     fn chat_tokens(&self, chat: &[LlamaChatMessage], open_answer: bool) -> Result<Vec<LlamaToken>, String> {
@@ -420,7 +426,7 @@ impl Session<'_> {
             .zip(prompts)
             .map(|(w, p)| PromptTokens {
                 tokens: w[..w.len() - 1].to_vec(),
-                system: p.system,
+                opening: p.opening,
             })
             .collect();
         let from: Vec<usize> = prompts.iter().map(|p| p.tokens.len() - 1).collect();
@@ -446,14 +452,16 @@ impl Session<'_> {
     /// that prompts agree on up to it is decoded once, in all their sequences; `each` gets the logits
     /// of every node at a position from `logits_from[k]` on of some prompt `k` through it.
     ///
-    /// The prefix common to all (for the yes/no questions, the system message, what the robot knows
-    /// and the mission) is reused if the cache holds all of it as an earlier call like this one left
-    /// it; otherwise the cache is emptied and the prefix decoded anew: the system turn, when the
-    /// prompts share one, put back from its [`Anchor`] (or decoded on its own and kept as one), and
-    /// the rest in one batch. The rest of the tree follows in batches of [`BATCH`] tokens. Each
-    /// prompt's logits thus do not depend on what was decoded before (llama.cpp's sums depend on how
-    /// a prompt is split into batches and where its cells lie). The cache is left holding the last
-    /// prompt, in sequence 0, or, after a failure, nothing (no system message kept either).
+    /// The whole lines common to all (for the yes/no questions, the system message, what the robot
+    /// knows and the mission; for the likelihoods, the opening) are reused if the cache holds all of
+    /// them as an earlier call like this one left them, so calls whose prompts share those lines
+    /// share them whatever their next line; otherwise the cache is emptied and they are decoded
+    /// anew: the opening, when the prompts share one, put back from its [`Anchor`] (or decoded on its
+    /// own and kept as one), and the rest in one batch. The rest of the tree follows in batches of
+    /// [`BATCH`] tokens. Each prompt's logits thus do not depend on what was decoded before
+    /// (llama.cpp's sums depend on how a prompt is split into batches and where its cells lie). The
+    /// cache is left holding the last prompt, in sequence 0, or, after a failure, nothing (no
+    /// opening kept either).
     fn decode_tree(
         &mut self,
         prompts: &[PromptTokens],
@@ -462,8 +470,8 @@ impl Session<'_> {
     ) -> Result<(), String> {
         let decoded = self.try_decode_tree(prompts, logits_from, each);
         if decoded.is_err() {
-            // Sequences other than 0 may hold cells now, and a kept system message may be what
-            // failed: start afresh.
+            // Sequences other than 0 may hold cells now, and a kept opening may be what failed:
+            // start afresh.
             self.context.clear_kv_cache();
             self.cached.clear();
             self.segment = 0;
@@ -480,7 +488,7 @@ impl Session<'_> {
     ) -> Result<(), String> {
         let first = &prompts.first().ok_or("no prompt to decode")?.tokens;
         // The common prefix, short of every position whose logits are wanted.
-        let common = (0..first.len())
+        let shared = (0..first.len())
             .take_while(|&i| {
                 prompts
                     .iter()
@@ -488,15 +496,27 @@ impl Session<'_> {
                     .all(|(p, &wanted)| i < wanted && i + 1 < p.tokens.len() && p.tokens[i] == first[i])
             })
             .count();
+        let opening = prompts[0].opening;
+        let anchored = opening > 0 && opening <= shared && prompts.iter().all(|p| p.opening == opening);
+        let floor = if anchored { opening } else { 0 };
+        // Of it, the whole lines (and at least the opening).
+        let model = self.model;
+        let vocab = model.vocab();
+        let ends_line = |t: LlamaToken| vocab.token_to_piece(t, false, None).ends_with(b"\n");
+        let common = (floor + 1..=shared)
+            .rev()
+            .find(|&p| ends_line(first[p - 1]))
+            .unwrap_or(floor);
         let kv = |e: llama_cpp_2::context::kv_cache::KvCacheConversionError| e.to_string();
         if self.segment != common || self.cached.get(..common) != Some(&first[..common]) {
             self.context.clear_kv_cache();
             self.cached.clear();
-            let system = prompts[0].system;
-            if system > 0 && system <= common && prompts.iter().all(|p| p.system == system) {
-                self.put_back(&first[..system])?;
+            if anchored {
+                self.put_back(&first[..opening])?;
             }
-            self.decode(&first[..common], common.saturating_sub(1), |_, _| {})?;
+            if common > self.cached.len() {
+                self.decode(&first[..common], common - 1, |_, _| {})?;
+            }
             self.segment = common;
         }
         self.context
@@ -537,7 +557,7 @@ impl Session<'_> {
         Ok(())
     }
 
-    /// Make the emptied cache hold the system turn `tokens` in sequence 0: put back from its anchor,
+    /// Make the emptied cache hold the opening `tokens` in sequence 0: put back from its anchor,
     /// or decoded on its own and kept as one (in place of the least recently used when [`ANCHORS`]
     /// are kept).
     fn put_back(&mut self, tokens: &[LlamaToken]) -> Result<(), String> {
@@ -546,7 +566,7 @@ impl Session<'_> {
             anchor.last_used = self.uses;
             self.context
                 .state_seq_set(&anchor.state, 0)
-                .map_err(|e| format!("cannot put a system message back: {e}"))?;
+                .map_err(|e| format!("cannot put a prompt's opening back: {e}"))?;
             self.cached = tokens.to_vec();
             return Ok(());
         }
@@ -554,7 +574,7 @@ impl Session<'_> {
         let state = self
             .context
             .state_seq_get(0, LlamaStateSeqFlags::empty())
-            .map_err(|e| format!("cannot keep a system message: {e}"))?;
+            .map_err(|e| format!("cannot keep a prompt's opening: {e}"))?;
         if self.anchors.len() >= ANCHORS {
             let oldest = (0..self.anchors.len()).min_by_key(|&k| self.anchors[k].last_used);
             if let Some(k) = oldest {

@@ -28,7 +28,9 @@
 //! obstacle the mission does not speak of makes it less likely than a blank one does, so likelihood
 //! would rank a crowded goal by its crowd), and so does everything when the mission says to keep
 //! away (a place the mission does not speak of makes a keep-away mission less likely too, by more
-//! than the obstacle it speaks of counts).
+//! than the obstacle it speaks of counts). The mission's kind is asked first, with the other yes/no
+//! questions, so each thing with words is asked one way only: measured by likelihood, or when the
+//! mission says to keep away, asked its yes/no question in a second call.
 //!
 //! A thing the context names by its outline or place ("The round obstacle is a hornet nest.") is
 //! first given that name, read without a model ([`crate::grounding`]), and asked about by it.
@@ -261,6 +263,22 @@ enum Question {
 struct Worded {
     id: String,
     name: String,
+}
+
+/// Prompts asked in one call, each with its label for the record and what it asks.
+#[derive(Default)]
+struct Round {
+    labels: Vec<String>,
+    prompts: Vec<Prompt>,
+    asked: Vec<Question>,
+}
+
+impl Round {
+    fn push(&mut self, label: String, prompt: Prompt, q: Question) {
+        self.labels.push(label);
+        self.prompts.push(prompt);
+        self.asked.push(q);
+    }
 }
 
 /// The system message of the prompts after which the mission's likelihood is measured.
@@ -498,31 +516,32 @@ impl Reasoner for RelevanceReasoner {
             Vec::new()
         };
         let all = with_blanks(&things);
-        // Whether the mission speaks of each thing: yes/no questions asked together, and with
-        // likelihood, when the mission does not say to keep away, the goals' labels (and with
-        // `likelihood_of_worded`, the obstacles with words) measured after them.
-        let (mut labels, mut prompts, mut asked) = (Vec::new(), Vec::new(), Vec::new());
-        let mut likelier = (Vec::new(), Vec::new(), Vec::new());
+        // Whether the mission speaks of each thing: yes/no questions asked together with the
+        // mission's and the buffer's. With likelihood, the things it measures (the goals' labels,
+        // and with `likelihood_of_worded` the obstacles with words) wait for the mission's kind:
+        // measured after their sentences when it does not say to keep away, else asked their yes/no
+        // questions in a second call (which reuses the prefix the first left).
+        let mut first = Round::default();
+        let (mut likelier, mut held) = (Round::default(), Round::default());
         let measured = match self.likelihood {
             Some(_) => by_likelihood(&all, self.wording.likelihood_of_worded),
             None => vec![false; all.len()],
         };
         for (k, s) in all.iter().enumerate() {
             let label = format!("{} [{}]: spoken of", s.name, goal_ids(&goals, &s.goals));
-            if measured[k] {
-                likelier.0.push(label.clone());
-                likelier.1.push(likelihood_prompt(s));
-                likelier.2.push(Question::Likelier(k));
-            }
             let ending = match (s.kind, s.labelled) {
                 (SubjectKind::Obstacle, false) => self.wording.speaks_of_obstacle,
                 (SubjectKind::Obstacle, true) => self.wording.speaks_of_labelled,
                 (SubjectKind::Goal, _) => self.wording.speaks_of_goal,
             }
             .replace("{it}", &s.noun);
-            labels.push(label);
-            prompts.push(question(context, instruction, &s.sentence, &ending)?);
-            asked.push(Question::SpeaksOf(k));
+            let yes_no = question(context, instruction, &s.sentence, &ending)?;
+            if measured[k] {
+                likelier.push(label.clone(), likelihood_prompt(s), Question::Likelier(k));
+                held.push(label, yes_no, Question::SpeaksOf(k));
+            } else {
+                first.push(label, yes_no, Question::SpeaksOf(k));
+            }
         }
         let worded = if self.keepouts {
             worded(request.input.scene, &grounding)
@@ -534,38 +553,49 @@ impl Reasoner for RelevanceReasoner {
             for (k, name) in names.enumerate() {
                 let noun = name.map_or("the obstacle".to_string(), |n| format!("the {n}"));
                 let ending = self.wording.speaks_of_labelled.replace("{it}", &noun);
-                prompts.push(question(context, instruction, &on_the_way(name), &ending)?);
-                let (label, q) = match name {
-                    Some(_) => (
+                let prompt = question(context, instruction, &on_the_way(name), &ending)?;
+                match name {
+                    Some(_) => first.push(
                         format!("obstacle {}: spoken of, on the way", worded[k].id),
+                        prompt,
                         Question::Worded(k),
                     ),
-                    None => (
+                    None => first.push(
                         "a plain obstacle on the way: spoken of".to_string(),
+                        prompt,
                         Question::WordedBlank,
                     ),
-                };
-                labels.push(label);
-                asked.push(q);
+                }
             }
         }
         if !things.is_empty() || !worded.is_empty() {
-            prompts.push(question(context, instruction, "", self.wording.keeps_away)?);
-            labels.push("the mission says to keep away".to_string());
-            asked.push(Question::KeepsAway);
+            first.push(
+                "the mission says to keep away".to_string(),
+                question(context, instruction, "", self.wording.keeps_away)?,
+                Question::KeepsAway,
+            );
             if let Some(sends_to) = self.wording.sends_to {
-                prompts.push(question(context, instruction, "", sends_to)?);
-                labels.push("the mission sends the robot to something".to_string());
-                asked.push(Question::SendsTo);
+                first.push(
+                    "the mission sends the robot to something".to_string(),
+                    question(context, instruction, "", sends_to)?,
+                    Question::SendsTo,
+                );
             }
         }
         if goals.iter().any(|g| wider(set, g).is_some()) {
-            prompts.push(buffer_question(context, instruction)?);
-            labels.push("the mission asks for distance from obstacles (a wider buffer)".to_string());
-            asked.push(Question::Buffer);
+            first.push(
+                "the mission asks for distance from obstacles (a wider buffer)".to_string(),
+                buffer_question(context, instruction)?,
+                Question::Buffer,
+            );
         }
         let mut attempts = Vec::new();
         let mut model = None;
+        let Round {
+            labels,
+            mut prompts,
+            mut asked,
+        } = first;
         let mut answers = ask_in_batches(
             self.scorer.as_ref(),
             &self.policy,
@@ -575,28 +605,39 @@ impl Reasoner for RelevanceReasoner {
             &mut model,
         )
         .await;
-        let sends = answers
+        let away = answers
             .as_ref()
-            .is_some_and(|odds| away_score(&asked, odds) <= self.wording.keeps_away_above);
-        if let (Some(scorer), Some(odds), true) = (&self.likelihood, answers.as_mut(), sends) {
-            let (likelier_labels, likelier_prompts, likelier_asked) = likelier;
-            let measured = likelihoods(
+            .map(|odds| away_score(&asked, odds) > self.wording.keeps_away_above);
+        let then = match (away, &self.likelihood) {
+            (Some(false), Some(scorer)) => likelihoods(
                 scorer.as_ref(),
                 &self.policy,
-                &likelier_labels,
-                &likelier_prompts,
+                &likelier.labels,
+                &likelier.prompts,
                 instruction,
                 &mut attempts,
             )
-            .await;
-            match measured {
-                Some(mut lps) => {
-                    odds.append(&mut lps);
-                    asked.extend(likelier_asked);
-                    prompts.extend(likelier_prompts);
-                }
-                None => answers = None,
+            .await
+            .map(|lps| (likelier, lps)),
+            (Some(true), Some(_)) => ask_in_batches(
+                self.scorer.as_ref(),
+                &self.policy,
+                &held.labels,
+                &held.prompts,
+                &mut attempts,
+                &mut model,
+            )
+            .await
+            .map(|odds| (held, odds)),
+            _ => Some((Round::default(), Vec::new())),
+        };
+        match (then, answers.as_mut()) {
+            (Some((round, mut more)), Some(odds)) => {
+                odds.append(&mut more);
+                asked.extend(round.asked);
+                prompts.extend(round.prompts);
             }
+            _ => answers = None,
         }
         let decided = answers.as_ref().and_then(|answers| {
             let buffer_odds = answer(&asked, answers, Question::Buffer);

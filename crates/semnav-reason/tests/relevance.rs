@@ -279,8 +279,8 @@ async fn with_likelihood_a_goal_labels_relevance_is_how_much_likelier_it_makes_t
     assert!(seen
         .iter()
         .all(|(_, answers)| answers == std::slice::from_ref(&instruction)));
-    // The obstacles stay yes/no questions; the label is asked about that way too (in case the
-    // mission says to keep away), but its likelihood is what counts.
+    // The obstacles stay yes/no questions; the label, measured by likelihood, is not asked that
+    // way (the mission's kind is known before).
     let yes_no = yes_no.lock().unwrap();
     assert!(
         yes_no
@@ -289,7 +289,7 @@ async fn with_likelihood_a_goal_labels_relevance_is_how_much_likelier_it_makes_t
         "{yes_no:#?}"
     );
     assert!(
-        yes_no.iter().any(|q| q.contains("charging dock, in any words")),
+        !yes_no.iter().any(|q| q.contains("charging dock, in any words")),
         "{yes_no:#?}"
     );
     // The label's relevance is 3 nats weighted, the obstacles' 0 (0.6 less the blank's 0.6).
@@ -335,8 +335,9 @@ async fn with_likelihood_a_labelled_obstacle_is_measured_by_how_much_likelier_it
     );
 }
 
-/// When the mission says to keep away, the labels' likelihood is not measured: the yes/no answers
-/// judge the labels too, and the goal the mission speaks of loses.
+/// When the mission says to keep away, the labels' likelihood is not measured: their yes/no
+/// questions, asked in a second call once the mission's kind is known, judge them, and the goal the
+/// mission speaks of loses.
 #[tokio::test]
 async fn with_likelihood_a_mission_that_says_keep_away_judges_the_labels_by_yes_no() {
     let keep_away_from_the_dock = |q: &str| {
@@ -348,9 +349,19 @@ async fn with_likelihood_a_mission_that_says_keep_away_judges_the_labels_by_yes_
             0.6
         })
     };
-    let (r, _, seen) = by_likelihood_and(dock_likelier, keep_away_from_the_dock);
+    let (r, yes_no, seen) = by_likelihood_and(dock_likelier, keep_away_from_the_dock);
     let record = first_stage_goes_to(&r, &example("low-battery.yaml"), "A").await;
     assert!(seen.lock().unwrap().is_empty(), "likelihood asked: {record:?}");
+    let yes_no = yes_no.lock().unwrap();
+    let (kind, label) = (
+        yes_no
+            .iter()
+            .position(|q| q.ends_with("ask the robot to avoid something?")),
+        yes_no
+            .iter()
+            .position(|q| q.contains("charging dock, in any words")),
+    );
+    assert!(kind.is_some() && label > kind, "{yes_no:#?}");
     let reason = record.decision.unwrap().reason.unwrap();
     assert!(reason.contains("goal B's label +1.90"), "{reason}");
 }
