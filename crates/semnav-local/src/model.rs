@@ -318,7 +318,7 @@ impl Session<'_> {
         }
         // The system turn, and the user's turn up to its text: what the prompt shares with the
         // same chat whose user says nothing.
-        let turn = self.chat_tokens(&[system.clone()], false)?;
+        let turn = self.chat_tokens(std::slice::from_ref(&system), false)?;
         let silent = self.chat_tokens(&[system, message("user", "")?], false)?;
         let opening = if turn.len() < tokens.len() && tokens.starts_with(&turn) {
             let head = tokens.iter().zip(&silent).take_while(|(a, b)| a == b).count();
