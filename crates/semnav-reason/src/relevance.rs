@@ -343,6 +343,26 @@ fn by_likelihood(subjects: &[Subject], worded: bool) -> Vec<bool> {
         .collect()
 }
 
+/// Which of `subjects` wait for the mission's kind to be asked their yes/no question: those the
+/// likelihood measures (`measured`), but a blank that a subject judged by yes/no is calibrated by
+/// (an obstacle without words beside a named one: the blank obstacle's likelihood measures the named
+/// one, its yes/no answer the other).
+fn held_back(subjects: &[Subject], measured: &[bool]) -> Vec<bool> {
+    let blank = |s: &Subject| s.goals.is_empty();
+    subjects
+        .iter()
+        .zip(measured)
+        .map(|(s, &m)| {
+            let needed = blank(s)
+                && subjects
+                    .iter()
+                    .zip(measured)
+                    .any(|(t, &tm)| !tm && !blank(t) && t.kind == s.kind);
+            m && !needed
+        })
+        .collect()
+}
+
 /// The obstacles of `scene` with words of their own.
 fn worded(scene: &Scene, grounding: &Grounding) -> Vec<Worded> {
     scene
@@ -527,6 +547,7 @@ impl Reasoner for RelevanceReasoner {
             Some(_) => by_likelihood(&all, self.wording.likelihood_of_worded),
             None => vec![false; all.len()],
         };
+        let held_back = held_back(&all, &measured);
         for (k, s) in all.iter().enumerate() {
             let label = format!("{} [{}]: spoken of", s.name, goal_ids(&goals, &s.goals));
             let ending = match (s.kind, s.labelled) {
@@ -538,6 +559,8 @@ impl Reasoner for RelevanceReasoner {
             let yes_no = question(context, instruction, &s.sentence, &ending)?;
             if measured[k] {
                 likelier.push(label.clone(), likelihood_prompt(s), Question::Likelier(k));
+            }
+            if held_back[k] {
                 held.push(label, yes_no, Question::SpeaksOf(k));
             } else {
                 first.push(label, yes_no, Question::SpeaksOf(k));

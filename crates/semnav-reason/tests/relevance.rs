@@ -309,7 +309,7 @@ async fn with_likelihood_a_goal_labels_relevance_is_how_much_likelier_it_makes_t
 }
 
 /// An obstacle with a label is measured by likelihood too when the mission sends the robot
-/// somewhere; an obstacle without one stays a yes/no question.
+/// somewhere; an obstacle without one stays a yes/no question, calibrated by the blank obstacle's.
 #[tokio::test]
 async fn with_likelihood_a_labelled_obstacle_is_measured_by_how_much_likelier_it_makes_the_mission() {
     let spill_likelier = |q: &str| Some(if q.contains("toxic spill") { -7.0 } else { -10.0 });
@@ -333,6 +333,9 @@ async fn with_likelihood_a_labelled_obstacle_is_measured_by_how_much_likelier_it
         reason.contains(&format!("obstacle spill {:+.2}", 3.0 * LIKELIHOOD_WEIGHT)),
         "{reason}"
     );
+    // The box, without words, is judged by its yes/no answer less the blank obstacle's (both 0.6):
+    // the blank is asked that way too, though its likelihood measures the spill.
+    assert!(reason.contains("obstacle box +0.00"), "{reason}");
 }
 
 /// When the mission says to keep away, the labels' likelihood is not measured: their yes/no
