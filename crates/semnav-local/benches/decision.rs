@@ -1,27 +1,29 @@
 //! One decision of the embedded default model with the default reasoner (`local`: yes/no questions on
-//! the things next to the goals, the mission and the buffer, decoded together, then the mission's
-//! likelihood after each goal's label) on the paper-size examples, and what reusing the cached prompt
-//! prefix saves.
+//! the mission, the buffer and the things next to the goals judged so, decoded together, then the
+//! mission's likelihood after each thing with a name, or where the mission says to keep away, those
+//! things' yes/no questions) on the paper-size examples, and what reusing the cached prompt prefix
+//! saves.
 //!
 //! Run with `cargo bench -p semnav-local --features local --bench decision` (the model file must be in
 //! the user cache: `scripts/fetch-model`; `SEMNAV_MODEL` names another). Benchmarks:
 //! - `toxic-spill/stage-1`: the two-goal toxic decision, each iteration after a different prompt (the
-//!   cache holds nothing of it but the system messages the model keeps, as in a process that has
-//!   decided before).
+//!   cache holds nothing of it but the prompt openings, system turn and head of the user's turn,
+//!   that the model keeps, as in a process that has decided before).
 //! - `toxic-spill/stage-1-running`: the same decision right after another example's (`low-battery`), as
-//!   in a process that has decided before: only the system messages (the yes/no questions', the
-//!   likelihood prompts') are reused.
+//!   in a process that has decided before: only the openings (the yes/no questions', the likelihood
+//!   prompts') are reused. Its mission says to keep away, so the spill's yes/no question follows the
+//!   mission's in a second call, which reuses the first's shared lines.
 //! - `toxic-spill/stage-1-running/goals` and `.../relevance`: the same with the per-goal reasoner
 //!   (`local-goals`: three yes/no questions per goal and one on the buffer) and with the relevance
 //!   reasoner asking yes/no of the goals' labels too (`local-relevance`), for the ratios in one run.
-//!   Toxic-spill's goals have no labels, so `local` asks no likelihood there.
+//!   Toxic-spill's mission keeps away, so `local` asks no likelihood there.
 //! - `low-battery/stage-1-running` and `.../relevance`: the low-battery decision after toxic-spill's,
 //!   whose labelled goal (the charging dock) `local` measures by likelihood; `.../one-by-one`: the same
 //!   `local` decision with the likelihood prompts decoded one after another instead of together as a
 //!   tree, for the ratio.
 //! - `two-stage/stage-2-warm`: the second stage's decision right after the first stage's (as in a
 //!   mission: the shared prefix is cached) against `two-stage/stage-2-cold`: the same decision after an
-//!   unrelated prompt (the system messages kept). Their ratio is what reusing the rest of the prefix
+//!   unrelated prompt (the openings kept). Their ratio is what reusing the rest of the prefix
 //!   saves.
 #![cfg(feature = "local")]
 #![allow(clippy::unwrap_used, clippy::expect_used, missing_docs)]
