@@ -540,7 +540,7 @@ impl Reasoner for RelevanceReasoner {
         // mission's and the buffer's. With likelihood, the things it measures (the goals' labels,
         // and with `likelihood_of_worded` the obstacles with words) wait for the mission's kind:
         // measured after their sentences when it does not say to keep away, else asked their yes/no
-        // questions in a second call (which reuses the prefix the first left).
+        // questions in a second call.
         let mut first = Round::default();
         let (mut likelier, mut held) = (Round::default(), Round::default());
         let measured = match self.likelihood {
