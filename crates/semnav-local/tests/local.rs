@@ -156,12 +156,12 @@ async fn an_answer_scored_after_prompts_together_scores_as_after_each_alone_and_
         "the dock makes the mission likeliest: {together:?}"
     );
     // One at a time (each decoded after the one before it): the same up to llama.cpp's summation
-    // order (0.01-0.44 nat over the mission's 11 tokens, measured; a token decoded in the wrong
-    // place or sequence costs nats).
+    // order (0.01-0.44 nat over the mission's 11 tokens, measured with AVX-512; other kernels sum
+    // otherwise, hence the room; the bit-for-bit check below is the strict one).
     for (prompt, t) in prompts.iter().zip(&together) {
         let alone = model.score(prompt, &[mission.to_string()]).await.unwrap();
         let drift = (alone.log_likelihoods[0] - lp(t)).abs();
-        assert!(drift < 0.5, "{drift}: {alone:?} vs {t:?}");
+        assert!(drift < 1.0, "{drift}: {alone:?} vs {t:?}");
     }
     // Together again after other calls: the opening put back as it was decoded, the rest decoded as
     // before, the same to the bit.
