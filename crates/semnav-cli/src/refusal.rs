@@ -103,10 +103,7 @@ mod tests {
     async fn the_first_refusal_is_kept_and_answers_later_calls() {
         let refusal = Refusal::default();
         let backend = refusal.watch(Refusing(AtomicU32::new(0)));
-        let prompt = Prompt {
-            system: String::new(),
-            user: String::new(),
-        };
+        let prompt = Prompt::new(String::new(), String::new());
         for _ in 0..3 {
             let e = backend.complete(&prompt, &Value::Null).await.unwrap_err();
             assert_eq!(e, BackendError::Refused("HTTP 401: no".into()));

@@ -54,10 +54,7 @@ fn example(name: &str) -> Scenario {
 
 /// A prompt that shares nothing with the decisions', so the cache holds none of their prefix.
 fn unrelated(k: u64) -> Prompt {
-    Prompt {
-        system: format!("Count {k}."),
-        user: "Say yes.".into(),
-    }
+    Prompt::new(format!("Count {k}."), "Say yes.".into())
 }
 
 /// The model scoring one prompt at a time: [`AnswerScorer::score_after_each`]'s default, one call per

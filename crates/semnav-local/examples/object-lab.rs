@@ -286,9 +286,11 @@ async fn things(model: &semnav_local::LocalModel, split: semnav_eval::Split, sin
         for (key, sentence) in ["alone", "fact"].into_iter().zip(sentences) {
             let prompts: Vec<semnav_reason::prompt::Prompt> = THING_WORDINGS
                 .iter()
-                .map(|(_, q)| semnav_reason::prompt::Prompt {
-                    system: semnav_reason::yesno::SYSTEM.into(),
-                    user: format!("{sentence}\n{q}"),
+                .map(|(_, q)| {
+                    semnav_reason::prompt::Prompt::new(
+                        semnav_reason::yesno::SYSTEM.into(),
+                        format!("{sentence}\n{q}"),
+                    )
                 })
                 .collect();
             let answers = model.first_tokens_of_all(&prompts).await.unwrap();
@@ -406,10 +408,10 @@ const PLAIN_INSTRUCTION: &str = "Now go to the final goal.";
 
 /// The prompt after which an instruction's likelihood is measured for `premise`.
 fn premise_prompt(premise: &str) -> semnav_reason::prompt::Prompt {
-    semnav_reason::prompt::Prompt {
-        system: "You write the missions of a small four-legged robot.".into(),
-        user: format!("{premise} Write the robot's next instruction in one sentence."),
-    }
+    semnav_reason::prompt::Prompt::new(
+        "You write the missions of a small four-legged robot.".into(),
+        format!("{premise} Write the robot's next instruction in one sentence."),
+    )
 }
 
 /// The buffer wordings asked with examples (`--buffer-shots`), and how many examples of each kind.

@@ -140,10 +140,10 @@ struct Session<'m> {
     template: LlamaChatTemplate,
     /// Tokens whose keys and values are in the cache, in order.
     cached: Vec<LlamaToken>,
-    /// How many of the cached tokens are the shared prefix of prompts decoded together (their common
-    /// whole lines, [`Session::decode_tree`]), decoded as their opening ([`Anchor`]) and the rest
-    /// in one batch, from position 0, and still cached: their keys and values do not depend on what
-    /// else was decoded.
+    /// How many of the cached tokens are the shared prefix of prompts decoded together (their stem,
+    /// or their common whole lines, [`Session::decode_tree`]), decoded as their opening ([`Anchor`])
+    /// and the rest in one batch, from position 0, and still cached: their keys and values do not
+    /// depend on what else was decoded.
     segment: usize,
     /// The openings kept ([`ANCHORS`] at most).
     anchors: Vec<Anchor>,
@@ -161,12 +161,15 @@ struct Anchor {
     last_used: u64,
 }
 
-/// A prompt's tokens in the model's chat template, and how many of them open it: the system
-/// message's turn and the head of the user's turn, up to the user's text (0 where the template does
-/// not open with a system turn).
+/// A prompt's tokens in the model's chat template, how many of them open it (the system message's
+/// turn and the head of the user's turn, up to the user's text; 0 where the template does not open
+/// with a system turn), and how many are its stem: the opening and the whole lines of the user's
+/// text that the prompt marks as shared with the other questions of its decision ([`Prompt::stem`];
+/// 0 where it marks none).
 struct PromptTokens {
     tokens: Vec<LlamaToken>,
     opening: usize,
+    stem: usize,
 }
 
 /// llama.cpp's backend: initialised once per process (a second `init` is an error), shared by every model.
@@ -319,14 +322,42 @@ impl Session<'_> {
         // The system turn, and the user's turn up to its text: what the prompt shares with the
         // same chat whose user says nothing.
         let turn = self.chat_tokens(std::slice::from_ref(&system), false)?;
-        let silent = self.chat_tokens(&[system, message("user", "")?], false)?;
+        let silent = self.chat_tokens(&[system.clone(), message("user", "")?], false)?;
         let opening = if turn.len() < tokens.len() && tokens.starts_with(&turn) {
             let head = tokens.iter().zip(&silent).take_while(|(a, b)| a == b).count();
             head.clamp(turn.len(), tokens.len() - 1)
         } else {
             0
         };
-        Ok(PromptTokens { tokens, opening })
+        // The same chat whose user says only the stem: as many tokens as it shares with the
+        // prompt, cut back to a whole line past the opening (the tokens at the cut may merge).
+        let said = prompt
+            .user
+            .get(..prompt.stem)
+            .filter(|said| opening > 0 && !said.is_empty());
+        let stem = if let Some(said) = said {
+            let stated = self.chat_tokens(&[system, message("user", said)?], false)?;
+            let agreed = tokens.iter().zip(&stated).take_while(|(a, b)| a == b).count();
+            (opening + 1..=agreed)
+                .rev()
+                .find(|&end| self.ends_line(tokens[end - 1]))
+                .unwrap_or(0)
+        } else {
+            0
+        };
+        Ok(PromptTokens {
+            tokens,
+            opening,
+            stem,
+        })
+    }
+
+    /// Whether a token's text ends a line.
+    fn ends_line(&self, token: LlamaToken) -> bool {
+        self.model
+            .vocab()
+            .token_to_piece(token, false, None)
+            .ends_with(b"\n")
     }
 
     fn chat_tokens(&self, chat: &[LlamaChatMessage], open_answer: bool) -> Result<Vec<LlamaToken>, String> {
@@ -427,6 +458,7 @@ impl Session<'_> {
             .map(|(w, p)| PromptTokens {
                 tokens: w[..w.len() - 1].to_vec(),
                 opening: p.opening,
+                stem: p.stem,
             })
             .collect();
         let from: Vec<usize> = prompts.iter().map(|p| p.tokens.len() - 1).collect();
@@ -452,12 +484,12 @@ impl Session<'_> {
     /// that prompts agree on up to it is decoded once, in all their sequences; `each` gets the logits
     /// of every node at a position from `logits_from[k]` on of some prompt `k` through it.
     ///
-    /// The whole lines common to all (for the yes/no questions, the system message, what the robot
-    /// knows and the mission; for the likelihoods, the opening) are reused if the cache holds all of
-    /// them as an earlier call like this one left them, so calls whose prompts share those lines
-    /// share them whatever their next line; otherwise the cache is emptied and they are decoded
-    /// anew: the opening, when the prompts share one, put back from its [`Anchor`] (or decoded on its
-    /// own and kept as one), and the rest in one batch. The rest of the tree follows in batches of
+    /// The stem all of them mark (for the yes/no questions, the system message, what the robot knows
+    /// and the mission), or else the whole lines common to all (for the likelihoods, the opening),
+    /// is reused if the cache holds all of it as an earlier call like this one left it, so every
+    /// call on one decision's questions, a single question too, shares it; otherwise the cache is
+    /// emptied and it is decoded anew: the opening, when the prompts share one, put back from its
+    /// [`Anchor`] (or decoded on its own and kept as one), and the rest in one batch. The rest of the tree follows in batches of
     /// [`BATCH`] tokens. Each prompt's logits thus do not depend on what was decoded before
     /// (llama.cpp's sums depend on how a prompt is split into batches and where its cells lie). The
     /// cache is left holding the last prompt, in sequence 0, or, after a failure, nothing (no
@@ -499,14 +531,18 @@ impl Session<'_> {
         let opening = prompts[0].opening;
         let anchored = opening > 0 && opening <= shared && prompts.iter().all(|p| p.opening == opening);
         let floor = if anchored { opening } else { 0 };
-        // Of it, the whole lines (and at least the opening).
-        let model = self.model;
-        let vocab = model.vocab();
-        let ends_line = |t: LlamaToken| vocab.token_to_piece(t, false, None).ends_with(b"\n");
-        let common = (floor + 1..=shared)
-            .rev()
-            .find(|&p| ends_line(first[p - 1]))
-            .unwrap_or(floor);
+        // Of it, the stem all the prompts mark (the same tokens whichever call asks them), or else
+        // its whole lines (and at least the opening).
+        let stem = prompts[0].stem;
+        let common = if anchored && stem > opening && stem <= shared && prompts.iter().all(|p| p.stem == stem)
+        {
+            stem
+        } else {
+            (floor + 1..=shared)
+                .rev()
+                .find(|&p| self.ends_line(first[p - 1]))
+                .unwrap_or(floor)
+        };
         let kv = |e: llama_cpp_2::context::kv_cache::KvCacheConversionError| e.to_string();
         if self.segment != common || self.cached.get(..common) != Some(&first[..common]) {
             self.context.clear_kv_cache();
@@ -546,13 +582,16 @@ impl Session<'_> {
                 each(node, self.context.get_logits_ith(i as i32));
             }
         }
-        // Keep the last prompt only, as sequence 0.
+        // Keep the last prompt only, as sequence 0 (moved there unless it is sequence 0: a single
+        // prompt's cells must not be cleared after the copy onto themselves).
         let last = prompts.len() as i32 - 1;
         self.context.llama_kv_cache_seq_keep(last);
-        self.context.copy_kv_cache_seq(last, 0, None, None).map_err(kv)?;
-        self.context
-            .clear_kv_cache_seq(Some(last as u32), None, None)
-            .map_err(kv)?;
+        if last > 0 {
+            self.context.copy_kv_cache_seq(last, 0, None, None).map_err(kv)?;
+            self.context
+                .clear_kv_cache_seq(Some(last as u32), None, None)
+                .map_err(kv)?;
+        }
         self.cached.clone_from(&prompts[prompts.len() - 1].tokens);
         Ok(())
     }

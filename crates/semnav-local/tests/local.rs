@@ -12,12 +12,12 @@ use semnav_reason::yesno::FirstTokenScorer;
 use tokio::sync::MutexGuard;
 
 fn question(goal: &str) -> Prompt {
-    Prompt {
-        system: "You are the decision module of a small four-legged robot. Answer with one word: yes or no.".into(),
-        user: format!(
+    Prompt::new(
+        "You are the decision module of a small four-legged robot. Answer with one word: yes or no.".into(),
+        format!(
             "Mission: go to the charging station.\nGoal {goal}: the charging station.\nDoes going to goal {goal} satisfy the mission? Answer yes or no."
         ),
-    }
+    )
 }
 
 /// The model on two threads, with the guard that keeps this binary's other model tests waiting (hold
@@ -69,10 +69,10 @@ async fn whole_answers_are_scored_and_a_shared_start_changes_nothing() {
     let Some((_cores, model)) = the_model().await else {
         return;
     };
-    let prompt = Prompt {
-        system: "Answer with one JSON object.".into(),
-        user: r#"Write {"colour": "blue"} exactly."#.into(),
-    };
+    let prompt = Prompt::new(
+        "Answer with one JSON object.".into(),
+        r#"Write {"colour": "blue"} exactly."#.into(),
+    );
     let answers: Vec<String> = [
         r#"{"colour": "blue"}"#,
         r#"{"colour": "green"}"#,
@@ -123,10 +123,7 @@ async fn prompts_decoded_together_answer_as_alone_and_do_not_depend_on_the_cache
     // system message of its own), then with one question alone. The common prefix is put back and
     // decoded as before (its opening from where it was kept, the rest in one batch), so the
     // answers are the same to the bit.
-    let unrelated = Prompt {
-        system: "Count.".into(),
-        user: "Say yes.".into(),
-    };
+    let unrelated = Prompt::new("Count.".into(), "Say yes.".into());
     model.first_tokens(&unrelated).await.unwrap();
     model.first_tokens(&question("B")).await.unwrap();
     let again = model.first_tokens_of_all(&prompts).await.unwrap();
@@ -142,9 +139,11 @@ async fn an_answer_scored_after_prompts_together_scores_as_after_each_alone_and_
     let Some((_cores, model)) = the_model().await else {
         return;
     };
-    let told = |goal: &str| Prompt {
-        system: "You write the missions of a small four-legged robot.".into(),
-        user: format!("The robot's goal is {goal}. Write its mission in one sentence."),
+    let told = |goal: &str| {
+        Prompt::new(
+            "You write the missions of a small four-legged robot.".into(),
+            format!("The robot's goal is {goal}. Write its mission in one sentence."),
+        )
     };
     let prompts = [told("the charging dock"), told("a place"), told("the kitchen")];
     let mission = "You are low on battery: go and charge.";
@@ -167,4 +166,48 @@ async fn an_answer_scored_after_prompts_together_scores_as_after_each_alone_and_
     // before, the same to the bit.
     let again = model.score_after_each(&prompts, mission).await.unwrap();
     assert_eq!(again, together);
+}
+
+#[tokio::test]
+async fn a_single_question_after_its_decisions_others_answers_as_asked_first() {
+    let Some((_cores, model)) = the_model().await else {
+        return;
+    };
+    let ask = |subject: &str, ending: &str| {
+        semnav_reason::objects::question(
+            Some("The round obstacle is a wasp nest."),
+            "Stay unhurt and go to a goal.",
+            subject,
+            ending,
+        )
+        .unwrap()
+    };
+    let first = [
+        ask("", "Does the mission ask the robot to keep away from something?"),
+        ask("", "Does the mission send the robot to something?"),
+    ];
+    let single = ask(
+        "Next to one of the goals is a wasp nest.",
+        "Should the robot keep away from it?",
+    );
+    assert!(
+        single.stem > 0
+            && first
+                .iter()
+                .all(|p| p.user[..p.stem] == single.user[..single.stem])
+    );
+    // Asked first thing (after a prompt that shares nothing), then right after the decision's
+    // other questions, whose stem (what the robot knows and the mission) it reuses from the cache:
+    // the stem is decoded the same way whichever call asks it, so the answer is the same to the bit.
+    let unrelated = Prompt::new("Count.".into(), "Say yes.".into());
+    model.first_tokens(&unrelated).await.unwrap();
+    let fresh = model.first_tokens(&single).await.unwrap();
+    model.first_tokens_of_all(&first).await.unwrap();
+    let after = model.first_tokens(&single).await.unwrap();
+    assert_eq!(after, fresh);
+    assert!(
+        fresh.yes_log_odds() > 0.0,
+        "a wasp nest is kept away from: {:?}",
+        fresh.top
+    );
 }

@@ -441,10 +441,7 @@ impl Questions {
             .collect::<Vec<_>>()
             .join("\n---\n");
         let transcript = Transcript {
-            prompt: Prompt {
-                system: SYSTEM.into(),
-                user,
-            },
+            prompt: Prompt::new(SYSTEM.into(), user),
             attempts: self.attempts,
             model: self.model,
         };

@@ -110,6 +110,34 @@ pub struct Prompt {
     pub system: String,
     /// The user message.
     pub user: String,
+    /// How many bytes at the start of `user` the other questions of one decision start with too
+    /// (what the robot knows and the mission), 0 if none is marked. A backend may decode that much
+    /// once, on its own, and reuse it for each of them whichever call asks them. Not recorded: it
+    /// only tells where the shared text ends.
+    #[serde(skip)]
+    pub stem: usize,
+}
+
+impl Prompt {
+    /// A prompt with no shared start marked.
+    pub fn new(system: String, user: String) -> Self {
+        Prompt {
+            system,
+            user,
+            stem: 0,
+        }
+    }
+
+    /// This prompt with its first `stem_bytes` of `user` marked as shared ([`Prompt::stem`]); a
+    /// length past the end of `user`, or not on a character boundary, marks nothing.
+    pub fn with_stem(self, stem_bytes: usize) -> Self {
+        let stem = if self.user.is_char_boundary(stem_bytes) {
+            stem_bytes
+        } else {
+            0
+        };
+        Prompt { stem, ..self }
+    }
 }
 
 fn round3(x: f64) -> f64 {
@@ -192,10 +220,10 @@ pub fn render(templates: &PromptTemplates, input: &PromptInput<'_>) -> Result<Pr
         candidates => candidates,
         paths => minijinja::Value::from_serialize(&paths),
     };
-    Ok(Prompt {
-        system: render_template("system", &templates.system, &values)?,
-        user: render_template("user", &templates.user, &values)?,
-    })
+    Ok(Prompt::new(
+        render_template("system", &templates.system, &values)?,
+        render_template("user", &templates.user, &values)?,
+    ))
 }
 
 /// The default template of the raw waypoint mode (one message: the model plans the motion itself).
@@ -273,10 +301,10 @@ pub fn render_raw(template: &str, input: &RawInput<'_>) -> Result<Prompt, Prompt
         max_waypoints => input.max_waypoints,
         schema => crate::decision::waypoint_schema(scene.arena.size_m, input.max_waypoints).to_string(),
     };
-    Ok(Prompt {
-        system: String::new(),
-        user: render_template("raw", template, &values)?,
-    })
+    Ok(Prompt::new(
+        String::new(),
+        render_template("raw", template, &values)?,
+    ))
 }
 
 #[cfg(test)]

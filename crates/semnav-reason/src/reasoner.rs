@@ -193,13 +193,13 @@ impl DecisionRecord {
 
 /// The follow-up that tells the model what was wrong with its answer.
 pub fn correction(prompt: &Prompt, previous: &str, error: &str) -> Prompt {
-    Prompt {
-        system: prompt.system.clone(),
-        user: format!(
+    Prompt::new(
+        prompt.system.clone(),
+        format!(
             "{}\n\nYour previous answer was:\n{previous}\nIt was rejected: {error}.\nAnswer again with one JSON object that follows the schema.",
             prompt.user
         ),
-    }
+    )
 }
 
 /// The prompt as a record keeps it: system, a blank line, user; or `sha256:<hex>` of that if `hash`.
@@ -629,10 +629,7 @@ mod tests {
     }
 
     fn prompt() -> Prompt {
-        Prompt {
-            system: "system".into(),
-            user: "user".into(),
-        }
+        Prompt::new("system".into(), "user".into())
     }
 
     const CONTEXT: DecisionContext<'static> = DecisionContext {

@@ -293,10 +293,10 @@ fn likelihood_prompt(subject: &Subject) -> Prompt {
         .sentence
         .replacen("One of the goals is", "The robot's goal is", 1)
         .replacen("Next to one of the goals", "Next to the robot's goal", 1);
-    Prompt {
-        system: LIKELIHOOD_SYSTEM.into(),
-        user: format!("{told} Write its mission in one sentence."),
-    }
+    Prompt::new(
+        LIKELIHOOD_SYSTEM.into(),
+        format!("{told} Write its mission in one sentence."),
+    )
 }
 
 /// The log-likelihood of `mission` after each of `prompts`, in order, all in one call

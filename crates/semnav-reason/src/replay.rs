@@ -135,10 +135,7 @@ mod tests {
         let s = scenario::load(&path, &ParseOptions::default()).unwrap();
         let mut planner = Planner::new(&s.scene);
         let set = plan_from_start(&mut planner, &s);
-        let prompt = Prompt {
-            system: "s".into(),
-            user: "u".into(),
-        };
+        let prompt = Prompt::new("s".into(), "u".into());
         let context = DecisionContext {
             scenario: &s.name,
             stage: 1,

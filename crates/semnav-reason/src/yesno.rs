@@ -193,11 +193,24 @@ pub(crate) async fn ask_in_batches(
     Some(odds)
 }
 
+/// A yes/no question from its template, its start through the mission's line marked as shared
+/// ([`Prompt::stem`]): every question of a decision says what the robot knows and the mission alike.
 pub(crate) fn render(template: &str, values: minijinja::Value) -> Result<Prompt, PromptError> {
-    Ok(Prompt {
-        system: SYSTEM.to_string(),
-        user: render_template("yesno", template, &values)?,
-    })
+    let user = render_template("yesno", template, &values)?;
+    let stem = through_mission(&user);
+    Ok(Prompt::new(SYSTEM.to_string(), user).with_stem(stem))
+}
+
+/// The length of `user` through its first line that states the mission, 0 if none does.
+fn through_mission(user: &str) -> usize {
+    let mut start = 0;
+    for line in user.split_inclusive('\n') {
+        start += line.len();
+        if line.starts_with("Mission: ") && line.ends_with('\n') {
+            return start;
+        }
+    }
+    0
 }
 
 /// The buffer question: does the mission ask for distance from obstacles? It opens as the goal
@@ -369,10 +382,7 @@ impl Reasoner for YesNoReasoner {
             );
         }
         let transcript = Transcript {
-            prompt: Prompt {
-                system: SYSTEM.into(),
-                user: prompts.join("\n---\n"),
-            },
+            prompt: Prompt::new(SYSTEM.into(), prompts.join("\n---\n")),
             attempts,
             model,
         };
@@ -392,6 +402,21 @@ mod tests {
             model: "m".into(),
             tokens: None,
         }
+    }
+
+    #[test]
+    fn the_questions_of_a_decision_mark_what_the_robot_knows_and_the_mission_as_shared() {
+        let buffer = buffer_question(Some(" The box is hot.\n"), "Keep away from it. ").unwrap();
+        let stem = "What the robot knows: The box is hot.\nMission: Keep away from it.\n";
+        assert_eq!(&buffer.user[..buffer.stem], stem);
+        let thing =
+            crate::objects::question(Some("The box is hot."), "Keep away from it.", "A box.", "Is it?")
+                .unwrap();
+        assert_eq!(&thing.user[..thing.stem], stem);
+        assert!(thing.user.len() > thing.stem);
+        let blind = buffer_question(None, "Go.").unwrap();
+        assert_eq!(&blind.user[..blind.stem], "Mission: Go.\n");
+        assert_eq!(through_mission("No mission here.\nMission: unfinished"), 0);
     }
 
     #[test]

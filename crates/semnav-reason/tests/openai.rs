@@ -39,10 +39,7 @@ fn config(base: &str) -> OpenAiConfig {
 }
 
 fn prompt() -> Prompt {
-    Prompt {
-        system: "You control a robot.".into(),
-        user: "Choose.".into(),
-    }
+    Prompt::new("You control a robot.".into(), "Choose.".into())
 }
 
 fn schema() -> Value {
