@@ -12,7 +12,7 @@
 //! - `toxic-spill/stage-1-running`: the same decision right after another example's (`low-battery`), as
 //!   in a process that has decided before: only the openings (the yes/no questions', the likelihood
 //!   prompts') are reused. Its mission says to keep away, so the spill's yes/no question follows the
-//!   mission's in a second call (which, a single prompt, decodes the context and mission again).
+//!   mission's in a second call, which reuses the first's stem (what the robot knows, the mission).
 //! - `toxic-spill/stage-1-running/goals` and `.../relevance`: the same with the per-goal reasoner
 //!   (`local-goals`: three yes/no questions per goal and one on the buffer) and with the relevance
 //!   reasoner asking yes/no of the goals' labels too (`local-relevance`), for the ratios in one run.

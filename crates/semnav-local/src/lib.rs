@@ -8,9 +8,10 @@
 //! construction), and the log-likelihood of given answers ([`semnav_reason::likelihood::AnswerScorer`]). The model and its context live on one worker thread (llama.cpp contexts are not `Send`);
 //! calls queue to it. First-token questions asked together (the yes/no reasoner's questions of a
 //! decision), and one answer's likelihood after several prompts, are decoded in one pass as a tree of
-//! tokens (module `prompt_tree`): what they share is decoded once, the whole lines they share are
-//! kept for the next call that shares them, a system message is kept between calls and put back
-//! rather than decoded again, and no answer depends on what was asked before.
+//! tokens (module `prompt_tree`): what they share is decoded once, the stem a decision's questions
+//! mark (what the robot knows, the mission) or else the whole lines they share is kept for the next
+//! call that shares it, a system message is kept between calls and put back rather than decoded
+//! again, and no answer depends on what was asked before.
 //! Generation and whole-answer scoring reuse whatever prefix the cache holds. llama.cpp is compiled
 //! for the building CPU (`.cargo/llama-host.cmake` in the workspace); [`build_info`] says which CPU
 //! features it was built with.
