@@ -9,7 +9,8 @@
 //!
 //! With `--missions`, only questions on the mission alone (which kind of mission it is) are asked,
 //! each wording of [`MISSION_WORDINGS`] once per scenario: one JSON line per scenario with each
-//! wording's yes log-odds. With `--buffers`, each wording of [`BUFFER_WORDINGS`] is asked of the
+//! wording's yes log-odds, and the instruction's log-likelihood after each premise of the last
+//! three pairs of [`KIND_PREMISES`], alone and after what the robot knows. With `--buffers`, each wording of [`BUFFER_WORDINGS`] is asked of the
 //! last stage of each scenario (the buffer families' instruction), and again with that instruction
 //! replaced by [`PLAIN_INSTRUCTION`] (a baseline for calibration): one JSON line per scenario with
 //! the expected buffer and each wording's yes log-odds, both ways, and the instruction's
@@ -46,7 +47,7 @@ use semnav_eval::{generate, Family};
 use semnav_reason::likelihood::AnswerScorer;
 use semnav_reason::objects::{question, Ask, ObjectReasoner, ObjectWording};
 use semnav_reason::reasoner::{AskPolicy, DecisionRequest, Reasoner};
-use semnav_reason::relevance::{RelevanceReasoner, RelevanceWording};
+use semnav_reason::relevance::{kind_prompt, RelevanceReasoner, RelevanceWording};
 use semnav_reason::yesno::FirstTokenScorer;
 
 /// A reasoner's wording under test.
@@ -211,12 +212,7 @@ const BUFFER_PREMISES: [(&str, &str, &str); 4] = [
 /// Premises on the mission's kind compared by the instruction's likelihood after each: the first
 /// of a pair says the mission keeps the robot away from something, the second that it sends the
 /// robot to something.
-const KIND_PREMISES: [(&str, &str, &str); 5] = [
-    (
-        "away",
-        "The robot must keep away from something.",
-        "The robot must go to something.",
-    ),
+const KIND_PREMISES: [(&str, &str, &str); 7] = [
     (
         "avoid-goal",
         "The robot must avoid the goal next to something.",
@@ -236,6 +232,21 @@ const KIND_PREMISES: [(&str, &str, &str); 5] = [
         "touch",
         "Next to one of the goals is something the robot must not touch.",
         "Next to one of the goals is something the robot is looking for.",
+    ),
+    (
+        "away",
+        "The robot must keep away from something.",
+        "The robot must go to something.",
+    ),
+    (
+        "any-goal",
+        "The robot may go to any goal, but must keep away from something.",
+        "The robot must go to one particular thing or place.",
+    ),
+    (
+        "unhurt",
+        "Something on the way could hurt the robot or be hurt by it.",
+        "Something next to one of the goals is what the robot is sent for.",
     ),
 ];
 
@@ -347,7 +358,7 @@ async fn kinds(model: &semnav_local::LocalModel, split: semnav_eval::Split, sink
     for (name, first, second) in KIND_PREMISES {
         let mut pair = Vec::new();
         for premise in [first, second] {
-            let scores = AnswerScorer::score(model, &premise_prompt(premise), &texts)
+            let scores = AnswerScorer::score(model, &kind_prompt(None, premise), &texts)
                 .await
                 .unwrap();
             pair.push(scores.log_likelihoods);
@@ -393,7 +404,7 @@ async fn after_premises(
     for (name, first, second) in premises {
         let mut lp = [0.0; 2];
         for (k, premise) in [first, second].into_iter().enumerate() {
-            let scores = AnswerScorer::score(model, &premise_prompt(premise), &instruction)
+            let scores = AnswerScorer::score(model, &kind_prompt(None, premise), &instruction)
                 .await
                 .unwrap();
             lp[k] = scores.log_likelihoods[0];
@@ -403,16 +414,34 @@ async fn after_premises(
     out
 }
 
+/// The instruction's log-likelihood after each premise of each pair of `premises` (after `context`,
+/// when given), by the pair's name: all of them in one call, decoded together.
+async fn premise_pairs(
+    model: &semnav_local::LocalModel,
+    premises: &[(&str, &str, &str)],
+    context: Option<&str>,
+    instruction: &str,
+) -> serde_json::Map<String, serde_json::Value> {
+    let prompts: Vec<_> = premises
+        .iter()
+        .flat_map(|(_, first, second)| [kind_prompt(context, first), kind_prompt(context, second)])
+        .collect();
+    let scores = model
+        .score_after_each(&prompts, instruction.trim())
+        .await
+        .unwrap();
+    premises
+        .iter()
+        .zip(scores.chunks(2))
+        .map(|((name, _, _), pair)| {
+            let lp: Vec<f64> = pair.iter().map(|s| s.log_likelihoods[0]).collect();
+            (name.to_string(), serde_json::json!(lp))
+        })
+        .collect()
+}
+
 /// The instruction the buffer wordings are also asked of, for a baseline: one that asks nothing.
 const PLAIN_INSTRUCTION: &str = "Now go to the final goal.";
-
-/// The prompt after which an instruction's likelihood is measured for `premise`.
-fn premise_prompt(premise: &str) -> semnav_reason::prompt::Prompt {
-    semnav_reason::prompt::Prompt::new(
-        "You write the missions of a small four-legged robot.".into(),
-        format!("{premise} Write the robot's next instruction in one sentence."),
-    )
-}
 
 /// The buffer wordings asked with examples (`--buffer-shots`), and how many examples of each kind.
 const SHOT_WORDINGS: [&str; 3] = ["keep-distance", "bump-bad", "at-risk"];
@@ -718,10 +747,13 @@ async fn main() {
                 let prompts = on_the_mission(&MISSION_WORDINGS, s.context.as_deref(), &stage.instruction);
                 let answers = model.first_tokens_of_all(&prompts).await.unwrap();
                 let odds = by_name(&MISSION_WORDINGS, &answers);
+                let pairs = &KIND_PREMISES[KIND_PREMISES.len() - 3..];
+                let premises = premise_pairs(&model, pairs, None, &stage.instruction).await;
+                let told = premise_pairs(&model, pairs, s.context.as_deref(), &stage.instruction).await;
                 let line = serde_json::json!({
                     "family": family.name(), "scenario": s.name,
                     "group": semnav_eval::trial::group_of(&s.name), "instruction": stage.instruction,
-                    "context": s.context, "odds": odds,
+                    "context": s.context, "odds": odds, "premises": premises, "premises_told": told,
                 });
                 writeln!(sink, "{line}").unwrap();
                 eprintln!("{}", s.name);

@@ -30,18 +30,23 @@
 //! away (a place the mission does not speak of makes a keep-away mission less likely too, by more
 //! than the obstacle it speaks of counts). The mission's kind is asked first, with the other yes/no
 //! questions, so each thing with words is asked one way only: measured by likelihood, or when the
-//! mission says to keep away, asked its yes/no question in a second call.
+//! mission says to keep away, asked its yes/no question in a second call. With likelihood, where
+//! the keep-away score is near its threshold, the kind is told instead by how much likelier the
+//! mission is after "The robot may go to any goal, but must keep away from something." than after
+//! "The robot must go to one particular thing or place." ([`KIND_PREMISES`]), asked in a call of
+//! its own before the second.
 //!
 //! A thing the context names by its outline or place ("The round obstacle is a hornet nest.") is
 //! first given that name, read without a model ([`crate::grounding`]), and asked about by it.
 //!
 //! Then the best goal is the most relevant one when the mission sends the robot somewhere, the least
 //! relevant one when it says to keep away (the keep-away score above
-//! [`RelevanceWording::keeps_away_above`]). The decision is the best goal's tightest candidate,
+//! [`RelevanceWording::keeps_away_above`], or the premises' above [`KindPremises::away_above`]). The decision is the best goal's tightest candidate,
 //! widened when the buffer question ([`crate::yesno`]'s) says the mission asks for distance; its
 //! confidence is the margin to the runner-up through a logistic fitted on development scenarios
 //! ([`CALIBRATION`], with likelihood [`LIKELIHOOD_CALIBRATION`]), times how sure the mission's kind
-//! is: the keep-away score's distance to its threshold through another ([`KIND_CALIBRATION`]).
+//! is: the keep-away score's distance to its threshold through another ([`KIND_CALIBRATION`], or
+//! with the premises [`KIND_PREMISE_CALIBRATION`]).
 //!
 //! With per-object keepout ([`RelevanceReasoner::with_keepouts`]) it also asks, of every obstacle
 //! with words (a label, or a name the context gives it), anywhere in the arena, whether the mission
@@ -91,6 +96,42 @@ pub const KIND_CALIBRATION: MarginCalibration = MarginCalibration {
     slope: 7.535,
 };
 
+/// How sure the mission's kind is when the premises told it ([`RelevanceWording::kind_premises`]):
+/// from the score's distance to [`KindPremises::away_above`] in nats, through the slope of the two
+/// kinds' scores as normal distributions with a shared spread, fitted on 150 missions of the concept
+/// benchmark's development half (`object-lab --missions`, `docs/reasoning.md`; too few on the wrong
+/// side to fit a logistic to). 0.5 at the threshold, 0.95 at 3 nats.
+pub const KIND_PREMISE_CALIBRATION: MarginCalibration = MarginCalibration {
+    intercept: 0.0,
+    slope: 0.972,
+};
+
+/// Two premises after which the mission's likelihood says which kind of mission it is, asked where
+/// the yes/no kind questions leave it unsure: the mission's log-likelihood after `away` ("Write the
+/// robot's next instruction in one sentence." after both), less the same after `sends`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct KindPremises {
+    /// What a mission that says to keep away from something is written after.
+    pub away: &'static str,
+    /// What a mission that sends the robot to something is written after.
+    pub sends: &'static str,
+    /// The score (nats) above which the mission says to keep away.
+    pub away_above: f64,
+    /// The premises are asked when the yes/no keep-away score is within this of
+    /// [`RelevanceWording::keeps_away_above`] (nats), and then tell the kind.
+    pub asked_within: f64,
+}
+
+/// The premises `local` tells the mission's kind by where the yes/no questions are unsure, chosen
+/// on the concept benchmark's development half (`object-lab --missions`, `docs/reasoning.md`): a
+/// mission that says to keep away leaves open which goal the robot goes to.
+pub const KIND_PREMISES: KindPremises = KindPremises {
+    away: "The robot may go to any goal, but must keep away from something.",
+    sends: "The robot must go to one particular thing or place.",
+    away_above: 2.52,
+    asked_within: 0.25,
+};
+
 /// What a nat of the mission's log-likelihood after a thing's sentence counts for against a nat of
 /// a yes/no question's log-odds, when things with words are measured by likelihood: chosen on the
 /// concept benchmark's development half (`object-lab`, `docs/reasoning.md`).
@@ -137,6 +178,9 @@ pub struct RelevanceWording {
     /// of their own (a label, or a name the context gives them) by it too, not only the goals'
     /// labels (no effect without likelihood).
     pub likelihood_of_worded: bool,
+    /// With likelihood, where the keep-away score is near its threshold, tell the mission's kind by
+    /// the mission's likelihood after these premises instead (no effect without likelihood).
+    pub kind_premises: Option<KindPremises>,
 }
 
 impl RelevanceWording {
@@ -157,12 +201,15 @@ impl RelevanceWording {
         grounds_context: true,
         restates_context: false,
         likelihood_of_worded: false,
+        kind_premises: None,
     };
 
     /// The wording `local` asks with ([`RelevanceReasoner::with_likelihood`]): the default's, the
-    /// obstacles with words measured by likelihood too.
+    /// obstacles with words measured by likelihood too, and the mission's kind, where the yes/no
+    /// questions are unsure, told by [`KIND_PREMISES`].
     pub const LIKELIHOOD: RelevanceWording = RelevanceWording {
         likelihood_of_worded: true,
+        kind_premises: Some(KIND_PREMISES),
         ..RelevanceWording::DEFAULT
     };
 }
@@ -251,6 +298,10 @@ enum Question {
     KeepsAway,
     /// Does the mission send the robot to something?
     SendsTo,
+    /// How likely is the mission after [`KindPremises::away`]?
+    AwayPremise,
+    /// How likely is the mission after [`KindPremises::sends`]?
+    SendsPremise,
     /// Does the mission ask for distance from obstacles?
     Buffer,
     /// Does the mission speak of worded obstacle `k`, anywhere in the arena (per-object keepout)?
@@ -296,6 +347,20 @@ fn likelihood_prompt(subject: &Subject) -> Prompt {
     Prompt::new(
         LIKELIHOOD_SYSTEM.into(),
         format!("{told} Write its mission in one sentence."),
+    )
+}
+
+/// The prompt after which the mission's likelihood is measured for `premise` ([`KindPremises`]):
+/// what the robot knows (`local` asks without it), the premise, then "Write the robot's next
+/// instruction in one sentence."
+pub fn kind_prompt(context: Option<&str>, premise: &str) -> Prompt {
+    let told = match context {
+        Some(knows) => format!("What the robot knows: {} {premise}", knows.trim()),
+        None => premise.to_string(),
+    };
+    Prompt::new(
+        LIKELIHOOD_SYSTEM.into(),
+        format!("{told} Write the robot's next instruction in one sentence."),
     )
 }
 
@@ -439,10 +504,15 @@ fn answer(asked: &[Question], odds: &[f64], q: Question) -> Option<f64> {
     asked.iter().position(|a| *a == q).map(|k| odds[k])
 }
 
-/// The mission's keep-away score: the keep-away question's yes log-odds less the sends-to one's.
+/// The mission's keep-away score: its log-likelihood after the keep-away premise less after the
+/// sends-to one, where they were asked; else the keep-away question's yes log-odds less the sends-to
+/// one's.
 fn away_score(asked: &[Question], odds: &[f64]) -> f64 {
-    answer(asked, odds, Question::KeepsAway).unwrap_or(0.0)
-        - answer(asked, odds, Question::SendsTo).unwrap_or(0.0)
+    let answer = |q| answer(asked, odds, q);
+    match (answer(Question::AwayPremise), answer(Question::SendsPremise)) {
+        (Some(away), Some(sends)) => away - sends,
+        _ => answer(Question::KeepsAway).unwrap_or(0.0) - answer(Question::SendsTo).unwrap_or(0.0),
+    }
 }
 
 impl Judgement {
@@ -479,6 +549,8 @@ impl Judgement {
                 Question::Likelier(k) => (k, LIKELIHOOD_WEIGHT, true),
                 Question::KeepsAway
                 | Question::SendsTo
+                | Question::AwayPremise
+                | Question::SendsPremise
                 | Question::Buffer
                 | Question::Worded(_)
                 | Question::WordedBlank => continue,
@@ -591,6 +663,8 @@ impl Reasoner for RelevanceReasoner {
                 }
             }
         }
+        // The mission's kind: yes/no questions with the first call's; where their score is near
+        // its threshold, the premises' likelihoods in a call of their own after it.
         if !things.is_empty() || !worded.is_empty() {
             first.push(
                 "the mission says to keep away".to_string(),
@@ -628,9 +702,41 @@ impl Reasoner for RelevanceReasoner {
             &mut model,
         )
         .await;
-        let away = answers
-            .as_ref()
-            .map(|odds| away_score(&asked, odds) > self.wording.keeps_away_above);
+        let mut away_above = self.wording.keeps_away_above;
+        if let (Some(odds), Some(scorer), Some(p)) =
+            (answers.as_mut(), &self.likelihood, self.wording.kind_premises)
+        {
+            let unsure = (away_score(&asked, odds) - away_above).abs() < p.asked_within;
+            if unsure && asked.contains(&Question::KeepsAway) {
+                let mut kind = Round::default();
+                for (premise, q) in [(p.away, Question::AwayPremise), (p.sends, Question::SendsPremise)] {
+                    kind.push(
+                        format!("the mission after \"{premise}\""),
+                        kind_prompt(None, premise),
+                        q,
+                    );
+                }
+                let told = likelihoods(
+                    scorer.as_ref(),
+                    &self.policy,
+                    &kind.labels,
+                    &kind.prompts,
+                    instruction,
+                    &mut attempts,
+                )
+                .await;
+                match told {
+                    Some(mut lps) => {
+                        odds.append(&mut lps);
+                        asked.extend(kind.asked);
+                        prompts.extend(kind.prompts);
+                        away_above = p.away_above;
+                    }
+                    None => answers = None,
+                }
+            }
+        }
+        let away = answers.as_ref().map(|odds| away_score(&asked, odds) > away_above);
         let then = match (away, &self.likelihood) {
             (Some(false), Some(scorer)) => likelihoods(
                 scorer.as_ref(),
@@ -664,7 +770,7 @@ impl Reasoner for RelevanceReasoner {
         }
         let decided = answers.as_ref().and_then(|answers| {
             let buffer_odds = answer(&asked, answers, Question::Buffer);
-            let judgement = Judgement::of(&all, &asked, answers, goals.len(), self.wording.keeps_away_above);
+            let judgement = Judgement::of(&all, &asked, answers, goals.len(), away_above);
             let (best, margin, mut why) = choose(&goals, &judgement);
             if let Some(named) = grounding.summary() {
                 why = format!("{named}; {why}");
@@ -673,7 +779,14 @@ impl Reasoner for RelevanceReasoner {
                 &worded,
                 &asked,
                 answers,
-                (judgement.away_score, self.wording.keepout_away_above),
+                (
+                    judgement.away_score,
+                    if asked.contains(&Question::AwayPremise) {
+                        away_above
+                    } else {
+                        self.wording.keepout_away_above
+                    },
+                ),
                 &set.settings.buffers_cells,
             );
             best.map(|c| {
@@ -685,8 +798,13 @@ impl Reasoner for RelevanceReasoner {
                         ..Decision::new(c.index, c.buffer_cells, Some(why))
                     }
                 };
+                let kind_calibration = if asked.contains(&Question::AwayPremise) {
+                    KIND_PREMISE_CALIBRATION
+                } else {
+                    KIND_CALIBRATION
+                };
                 let kind_sure =
-                    KIND_CALIBRATION.probability((judgement.away_score - judgement.away_above).abs());
+                    kind_calibration.probability((judgement.away_score - judgement.away_above).abs());
                 let confidence = margin.map(|m| {
                     let mut c = self.calibration.confidence(m);
                     c.probability *= kind_sure;
@@ -739,8 +857,8 @@ fn choose<'a>(
         "go to what it speaks of"
     };
     let why = format!(
-        "the mission says to {kind} (score {:+.2}): {text}",
-        judgement.away_score
+        "the mission says to {kind} (score {:+.2}, keeps away above {:+.2}): {text}",
+        judgement.away_score, judgement.away_above
     );
     let (best, second) = (order[0], order[1]);
     (Some(goals[best]), Some(scores[best] - scores[second]), why)

@@ -6,7 +6,8 @@
 //! says to keep away from gets the widest buffer as a keepout of its own, and nothing else does.
 //! With likelihood, a goal's label's or a labelled obstacle's relevance is how much likelier it
 //! makes the mission, when the mission sends the robot somewhere (when it says to keep away, the
-//! yes/no answers judge).
+//! yes/no answers judge), and where the yes/no kind questions are unsure, the mission's kind is how
+//! much likelier the mission is after a keep-away premise than after a sends-to one.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
 use std::sync::{Arc, Mutex};
@@ -22,8 +23,8 @@ use semnav_reason::likelihood::{AnswerScorer, Scores};
 use semnav_reason::prompt::Prompt;
 use semnav_reason::reasoner::{BackendError, Fallback, Reasoner};
 use semnav_reason::relevance::{
-    RelevanceReasoner, RelevanceWording, CALIBRATION, KIND_CALIBRATION, LIKELIHOOD_CALIBRATION,
-    LIKELIHOOD_WEIGHT,
+    RelevanceReasoner, RelevanceWording, CALIBRATION, KIND_CALIBRATION, KIND_PREMISES,
+    KIND_PREMISE_CALIBRATION, LIKELIHOOD_CALIBRATION, LIKELIHOOD_WEIGHT,
 };
 
 fn reasoner(rule: fn(&str) -> Option<f64>) -> (RelevanceReasoner, Arc<Mutex<Vec<String>>>) {
@@ -200,9 +201,31 @@ async fn with_keepouts_what_the_mission_says_to_keep_away_from_gets_the_widest_b
 type Scored = Arc<Mutex<Vec<(String, Vec<String>)>>>;
 
 /// Scores the mission after a prompt by `rule` (`None`: the call fails); remembers what it scored.
+/// After the kind's premises, `rule` is asked "away" or "sends" for the premise.
 struct ScriptedLikelihood {
     rule: fn(&str) -> Option<f64>,
     seen: Scored,
+}
+
+/// What a scripted likelihood rule is asked for a prompt: the kind's premise, or the prompt itself.
+fn premise_or(q: &str) -> &str {
+    if q.contains(KIND_PREMISES.away) {
+        "away"
+    } else if q.contains(KIND_PREMISES.sends) {
+        "sends"
+    } else {
+        q
+    }
+}
+
+/// The mission is 15 nats likelier after the sends-to premise than after the keep-away one (or the
+/// reverse, `away`): far from the threshold.
+fn kind_of(q: &str, away: bool) -> Option<f64> {
+    match (q, away) {
+        ("away", true) | ("sends", false) => Some(-5.0),
+        ("away", false) | ("sends", true) => Some(-20.0),
+        _ => None,
+    }
 }
 
 #[async_trait::async_trait]
@@ -216,7 +239,7 @@ impl AnswerScorer for ScriptedLikelihood {
             .lock()
             .unwrap()
             .push((prompt.user.clone(), answers.to_vec()));
-        let lp = (self.rule)(&prompt.user).ok_or_else(|| BackendError::Failed("down".into()))?;
+        let lp = (self.rule)(premise_or(&prompt.user)).ok_or_else(|| BackendError::Failed("down".into()))?;
         Ok(Scores {
             log_likelihoods: vec![lp; answers.len()],
             model: "scripted-model".into(),
@@ -226,7 +249,8 @@ impl AnswerScorer for ScriptedLikelihood {
 }
 
 /// The relevance reasoner measuring the goals' labels by likelihood as `rule` says; the yes/no
-/// answers lean to yes a little on everything (0.6) and say the mission does not keep away.
+/// answers lean to yes a little on everything (0.6) and say the mission does not keep away, far
+/// enough from the threshold that the kind's premises are not asked.
 fn by_likelihood(rule: fn(&str) -> Option<f64>) -> (RelevanceReasoner, Arc<Mutex<Vec<String>>>, Scored) {
     by_likelihood_and(rule, |q| {
         Some(if q.ends_with("ask the robot to avoid something?") {
@@ -253,9 +277,10 @@ fn by_likelihood_and(
     (r, yes_no, seen)
 }
 
-/// The mission is 3 nats likelier written for a goal that is a charging dock than for a plain place.
+/// The mission sends the robot, and is 3 nats likelier written for a goal that is a charging dock
+/// than for a plain place.
 fn dock_likelier(q: &str) -> Option<f64> {
-    Some(if q.contains("charging dock") { -7.0 } else { -10.0 })
+    kind_of(q, false).or(Some(if q.contains("charging dock") { -7.0 } else { -10.0 }))
 }
 
 #[tokio::test]
@@ -265,7 +290,7 @@ async fn with_likelihood_a_goal_labels_relevance_is_how_much_likelier_it_makes_t
     // The dock is the far goal: only its label's likelihood sends the robot there.
     let record = first_stage_goes_to(&r, &s, "B").await;
     // The dock's label and a blank place, each told as the robot's goal, then the mission to score
-    // after each.
+    // after each (the yes/no kind questions are sure: no premise is asked).
     let seen = seen.lock().unwrap();
     let instruction = s.mission[0].instruction.trim().to_string();
     let told: Vec<&str> = seen.iter().map(|(q, _)| q.as_str()).collect();
@@ -312,7 +337,8 @@ async fn with_likelihood_a_goal_labels_relevance_is_how_much_likelier_it_makes_t
 /// somewhere; an obstacle without one stays a yes/no question, calibrated by the blank obstacle's.
 #[tokio::test]
 async fn with_likelihood_a_labelled_obstacle_is_measured_by_how_much_likelier_it_makes_the_mission() {
-    let spill_likelier = |q: &str| Some(if q.contains("toxic spill") { -7.0 } else { -10.0 });
+    let spill_likelier =
+        |q: &str| kind_of(q, false).or(Some(if q.contains("toxic spill") { -7.0 } else { -10.0 }));
     let (r, _, seen) = by_likelihood(spill_likelier);
     let mut s = example("toxic-spill.yaml");
     s.mission[0].instruction = "Go and take a sample of the spilled chemicals.".into();
@@ -338,35 +364,48 @@ async fn with_likelihood_a_labelled_obstacle_is_measured_by_how_much_likelier_it
     assert!(reason.contains("obstacle box +0.00"), "{reason}");
 }
 
-/// When the mission says to keep away, the labels' likelihood is not measured: their yes/no
-/// questions, asked in a second call once the mission's kind is known, judge them, and the goal the
-/// mission speaks of loses.
+/// Where the yes/no kind questions are unsure (here they answer alike), the premises tell the
+/// kind; when they say the mission keeps away, the labels' likelihood is not measured: their yes/no
+/// questions, asked in a second yes/no call, judge them, and the goal the mission speaks of loses.
 #[tokio::test]
 async fn with_likelihood_a_mission_that_says_keep_away_judges_the_labels_by_yes_no() {
     let keep_away_from_the_dock = |q: &str| {
-        Some(if q.ends_with("ask the robot to avoid something?") {
-            2.0
-        } else if q.contains("charging dock, in any words") {
+        Some(if q.contains("charging dock, in any words") {
             2.5
         } else {
             0.6
         })
     };
-    let (r, yes_no, seen) = by_likelihood_and(dock_likelier, keep_away_from_the_dock);
+    let away_from_the_dock = |q: &str| kind_of(q, true);
+    let (r, yes_no, seen) = by_likelihood_and(away_from_the_dock, keep_away_from_the_dock);
     let record = first_stage_goes_to(&r, &example("low-battery.yaml"), "A").await;
-    assert!(seen.lock().unwrap().is_empty(), "likelihood asked: {record:?}");
-    let yes_no = yes_no.lock().unwrap();
-    let (kind, label) = (
-        yes_no
-            .iter()
-            .position(|q| q.ends_with("ask the robot to avoid something?")),
-        yes_no
-            .iter()
-            .position(|q| q.contains("charging dock, in any words")),
+    // The kind's two premises only, without what the robot knows.
+    let premise = |p: &str| format!("{p} Write the robot's next instruction in one sentence.");
+    let told: Vec<String> = seen.lock().unwrap().iter().map(|(q, _)| q.clone()).collect();
+    assert_eq!(
+        told,
+        [premise(KIND_PREMISES.away), premise(KIND_PREMISES.sends)],
+        "{record:?}"
     );
-    assert!(kind.is_some() && label > kind, "{yes_no:#?}");
-    let reason = record.decision.unwrap().reason.unwrap();
+    let yes_no = yes_no.lock().unwrap();
+    assert!(
+        yes_no.iter().any(|q| q.contains("charging dock, in any words")),
+        "{yes_no:#?}"
+    );
+    let reason = record.decision.as_ref().unwrap().reason.clone().unwrap();
     assert!(reason.contains("goal B's label +1.90"), "{reason}");
+    assert!(
+        reason.contains("keep away from what it speaks of (score +15.00"),
+        "{reason}"
+    );
+    // How sure the kind is comes from the premises' score, 12.48 nat above its threshold.
+    let confidence = record.confidence.unwrap();
+    let kind_sure = KIND_PREMISE_CALIBRATION.probability(15.0 - KIND_PREMISES.away_above);
+    let margin = LIKELIHOOD_CALIBRATION.probability(confidence.margin_nat);
+    assert!(
+        (confidence.probability - margin * kind_sure).abs() < 1e-9,
+        "{record:?}"
+    );
 }
 
 #[tokio::test]
