@@ -489,11 +489,11 @@ impl Session<'_> {
     /// is reused if the cache holds all of it as an earlier call like this one left it, so every
     /// call on one decision's questions, a single question too, shares it; otherwise the cache is
     /// emptied and it is decoded anew: the opening, when the prompts share one, put back from its
-    /// [`Anchor`] (or decoded on its own and kept as one), and the rest in one batch. The rest of the tree follows in batches of
-    /// [`BATCH`] tokens. Each prompt's logits thus do not depend on what was decoded before
-    /// (llama.cpp's sums depend on how a prompt is split into batches and where its cells lie). The
-    /// cache is left holding the last prompt, in sequence 0, or, after a failure, nothing (no
-    /// opening kept either).
+    /// [`Anchor`] (or decoded on its own and kept as one), and the rest in one batch. The rest of
+    /// the tree follows in batches of [`BATCH`] tokens. Each prompt's logits thus do not depend on
+    /// what was decoded before (llama.cpp's sums depend on how a prompt is split into batches and
+    /// where its cells lie). The cache is left holding the last prompt, in sequence 0, or, after a
+    /// failure, nothing (no opening kept either).
     fn decode_tree(
         &mut self,
         prompts: &[PromptTokens],

@@ -41,8 +41,8 @@
 //!
 //! Then the best goal is the most relevant one when the mission sends the robot somewhere, the least
 //! relevant one when it says to keep away (the keep-away score above
-//! [`RelevanceWording::keeps_away_above`], or the premises' above [`KindPremises::away_above`]). The decision is the best goal's tightest candidate,
-//! widened when the buffer question ([`crate::yesno`]'s) says the mission asks for distance; its
+//! [`RelevanceWording::keeps_away_above`], or the premises' above [`KindPremises::away_above`]).
+//! The decision is the best goal's tightest candidate, widened when the buffer question ([`crate::yesno`]'s) says the mission asks for distance; its
 //! confidence is the margin to the runner-up through a logistic fitted on development scenarios
 //! ([`CALIBRATION`], with likelihood [`LIKELIHOOD_CALIBRATION`]), times how sure the mission's kind
 //! is: the keep-away score's distance to its threshold through another ([`KIND_CALIBRATION`], or
