@@ -50,10 +50,10 @@
 //!
 //! With per-object keepout ([`RelevanceReasoner::with_keepouts`]) it also asks, of every obstacle
 //! with words (a label, or a name the context gives it), anywhere in the arena, whether the mission
-//! speaks of it; when the keep-away score is above [`RelevanceWording::keepout_away_above`], each one
-//! spoken of by more than [`KEEPOUT_RELEVANCE`] gets the widest allowed buffer as a keepout of its
-//! own, and the path keeps the tightest buffer from everything else (instead of the widest from
-//! everything).
+//! speaks of it; when the keep-away score is above [`RelevanceWording::keepout_away_above`] (where
+//! the premises told the kind, when they say keep away), each one spoken of by more than
+//! [`KEEPOUT_RELEVANCE`] gets the widest allowed buffer as a keepout of its own, and the path keeps
+//! the tightest buffer from everything else (instead of the widest from everything).
 
 use std::time::Instant;
 
