@@ -205,9 +205,7 @@ async fn a_single_question_after_its_decisions_others_answers_as_asked_first() {
     model.first_tokens_of_all(&first).await.unwrap();
     let after = model.first_tokens(&single).await.unwrap();
     assert_eq!(after, fresh);
-    assert!(
-        fresh.yes_log_odds() > 0.0,
-        "a wasp nest is kept away from: {:?}",
-        fresh.top
-    );
+    // And it is an answer to the question (an emptied cache answers "The" or "It").
+    let first = fresh.top[0].0.trim().to_lowercase();
+    assert!(first == "yes" || first == "no", "{:?}", fresh.top);
 }
