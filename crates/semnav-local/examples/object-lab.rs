@@ -10,9 +10,9 @@
 //! With `--missions`, only questions on the mission alone (which kind of mission it is) are asked,
 //! each wording of [`MISSION_WORDINGS`] once per scenario: one JSON line per scenario with each
 //! wording's yes log-odds, and the instruction's log-likelihood after each premise of the last
-//! three pairs of [`KIND_PREMISES`], alone and after what the robot knows. With `--buffers`, each wording of [`BUFFER_WORDINGS`] is asked of the
-//! last stage of each scenario (the buffer families' instruction), and again with that instruction
-//! replaced by [`PLAIN_INSTRUCTION`] (a baseline for calibration): one JSON line per scenario with
+//! three pairs of [`KIND_PREMISES`], alone and after what the robot knows. With `--buffers`, each
+//! wording of [`BUFFER_WORDINGS`] is asked of the last stage of each scenario (the buffer families'
+//! instruction), and again with that instruction replaced by [`PLAIN_INSTRUCTION`] (a baseline for calibration): one JSON line per scenario with
 //! the expected buffer and each wording's yes log-odds, both ways, and the instruction's
 //! log-likelihood after each premise of [`BUFFER_PREMISES`].
 //!

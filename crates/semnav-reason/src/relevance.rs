@@ -42,8 +42,8 @@
 //! Then the best goal is the most relevant one when the mission sends the robot somewhere, the least
 //! relevant one when it says to keep away (the keep-away score above
 //! [`RelevanceWording::keeps_away_above`], or the premises' above [`KindPremises::away_above`]).
-//! The decision is the best goal's tightest candidate, widened when the buffer question ([`crate::yesno`]'s) says the mission asks for distance; its
-//! confidence is the margin to the runner-up through a logistic fitted on development scenarios
+//! The decision is the best goal's tightest candidate, widened when the buffer question
+//! ([`crate::yesno`]'s) says the mission asks for distance; its confidence is the margin to the runner-up through a logistic fitted on development scenarios
 //! ([`CALIBRATION`], with likelihood [`LIKELIHOOD_CALIBRATION`]), times how sure the mission's kind
 //! is: the keep-away score's distance to its threshold through another ([`KIND_CALIBRATION`], or
 //! with the premises [`KIND_PREMISE_CALIBRATION`]).
@@ -768,6 +768,7 @@ impl Reasoner for RelevanceReasoner {
             }
             _ => answers = None,
         }
+        let by_premises = asked.contains(&Question::AwayPremise);
         let decided = answers.as_ref().and_then(|answers| {
             let buffer_odds = answer(&asked, answers, Question::Buffer);
             let judgement = Judgement::of(&all, &asked, answers, goals.len(), away_above);
@@ -781,7 +782,7 @@ impl Reasoner for RelevanceReasoner {
                 answers,
                 (
                     judgement.away_score,
-                    if asked.contains(&Question::AwayPremise) {
+                    if by_premises {
                         away_above
                     } else {
                         self.wording.keepout_away_above
@@ -798,7 +799,7 @@ impl Reasoner for RelevanceReasoner {
                         ..Decision::new(c.index, c.buffer_cells, Some(why))
                     }
                 };
-                let kind_calibration = if asked.contains(&Question::AwayPremise) {
+                let kind_calibration = if by_premises {
                     KIND_PREMISE_CALIBRATION
                 } else {
                     KIND_CALIBRATION
